@@ -1,0 +1,32 @@
+# The pure simulation core: one library per pipeline stage, each depending only on earlier
+# stages; myofem_core aggregates them. Links Eigen, CHOLMOD and the standard library only.
+
+add_library(myofem_mesh
+  mesh/tet_mesh.cpp
+  mesh/surface_extraction.cpp
+  mesh/fusiform_muscle.cpp)
+target_include_directories(myofem_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(myofem_mesh PUBLIC Eigen3::Eigen)
+
+add_library(myofem_fem
+  fem/material.cpp
+  fem/element_rotation.cpp
+  fem/corotational_element.cpp
+  fem/block_sparse_matrix.cpp
+  fem/fem_model.cpp
+  fem/element_assembly.cpp
+  fem/cholmod_factor.cpp
+  fem/cholmod_solver.cpp
+  fem/pcg_solver.cpp
+  fem/linear_solver.cpp
+  fem/implicit_euler.cpp
+  fem/static_solver.cpp)
+target_link_libraries(myofem_fem PUBLIC myofem_mesh PRIVATE SuiteSparse::CHOLMOD)
+
+add_library(myofem_core INTERFACE)
+target_link_libraries(myofem_core INTERFACE myofem_mesh myofem_fem)
+
+add_library(myofem_sim
+  sim/paper_muscle.cpp)
+target_link_libraries(myofem_sim PUBLIC myofem_fem)
+target_link_libraries(myofem_core INTERFACE myofem_sim)

@@ -1,0 +1,87 @@
+#include "fem/cholmod_factor.hpp"
+
+#include <cholmod.h>
+
+#include <cstring>
+#include <stdexcept>
+
+namespace myofem {
+
+CholmodFactor::CholmodFactor() : common_(new cholmod_common) {
+  cholmod_start(common_);
+  common_->print = 0;
+  common_->error_handler = nullptr;
+  // Let CHOLMOD choose supernodal or simplicial by its flop heuristic; try AMD and METIS
+  // (nested dissection) and keep the sparser factor.
+  common_->supernodal = CHOLMOD_AUTO;
+}
+
+CholmodFactor::~CholmodFactor() {
+  cholmod_free_dense(&work_e_, common_);
+  cholmod_free_dense(&work_y_, common_);
+  cholmod_free_dense(&sol_, common_);
+  cholmod_free_dense(&rhs_, common_);
+  cholmod_free_factor(&factor_, common_);
+  cholmod_free_sparse(&matrix_, common_);
+  cholmod_finish(common_);
+  delete common_;
+}
+
+void CholmodFactor::analyze(const BlockSparseMatrix& A) {
+  // Lower triangle in CSC (stype -1): column 3I+i holds rows 3J+j >= 3I+i, which are the entries
+  // (i, j) of the stored upper blocks (I, J) of row I. Rows come out sorted.
+  const int n = A.rows();
+  const auto& rs = A.row_start();
+  const auto& cols = A.columns();
+  std::vector<int> colptr(n + 1, 0), rowind;
+  value_of_entry_.clear();
+  for (int I = 0; I < A.block_rows(); ++I) {
+    for (int i = 0; i < 3; ++i) {
+      for (int k = rs[I]; k < rs[I + 1]; ++k) {
+        const int J = cols[k];
+        for (int j = (J == I ? i : 0); j < 3; ++j) {
+          rowind.push_back(3 * J + j);
+          value_of_entry_.push_back(9 * k + 3 * i + j);
+        }
+      }
+      colptr[3 * I + i + 1] = static_cast<int>(rowind.size());
+    }
+  }
+  cholmod_free_sparse(&matrix_, common_);
+  matrix_ = cholmod_allocate_sparse(n, n, rowind.size(), /*sorted=*/1, /*packed=*/1,
+                                    /*stype=*/-1, CHOLMOD_REAL, common_);
+  if (!matrix_) throw std::runtime_error("cholmod_allocate_sparse failed");
+  std::memcpy(matrix_->p, colptr.data(), colptr.size() * sizeof(int));
+  std::memcpy(matrix_->i, rowind.data(), rowind.size() * sizeof(int));
+  std::memset(matrix_->x, 0, rowind.size() * sizeof(double));
+  cholmod_free_factor(&factor_, common_);
+  factor_ = cholmod_analyze(matrix_, common_);
+  if (!factor_) throw std::runtime_error("cholmod_analyze failed");
+  for (auto* d : {&rhs_, &sol_, &work_y_, &work_e_}) cholmod_free_dense(d, common_);
+  rhs_ = cholmod_zeros(n, 1, CHOLMOD_REAL, common_);
+  sol_ = cholmod_zeros(n, 1, CHOLMOD_REAL, common_);
+}
+
+bool CholmodFactor::factorize(const BlockSparseMatrix& A) {
+  double* x = static_cast<double*>(matrix_->x);
+  const double* v = A.values().data();
+  const int nz = static_cast<int>(value_of_entry_.size());
+  for (int k = 0; k < nz; ++k) x[k] = v[value_of_entry_[k]];
+  cholmod_factorize(matrix_, factor_, common_);
+  return common_->status == CHOLMOD_OK;
+}
+
+void CholmodFactor::solve(const double* b, double* x) {
+  std::memcpy(rhs_->x, b, rhs_->nrow * sizeof(double));
+  // solve2 reuses sol_, work_y_ and work_e_ once they have the right size: no allocation.
+  cholmod_solve2(CHOLMOD_A, factor_, rhs_, nullptr, &sol_, nullptr, &work_y_, &work_e_, common_);
+  std::memcpy(x, sol_->x, rhs_->nrow * sizeof(double));
+}
+
+double CholmodFactor::factor_nonzeros() const {
+  if (!factor_) return 0;
+  if (factor_->is_super) return static_cast<double>(factor_->xsize);
+  return static_cast<double>(factor_->nzmax);
+}
+
+}  // namespace myofem

@@ -1,0 +1,45 @@
+#pragma once
+// RAII CHOLMOD Cholesky factor of a BlockSparseMatrix: symbolic analysis once, numeric
+// factorisation on demand, and solves into persistent workspaces (cholmod_solve2), so the step
+// loop never allocates.
+
+#include <vector>
+
+#include "fem/block_sparse_matrix.hpp"
+
+struct cholmod_common_struct;
+struct cholmod_sparse_struct;
+struct cholmod_factor_struct;
+struct cholmod_dense_struct;
+
+namespace myofem {
+
+class CholmodFactor {
+ public:
+  CholmodFactor();
+  ~CholmodFactor();
+  CholmodFactor(const CholmodFactor&) = delete;
+  CholmodFactor& operator=(const CholmodFactor&) = delete;
+
+  /// Symbolic analysis (fill-reducing ordering) for `A`'s pattern; allocates all workspaces.
+  void analyze(const BlockSparseMatrix& A);
+  /// Numeric factorisation of A's current values. Returns false if A is not positive definite.
+  bool factorize(const BlockSparseMatrix& A);
+  /// x = A^-1 b with the last factor. @pre factorize() succeeded.
+  void solve(const double* b, double* x);
+
+  /// Entries in the factor L (after factorize()).
+  double factor_nonzeros() const;
+
+ private:
+  cholmod_common_struct* common_;
+  cholmod_sparse_struct* matrix_ = nullptr;
+  cholmod_factor_struct* factor_ = nullptr;
+  cholmod_dense_struct* rhs_ = nullptr;
+  cholmod_dense_struct* sol_ = nullptr;
+  cholmod_dense_struct* work_y_ = nullptr;
+  cholmod_dense_struct* work_e_ = nullptr;
+  std::vector<int> value_of_entry_;  // CSC entry -> index into BlockSparseMatrix::values()
+};
+
+}  // namespace myofem

@@ -1,0 +1,99 @@
+#include "fem/element_assembly.hpp"
+
+#include <Eigen/LU>
+
+namespace myofem {
+
+ElementAssembly::ElementAssembly(const FemModel& model)
+    : model_(model),
+      forces_(Eigen::Matrix3Xd::Zero(3, model.node_count())),
+      matrix_(model.pattern()) {}
+
+int ElementAssembly::element(int e, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v, double c,
+                             double force_scale, bool assemble, double stiffness_scale) {
+  const Tet& t = model_.mesh().tets[e];
+  const CorotationalElement& el = model_.elements()[e];
+  // Current edges, deformation gradient and rotation.
+  Eigen::Matrix3d ds, vs;
+  for (int k = 0; k < 3; ++k) ds.col(k) = x.col(t[k + 1]) - x.col(t[0]);
+  const Eigen::Matrix3d F = el.deformation_gradient(ds);
+  const Eigen::Matrix3d R = el.rotation(ds, F, model_.options().rotation);
+  // Effective gradient F + c L carries the -c K(R) v term through the same linear law.
+  Eigen::Matrix3d F_eff = F;
+  if (v != nullptr && c != 0.0) {
+    for (int k = 0; k < 3; ++k) vs.col(k) = v->col(t[k + 1]) - v->col(t[0]);
+    F_eff.noalias() += c * vs * el.dm_inv;
+  }
+  const Eigen::Matrix<double, 3, 4> f = el.forces(F_eff, R);
+  for (int k = 0; k < 4; ++k) forces_.col(t[k]) += force_scale * f.col(k);
+
+  if (assemble) {
+    const Eigen::Matrix<double, 3, 4> g = el.gradients();
+    const Eigen::Matrix<double, 3, 4> r = R * g;
+    const double sl = stiffness_scale * el.volume * el.lambda;
+    const double sm = stiffness_scale * el.volume * el.mu;
+    for (int k = 0; k < 10; ++k) {
+      const int slot = model_.block_slot(e, k);
+      if (slot < 0) continue;
+      const auto [a, b] = kTetBlockPairs[k];
+      Eigen::Matrix3d blk = Eigen::Matrix3d::Zero();
+      CorotationalElement::add_stiffness_block(r, g, a, b, sl, sm, &blk);
+      auto target = matrix_.block(slot >> 1);
+      if (slot & 1) {
+        target += blk.transpose();
+      } else {
+        target += blk;
+      }
+    }
+  }
+  return F.determinant() <= 0.0 ? 1 : 0;
+}
+
+int ElementAssembly::run(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v, double c,
+                         double force_scale, bool assemble, double mass_scale,
+                         double stiffness_scale) {
+  forces_.setZero();
+  if (assemble) {
+    // Start from the (constant) mass part: block k is mass_scale * m_k * I.
+    auto& vals = matrix_.values();
+    const auto& mc = model_.mass_coefficients();
+    std::fill(vals.begin(), vals.end(), 0.0);
+    for (size_t k = 0; k < mc.size(); ++k) {
+      const double m = mass_scale * mc[k];
+      vals[9 * k] = vals[9 * k + 4] = vals[9 * k + 8] = m;
+    }
+  }
+  int inverted = 0;
+  for (int e = 0; e < model_.element_count(); ++e)
+    inverted += element(e, x, v, c, force_scale, assemble, stiffness_scale);
+  return inverted;
+}
+
+int ElementAssembly::run_subset(const std::vector<int>& elements, const Eigen::Matrix3Xd& x,
+                                const Eigen::Matrix3Xd* v, double c) {
+  forces_.setZero();
+  int inverted = 0;
+  for (int e : elements) inverted += element(e, x, v, c, 1.0, false, 0.0);
+  return inverted;
+}
+
+int ElementAssembly::count_inverted(const Eigen::Matrix3Xd& x) const {
+  int inverted = 0;
+  for (const Tet& t : model_.mesh().tets) inverted += signed_volume(x, t) <= 0.0 ? 1 : 0;
+  return inverted;
+}
+
+void ElementAssembly::subtract_mass_times(const Eigen::Matrix3Xd& w, double scale) {
+  if (model_.options().mass == MassKind::kLumped) {
+    forces_ -= scale * (w.array().rowwise() * model_.node_mass().transpose().array()).matrix();
+    return;
+  }
+  for (int e = 0; e < model_.element_count(); ++e) {
+    const Tet& t = model_.mesh().tets[e];
+    Eigen::Matrix<double, 3, 4> f = Eigen::Matrix<double, 3, 4>::Zero();
+    model_.add_element_mass_times(e, gather(w, t), scale, &f);
+    for (int k = 0; k < 4; ++k) forces_.col(t[k]) += f.col(k);
+  }
+}
+
+}  // namespace myofem

@@ -1,0 +1,123 @@
+#include "fem/fem_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace myofem {
+
+FemModel::FemModel(TetMesh mesh, const RegionMaterials& materials, std::vector<int> fixed_nodes,
+                   const FemOptions& options)
+    : mesh_(std::move(mesh)), options_(options), fixed_nodes_(std::move(fixed_nodes)) {
+  validate_mesh(mesh_, "FEM mesh");
+  validate_material(materials.muscle, "material.muscle");
+  validate_material(materials.tendon, "material.tendon");
+  if (!(std::isfinite(options_.rayleigh_mass) && options_.rayleigh_mass >= 0))
+    throw std::invalid_argument("fem.rayleigh_mass must be finite and >= 0 (1/s)");
+  if (!(std::isfinite(options_.rayleigh_stiffness) && options_.rayleigh_stiffness >= 0))
+    throw std::invalid_argument("fem.rayleigh_stiffness must be finite and >= 0 (s)");
+  if (!options_.gravity.allFinite()) throw std::invalid_argument("fem.gravity must be finite");
+
+  const int n = mesh_.node_count();
+  fixed_slot_.assign(n, -1);
+  for (size_t i = 0; i < fixed_nodes_.size(); ++i) {
+    const int node = fixed_nodes_[i];
+    if (node < 0 || node >= n)
+      throw std::invalid_argument("fixed node " + std::to_string(node) + " outside [0, " +
+                                  std::to_string(n - 1) + "]");
+    if (fixed_slot_[node] >= 0)
+      throw std::invalid_argument("fixed node " + std::to_string(node) + " listed twice");
+    fixed_slot_[node] = static_cast<int>(i);
+  }
+  free_index_.assign(n, -1);
+  for (int node = 0; node < n; ++node) {
+    if (fixed_slot_[node] < 0) {
+      free_index_[node] = static_cast<int>(free_nodes_.size());
+      free_nodes_.push_back(node);
+    }
+  }
+  if (free_nodes_.empty()) throw std::invalid_argument("every node is fixed: nothing to simulate");
+
+  // Element rest data, masses.
+  const int ne = mesh_.tet_count();
+  elements_.reserve(ne);
+  element_mass_.resize(ne);
+  node_mass_ = Eigen::VectorXd::Zero(n);
+  for (int e = 0; e < ne; ++e) {
+    const Tet& t = mesh_.tets[e];
+    const Material& mat = materials.of(mesh_.region[e]);
+    elements_.push_back(CorotationalElement::make(gather(mesh_.rest, t), lame_parameters(mat)));
+    element_mass_[e] = mat.density * elements_.back().volume;
+    for (int k = 0; k < 4; ++k) node_mass_[t[k]] += element_mass_[e] / 4.0;
+  }
+  gravity_forces_ = options_.gravity * node_mass_.transpose();
+
+  // Pattern: node adjacency among free nodes, upper triangle.
+  const int nf = static_cast<int>(free_nodes_.size());
+  std::vector<std::vector<int>> cols(nf);
+  for (int I = 0; I < nf; ++I) cols[I].push_back(I);
+  for (const Tet& t : mesh_.tets) {
+    for (const auto& [a, b] : kTetBlockPairs) {
+      const int A = free_index_[t[a]], B = free_index_[t[b]];
+      if (A < 0 || B < 0 || A == B) continue;
+      cols[std::min(A, B)].push_back(std::max(A, B));
+    }
+  }
+  for (auto& c : cols) {
+    std::sort(c.begin(), c.end());
+    c.erase(std::unique(c.begin(), c.end()), c.end());
+  }
+  pattern_ = BlockSparseMatrix(cols);
+
+  // Element slots and mass on the pattern.
+  slots_.assign(10 * ne, -1);
+  mass_coeff_.assign(pattern_.block_count(), 0.0);
+  for (int e = 0; e < ne; ++e) {
+    const Tet& t = mesh_.tets[e];
+    bool touches_fixed = false;
+    for (int k = 0; k < 10; ++k) {
+      const auto [a, b] = kTetBlockPairs[k];
+      const int A = free_index_[t[a]], B = free_index_[t[b]];
+      if (A < 0 || B < 0) {
+        touches_fixed = true;
+        continue;
+      }
+      const bool transposed = A > B;
+      const int blk = transposed ? pattern_.find(B, A) : pattern_.find(A, B);
+      slots_[10 * e + k] = 2 * blk + (transposed ? 1 : 0);
+      const double m = element_mass_[e];
+      if (options_.mass == MassKind::kLumped) {
+        if (a == b) mass_coeff_[blk] += m / 4.0;
+      } else {
+        mass_coeff_[blk] += (a == b) ? m / 10.0 : m / 20.0;
+      }
+    }
+    if (touches_fixed) boundary_elements_.push_back(e);
+  }
+}
+
+Eigen::Vector3d sum_over_fixed(const FemModel& model, const Eigen::Matrix3Xd& per_fixed,
+                               const std::vector<int>& nodes) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (int node : nodes) {
+    const int slot = node >= 0 && node < model.node_count() ? model.fixed_slot(node) : -1;
+    if (slot < 0) throw std::invalid_argument("node " + std::to_string(node) + " is not fixed");
+    sum += per_fixed.col(slot);
+  }
+  return sum;
+}
+
+void FemModel::add_element_mass_times(int e, const Eigen::Matrix<double, 3, 4>& v, double scale,
+                                      Eigen::Matrix<double, 3, 4>* f) const {
+  const double m = element_mass_[e];
+  if (options_.mass == MassKind::kLumped) {
+    *f -= (scale * m / 4.0) * v;
+  } else {
+    // M_ab = m (1 + delta_ab) / 20: (M v)_a = m / 20 (v_a + sum_b v_b).
+    const Eigen::Vector3d sum = v.rowwise().sum();
+    *f -= (scale * m / 20.0) * (v.colwise() + sum);
+  }
+}
+
+}  // namespace myofem

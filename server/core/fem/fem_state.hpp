@@ -1,0 +1,20 @@
+#pragma once
+// The FEM's state: a copyable value (save it, compare it, replay from it).
+
+#include <Eigen/Core>
+
+#include "fem/fem_model.hpp"
+
+namespace myofem {
+
+struct FemState {
+  Eigen::Matrix3Xd x;  ///< node positions (m), 3 x nodes; fixed nodes hold their prescribed place
+  Eigen::Matrix3Xd v;  ///< node velocities (m/s), 3 x nodes; zero at fixed nodes
+
+  /// The model's rest configuration, at rest.
+  static FemState at_rest(const FemModel& model) {
+    return {model.mesh().rest, Eigen::Matrix3Xd::Zero(3, model.node_count())};
+  }
+};
+
+}  // namespace myofem

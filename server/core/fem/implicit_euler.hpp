@@ -1,0 +1,68 @@
+#pragma once
+// Backward Euler linearised once per step, as SOFA's EulerImplicitSolver:
+//   (M + h C + h^2 K(R)) dv = h (f(x, v) - h K(R) v),   v += dv,   x += h v,
+// with C = alpha M + beta K(R) and f the total force (elastic, damping, gravity, external).
+// Optional Newton iterations then re-linearise at the new state and solve
+//   M (v' - v_n) = h f(x_n + h v', v')
+// to the stated tolerance. Fixed nodes are eliminated: they keep their positions and zero
+// velocity, and their reaction forces are computed from the end-of-step state.
+
+#include <memory>
+
+#include <Eigen/Core>
+
+#include "fem/element_assembly.hpp"
+#include "fem/fem_model.hpp"
+#include "fem/fem_state.hpp"
+#include "fem/linear_solver.hpp"
+
+namespace myofem {
+
+struct StepperOptions {
+  int newton_iterations = 0;       ///< extra Newton iterations after the linearised step
+  double newton_tolerance = 1e-9;  ///< stop once ||delta v|| <= tol * (||v|| + 1e-12 m/s)
+};
+
+/// What one step did.
+struct StepReport {
+  SolveReport solve;          ///< last linear solve (iterations summed over Newton iterations)
+  int newton_iterations = 0;  ///< extra iterations taken
+  int inverted_elements = 0;  ///< elements with det F <= 0 at the end of the step
+  bool ok = true;             ///< false on solver failure, non-finite state or inversion
+};
+
+class ImplicitEulerStepper {
+ public:
+  /// Sizes every workspace and runs the solver's analysis. @throws std::invalid_argument on a
+  /// null solver or negative Newton settings.
+  ImplicitEulerStepper(const FemModel& model, std::unique_ptr<LinearSolver> solver,
+                       const StepperOptions& options = {});
+
+  /// Advances `state` by `h` seconds under node forces `external` (N, 3 x nodes; values at fixed
+  /// nodes only enter the reactions). Does not allocate.
+  /// @pre h > 0; state and external sized for the model.
+  StepReport step(double h, const Eigen::Matrix3Xd& external, FemState* state);
+
+  /// Reaction forces (N) that the supports exert on the fixed nodes after the last step,
+  /// columns in FemModel::fixed_nodes() order.
+  const Eigen::Matrix3Xd& reactions() const { return reactions_; }
+
+  /// Sum of reactions() over `nodes` (each must be fixed), N.
+  Eigen::Vector3d reaction_sum(const std::vector<int>& nodes) const;
+
+  const FemModel& model() const { return model_; }
+  LinearSolver& solver() { return *solver_; }
+
+ private:
+  void gather_rhs(double h, const Eigen::Matrix3Xd& external);
+  void compute_reactions(double h, const Eigen::Matrix3Xd& external, const FemState& s);
+
+  const FemModel& model_;
+  std::unique_ptr<LinearSolver> solver_;
+  StepperOptions options_;
+  ElementAssembly assembly_;
+  Eigen::VectorXd rhs_, dv_, correction_;  // dv_ is kept as the next step's warm start
+  Eigen::Matrix3Xd v_start_, x_start_, w_, reactions_;
+};
+
+}  // namespace myofem

@@ -1,0 +1,46 @@
+#include "fem/linear_solver.hpp"
+
+#include <stdexcept>
+
+#include "fem/cholmod_solver.hpp"
+#include "fem/pcg_solver.hpp"
+
+namespace myofem {
+
+std::unique_ptr<LinearSolver> make_linear_solver(SolverKind kind, const PcgOptions& options) {
+  if (!(options.tolerance > 0)) throw std::invalid_argument("solver.tolerance must be > 0");
+  if (options.max_iterations < 1) throw std::invalid_argument("solver.max_iterations must be >= 1");
+  if (options.refresh_iterations < 1)
+    throw std::invalid_argument("solver.refresh_iterations must be >= 1");
+  switch (kind) {
+    case SolverKind::kCholmod:
+      return std::make_unique<CholmodSolver>();
+    case SolverKind::kPcgJacobi:
+      return std::make_unique<PcgSolver>(Preconditioner::kBlockJacobi, options);
+    case SolverKind::kPcgFactor:
+      return std::make_unique<PcgSolver>(Preconditioner::kFactor, options);
+  }
+  throw std::invalid_argument("unknown solver kind");
+}
+
+std::string to_string(SolverKind kind) {
+  switch (kind) {
+    case SolverKind::kCholmod:
+      return "cholmod";
+    case SolverKind::kPcgJacobi:
+      return "pcg-jacobi";
+    case SolverKind::kPcgFactor:
+      return "pcg-factor";
+  }
+  return "?";
+}
+
+SolverKind solver_kind_from_string(const std::string& name) {
+  for (SolverKind k : {SolverKind::kCholmod, SolverKind::kPcgJacobi, SolverKind::kPcgFactor}) {
+    if (to_string(k) == name) return k;
+  }
+  throw std::invalid_argument("unknown solver '" + name +
+                              "': accepted are cholmod, pcg-jacobi, pcg-factor");
+}
+
+}  // namespace myofem

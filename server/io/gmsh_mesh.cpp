@@ -1,0 +1,336 @@
+#include "io/gmsh_mesh.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_map>
+#include <vector>
+
+namespace myofem::io {
+namespace {
+
+// Line-oriented reader that remembers where it is, for error messages.
+class LineReader {
+ public:
+  explicit LineReader(const std::string& path) : path_(path), in_(path) {
+    if (!in_) throw std::runtime_error(path + ": cannot open for reading");
+  }
+  bool next() {
+    while (std::getline(in_, text_)) {
+      ++line_;
+      if (!text_.empty() && text_.back() == '\r') text_.pop_back();
+      if (text_.find_first_not_of(" \t") != std::string::npos) return true;
+    }
+    return false;
+  }
+  // The next non-blank line; end of file is an error naming what was expected.
+  std::istringstream expect(const char* what) {
+    if (!next()) fail(std::string("unexpected end of file, expected ") + what);
+    return std::istringstream(text_);
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw std::runtime_error(path_ + ":" + std::to_string(line_) + ": " + what);
+  }
+  const std::string& text() const { return text_; }
+  int line() const { return line_; }
+
+ private:
+  std::string path_;
+  std::ifstream in_;
+  std::string text_;
+  int line_ = 0;
+};
+
+template <typename T>
+T read_field(std::istringstream& s, const LineReader& r, const char* what) {
+  T v{};
+  if (!(s >> v)) r.fail(std::string("expected ") + what + " in '" + r.text() + "'");
+  return v;
+}
+
+void skip_section(LineReader& r, const std::string& name) {
+  const std::string end = "$End" + name.substr(1);
+  while (r.next()) {
+    if (r.text().rfind(end, 0) == 0) return;
+  }
+  r.fail("section " + name + " has no " + end);
+}
+
+// Element types that bound volumes (ignored) and the tetrahedron (read).
+bool is_lower_dimensional(int type) {
+  switch (type) {
+    case 1:
+    case 2:
+    case 3:
+    case 8:
+    case 9:
+    case 10:
+    case 15:
+    case 16:
+    case 20:
+    case 21:
+      return true;
+    default:
+      return false;
+  }
+}
+constexpr int kTet4 = 4;
+
+struct RawTet {
+  std::array<long, 4> node_tags;
+  int physical;
+  int line;
+};
+
+struct Parsed {
+  std::unordered_map<long, int> node_index;  // tag -> index into coords
+  std::vector<Eigen::Vector3d> coords;
+  std::vector<RawTet> tets;
+  std::map<int, std::string> physical_names;  // 3D groups: tag -> name
+};
+
+void add_node(Parsed& p, LineReader& r, long tag, const Eigen::Vector3d& x) {
+  if (!x.allFinite()) r.fail("node " + std::to_string(tag) + " has a non-finite coordinate");
+  if (!p.node_index.emplace(tag, static_cast<int>(p.coords.size())).second)
+    r.fail("node " + std::to_string(tag) + " defined twice");
+  p.coords.push_back(x);
+}
+
+void read_physical_names(LineReader& r, Parsed& p) {
+  auto s = r.expect("the number of physical names");
+  const int n = read_field<int>(s, r, "the number of physical names");
+  for (int i = 0; i < n; ++i) {
+    auto l = r.expect("a physical name");
+    const int dim = read_field<int>(l, r, "a dimension");
+    const int tag = read_field<int>(l, r, "a physical tag");
+    std::string name;
+    std::getline(l, name);
+    const auto a = name.find('"'), b = name.rfind('"');
+    name = (a != std::string::npos && b > a) ? name.substr(a + 1, b - a - 1) : name;
+    if (dim == 3) p.physical_names[tag] = name;
+  }
+  skip_section(r, "$PhysicalNames");
+}
+
+void read_v2(LineReader& r, Parsed& p) {
+  while (r.next()) {
+    const std::string head = r.text().substr(0, r.text().find_first_of(" \t"));
+    if (head == "$PhysicalNames") {
+      read_physical_names(r, p);
+    } else if (head == "$Nodes") {
+      auto s = r.expect("the node count");
+      const long n = read_field<long>(s, r, "the node count");
+      for (long i = 0; i < n; ++i) {
+        auto l = r.expect("a node");
+        const long tag = read_field<long>(l, r, "a node tag");
+        Eigen::Vector3d x;
+        for (int k = 0; k < 3; ++k) x[k] = read_field<double>(l, r, "a coordinate");
+        add_node(p, r, tag, x);
+      }
+      skip_section(r, "$Nodes");
+    } else if (head == "$Elements") {
+      auto s = r.expect("the element count");
+      const long n = read_field<long>(s, r, "the element count");
+      for (long i = 0; i < n; ++i) {
+        auto l = r.expect("an element");
+        const long tag = read_field<long>(l, r, "an element tag");
+        const int type = read_field<int>(l, r, "an element type");
+        const int ntags = read_field<int>(l, r, "a tag count");
+        int physical = 0;
+        for (int k = 0; k < ntags; ++k) {
+          const int t = read_field<int>(l, r, "a tag");
+          if (k == 0) physical = t;
+        }
+        if (is_lower_dimensional(type)) continue;
+        if (type != kTet4)
+          r.fail("element " + std::to_string(tag) + " has type " + std::to_string(type) +
+                 ": only 4-node tetrahedra (type 4) are supported, with points, lines and "
+                 "triangles ignored");
+        RawTet t{{}, physical, r.line()};
+        for (int k = 0; k < 4; ++k) t.node_tags[k] = read_field<long>(l, r, "a node tag");
+        p.tets.push_back(t);
+      }
+      skip_section(r, "$Elements");
+    } else if (head.rfind("$", 0) == 0 && head.rfind("$End", 0) != 0) {
+      skip_section(r, head);
+    }
+  }
+}
+
+void read_v4(LineReader& r, Parsed& p) {
+  std::unordered_map<int, int> volume_physical;  // volume entity tag -> physical tag
+  while (r.next()) {
+    const std::string head = r.text().substr(0, r.text().find_first_of(" \t"));
+    if (head == "$PhysicalNames") {
+      read_physical_names(r, p);
+    } else if (head == "$Entities") {
+      auto s = r.expect("entity counts");
+      int counts[4];
+      for (int& c : counts) c = read_field<int>(s, r, "an entity count");
+      for (int dim = 0; dim < 4; ++dim) {
+        for (int i = 0; i < counts[dim]; ++i) {
+          auto l = r.expect("an entity");
+          const int tag = read_field<int>(l, r, "an entity tag");
+          const int nbox = dim == 0 ? 3 : 6;
+          for (int k = 0; k < nbox; ++k) read_field<double>(l, r, "a bounding-box coordinate");
+          const int nphys = read_field<int>(l, r, "a physical tag count");
+          int physical = 0;
+          for (int k = 0; k < nphys; ++k) {
+            const int t = read_field<int>(l, r, "a physical tag");
+            if (k == 0) physical = t;
+          }
+          if (dim == 3) volume_physical[tag] = physical;
+        }
+      }
+      skip_section(r, "$Entities");
+    } else if (head == "$Nodes") {
+      auto s = r.expect("the node header");
+      const long blocks = read_field<long>(s, r, "the entity block count");
+      for (long b = 0; b < blocks; ++b) {
+        auto l = r.expect("a node block header");
+        read_field<int>(l, r, "an entity dimension");
+        read_field<int>(l, r, "an entity tag");
+        const int parametric = read_field<int>(l, r, "the parametric flag");
+        const long n = read_field<long>(l, r, "the block's node count");
+        std::vector<long> tags(n);
+        for (long i = 0; i < n; ++i) {
+          auto t = r.expect("a node tag");
+          tags[i] = read_field<long>(t, r, "a node tag");
+        }
+        for (long i = 0; i < n; ++i) {
+          auto c = r.expect("node coordinates");
+          Eigen::Vector3d x;
+          for (int k = 0; k < 3; ++k) x[k] = read_field<double>(c, r, "a coordinate");
+          (void)parametric;  // parametric coordinates follow on the same line; not needed
+          add_node(p, r, tags[i], x);
+        }
+      }
+      skip_section(r, "$Nodes");
+    } else if (head == "$Elements") {
+      auto s = r.expect("the element header");
+      const long blocks = read_field<long>(s, r, "the entity block count");
+      for (long b = 0; b < blocks; ++b) {
+        auto l = r.expect("an element block header");
+        const int dim = read_field<int>(l, r, "an entity dimension");
+        const int entity = read_field<int>(l, r, "an entity tag");
+        const int type = read_field<int>(l, r, "an element type");
+        const long n = read_field<long>(l, r, "the block's element count");
+        const bool skip = is_lower_dimensional(type);
+        if (!skip && type != kTet4)
+          r.fail("element block of type " + std::to_string(type) +
+                 ": only 4-node tetrahedra (type 4) are supported, with points, lines and "
+                 "triangles ignored");
+        const auto vp = volume_physical.find(entity);
+        const int physical = (dim == 3 && vp != volume_physical.end()) ? vp->second : 0;
+        for (long i = 0; i < n; ++i) {
+          auto e = r.expect("an element");
+          if (skip) continue;
+          read_field<long>(e, r, "an element tag");
+          RawTet t{{}, physical, r.line()};
+          for (int k = 0; k < 4; ++k) t.node_tags[k] = read_field<long>(e, r, "a node tag");
+          p.tets.push_back(t);
+        }
+      }
+      skip_section(r, "$Elements");
+    } else if (head.rfind("$", 0) == 0 && head.rfind("$End", 0) != 0) {
+      skip_section(r, head);
+    }
+  }
+}
+
+Region region_of(const Parsed& p, int physical, const std::string& path, int line) {
+  const auto named = p.physical_names.find(physical);
+  if (named != p.physical_names.end()) {
+    if (named->second == "muscle") return Region::kMuscle;
+    if (named->second == "tendon") return Region::kTendon;
+  }
+  if (physical == 0 || physical == 1) return Region::kMuscle;
+  if (physical == 2) return Region::kTendon;
+  throw std::runtime_error(path + ":" + std::to_string(line) + ": physical group " +
+                           std::to_string(physical) +
+                           " is not a region: accepted are 1 or \"muscle\", 2 or \"tendon\"");
+}
+
+}  // namespace
+
+TetMesh read_gmsh(const std::string& path) {
+  LineReader r(path);
+  if (!r.next() || r.text().rfind("$MeshFormat", 0) != 0)
+    r.fail("not a Gmsh mesh: the file must start with $MeshFormat");
+  auto s = r.expect("the format version");
+  const std::string version = read_field<std::string>(s, r, "the format version");
+  const int file_type = read_field<int>(s, r, "the file type");
+  if (file_type != 0) r.fail("binary .msh files are not supported: save as ASCII");
+  skip_section(r, "$MeshFormat");
+  Parsed p;
+  if (version.rfind("2.", 0) == 0) {
+    read_v2(r, p);
+  } else if (version == "4.1") {
+    read_v4(r, p);
+  } else {
+    r.fail("format version " + version + " is not supported: accepted are 2.2 and 4.1");
+  }
+
+  // Keep only nodes used by tets, numbered in file order.
+  TetMesh mesh;
+  std::vector<int> used(p.coords.size(), -1);
+  std::vector<std::array<int, 4>> raw(p.tets.size());
+  for (size_t e = 0; e < p.tets.size(); ++e) {
+    for (int k = 0; k < 4; ++k) {
+      const auto it = p.node_index.find(p.tets[e].node_tags[k]);
+      if (it == p.node_index.end())
+        throw std::runtime_error(path + ":" + std::to_string(p.tets[e].line) +
+                                 ": element refers to node " +
+                                 std::to_string(p.tets[e].node_tags[k]) + ", which is not defined");
+      raw[e][k] = it->second;
+      used[it->second] = 0;
+    }
+  }
+  int count = 0;
+  for (int& u : used) u = u == 0 ? count++ : -1;
+  mesh.rest.resize(3, count);
+  for (size_t i = 0; i < used.size(); ++i)
+    if (used[i] >= 0) mesh.rest.col(used[i]) = p.coords[i];
+  for (size_t e = 0; e < p.tets.size(); ++e) {
+    mesh.tets.push_back({used[raw[e][0]], used[raw[e][1]], used[raw[e][2]], used[raw[e][3]]});
+    mesh.region.push_back(region_of(p, p.tets[e].physical, path, p.tets[e].line));
+  }
+  try {
+    validate_mesh(mesh, path);
+  } catch (const std::invalid_argument& e) {
+    // Name the file line of an offending element where there is one.
+    std::string msg = e.what();
+    const auto pos = msg.find("tetrahedron ");
+    if (pos != std::string::npos) {
+      const int idx = std::atoi(msg.c_str() + pos + 12);
+      if (idx >= 0 && idx < static_cast<int>(p.tets.size()))
+        msg = path + ":" + std::to_string(p.tets[idx].line) + ": " + msg.substr(path.size() + 2);
+    }
+    throw std::runtime_error(msg);
+  }
+  return mesh;
+}
+
+void write_gmsh(const std::string& path, const TetMesh& mesh, const Eigen::Matrix3Xd& x) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot open for writing");
+  out.precision(17);
+  out << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n";
+  out << "$PhysicalNames\n2\n3 1 \"muscle\"\n3 2 \"tendon\"\n$EndPhysicalNames\n";
+  out << "$Nodes\n" << mesh.node_count() << "\n";
+  for (int i = 0; i < mesh.node_count(); ++i)
+    out << i + 1 << ' ' << x(0, i) << ' ' << x(1, i) << ' ' << x(2, i) << '\n';
+  out << "$EndNodes\n$Elements\n" << mesh.tet_count() << "\n";
+  for (int e = 0; e < mesh.tet_count(); ++e) {
+    const int tag = static_cast<int>(mesh.region[e]);
+    const Tet& t = mesh.tets[e];
+    out << e + 1 << " 4 2 " << tag << ' ' << tag << ' ' << t[0] + 1 << ' ' << t[1] + 1 << ' '
+        << t[2] + 1 << ' ' << t[3] + 1 << '\n';
+  }
+  out << "$EndElements\n";
+  if (!out) throw std::runtime_error(path + ": write failed");
+}
+
+}  // namespace myofem::io

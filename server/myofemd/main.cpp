@@ -1,0 +1,23 @@
+// myofemd: the myofem simulation program.
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"myofemd: real-time volumetric muscle simulation (corotational FEM + Hill fibers)"};
+  app.require_subcommand(1);
+  myofem::cli::add_mesh_command(app);
+  myofem::cli::add_contract_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "myofemd: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
