@@ -1,1 +1,40 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_library(myofem_test_support STATIC support/box_mesh.cpp)
+target_include_directories(myofem_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(myofem_test_support PUBLIC myofem_core GTest::gtest GTest::gtest_main)
+
+# One test executable per stage keeps link times down on two cores.
+function(myofem_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE myofem_test_support myofem_io)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "MYOFEM_BIN=$<TARGET_FILE:myofemd>")
+endfunction()
+
+myofem_test(mesh_tests
+  core/mesh/fusiform_muscle_test.cpp
+  core/mesh/tet_mesh_test.cpp)
+myofem_test(fem_tests
+  core/fem/material_test.cpp
+  core/fem/corotational_element_test.cpp
+  core/fem/element_rotation_test.cpp
+  core/fem/bar_test.cpp
+  core/fem/implicit_euler_test.cpp
+  core/fem/linear_solver_test.cpp)
+myofem_test(io_tests
+  io/gmsh_mesh_test.cpp
+  io/tetgen_mesh_test.cpp
+  io/myofemd_cli_test.cpp)
+target_compile_definitions(io_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(io_tests myofemd)
+
+# Lint: the core stays pure, and the tree is clang-formatted.
+add_test(NAME lint.core_is_pure
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/core_is_pure.sh ${PROJECT_SOURCE_DIR}/server/core)
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME lint.clang_format
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/clang_format.sh ${CLANG_FORMAT} ${PROJECT_SOURCE_DIR})
+endif()

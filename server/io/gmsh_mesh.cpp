@@ -1,10 +1,12 @@
 #include "io/gmsh_mesh.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 #include <unordered_map>
 #include <vector>
 
@@ -46,7 +48,16 @@ class LineReader {
 template <typename T>
 T read_field(std::istringstream& s, const LineReader& r, const char* what) {
   T v{};
-  if (!(s >> v)) r.fail(std::string("expected ") + what + " in '" + r.text() + "'");
+  if constexpr (std::is_floating_point_v<T>) {
+    // strtod, unlike operator>>, reads "nan" and "inf": they are reported as non-finite.
+    std::string token;
+    char* end = nullptr;
+    if (s >> token) v = std::strtod(token.c_str(), &end);
+    if (token.empty() || end != token.c_str() + token.size())
+      r.fail(std::string("expected ") + what + " in '" + r.text() + "'");
+  } else if (!(s >> v)) {
+    r.fail(std::string("expected ") + what + " in '" + r.text() + "'");
+  }
   return v;
 }
 

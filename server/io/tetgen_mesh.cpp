@@ -92,8 +92,6 @@ TetMesh read_tetgen(const std::string& base) {
         ele.fail("region attribute " + std::to_string(a) + ": accepted are 1 (muscle), 2 (tendon)");
       }
     }
-    // TetGen's orientation is the mirror of ours: swap two nodes.
-    std::swap(t[2], t[3]);
     mesh.tets.push_back(t);
     mesh.region.push_back(region);
     line_of[e] = ele.line();
@@ -105,7 +103,9 @@ TetMesh read_tetgen(const std::string& base) {
     const auto pos = msg.find("tetrahedron ");
     if (pos != std::string::npos) {
       const int idx = std::atoi(msg.c_str() + pos + 12);
-      if (idx >= 0 && idx < m) msg = base + ".ele:" + std::to_string(line_of[idx]) + ": " + msg;
+      const std::string ctx = base + ".ele";
+      if (idx >= 0 && idx < m)
+        msg = ctx + ":" + std::to_string(line_of[idx]) + ": " + msg.substr(ctx.size() + 2);
     }
     throw std::runtime_error(msg);
   }

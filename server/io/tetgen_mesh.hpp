@@ -8,9 +8,8 @@
 
 namespace myofem::io {
 
-/// Reads `base`.node and `base`.ele. TetGen numbers nodes from 0 or 1 (either is accepted) and
-/// orders each tet so that its first three nodes turn clockwise seen from the fourth; they are
-/// reordered to this project's positive orientation. A region attribute of 1 or 0 is muscle, 2
+/// Reads `base`.node and `base`.ele. TetGen numbers nodes from 0 or 1 (either is accepted); its
+/// tets have this project's positive orientation already. A region attribute of 1 or 0 is muscle, 2
 /// tendon; no attribute means muscle.
 /// @throws std::runtime_error "FILE:LINE: what" for malformed files, bad node references, other
 /// attributes, or tets that are inverted or degenerate even after TetGen's reordering.

@@ -53,14 +53,21 @@ struct CorotationalElement {
     return Eigen::Matrix3d::Identity();
   }
 
-  /// Elastic forces (N, columns = nodes) for the "effective" deformation gradient `F` and
-  /// rotation `R`: f = -R K0 (R^T x - x0). Passing F + c L (L the velocity gradient) adds the
-  /// stiffness-proportional term -c K(R) v, which is how damping enters.
-  Eigen::Matrix<double, 3, 4> forces(const Eigen::Matrix3d& F, const Eigen::Matrix3d& R) const {
+  /// Stress (Pa) in the element's rotated frame: sigma = lambda tr(eps) I + 2 mu eps with
+  /// eps = sym(R^T F - I).
+  Eigen::Matrix3d stress(const Eigen::Matrix3d& F, const Eigen::Matrix3d& R) const {
     const Eigen::Matrix3d H = R.transpose() * F - Eigen::Matrix3d::Identity();
     const Eigen::Matrix3d eps = 0.5 * (H + H.transpose());
     Eigen::Matrix3d sigma = (2.0 * mu) * eps;
     sigma.diagonal().array() += lambda * eps.trace();
+    return sigma;
+  }
+
+  /// Elastic forces (N, columns = nodes) for the "effective" deformation gradient `F` and
+  /// rotation `R`: f = -R K0 (R^T x - x0). Passing F + c L (L the velocity gradient) adds the
+  /// stiffness-proportional term -c K(R) v, which is how damping enters.
+  Eigen::Matrix<double, 3, 4> forces(const Eigen::Matrix3d& F, const Eigen::Matrix3d& R) const {
+    const Eigen::Matrix3d sigma = stress(F, R);
     Eigen::Matrix<double, 3, 4> f;
     f.rightCols<3>() = (-volume) * (R * sigma) * dm_inv.transpose();
     f.col(0) = -f.rightCols<3>().rowwise().sum();

@@ -10,7 +10,8 @@ ElementAssembly::ElementAssembly(const FemModel& model)
       matrix_(model.pattern()) {}
 
 int ElementAssembly::element(int e, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v, double c,
-                             double force_scale, bool assemble, double stiffness_scale) {
+                             double force_scale, bool assemble, double stiffness_scale,
+                             bool geometric) {
   const Tet& t = model_.mesh().tets[e];
   const CorotationalElement& el = model_.elements()[e];
   // Current edges, deformation gradient and rotation.
@@ -32,12 +33,15 @@ int ElementAssembly::element(int e, const Eigen::Matrix3Xd& x, const Eigen::Matr
     const Eigen::Matrix<double, 3, 4> r = R * g;
     const double sl = stiffness_scale * el.volume * el.lambda;
     const double sm = stiffness_scale * el.volume * el.mu;
+    Eigen::Matrix4d geo = Eigen::Matrix4d::Zero();
+    if (geometric) geo = (stiffness_scale * el.volume) * g.transpose() * el.stress(F, R) * g;
     for (int k = 0; k < 10; ++k) {
       const int slot = model_.block_slot(e, k);
       if (slot < 0) continue;
       const auto [a, b] = kTetBlockPairs[k];
       Eigen::Matrix3d blk = Eigen::Matrix3d::Zero();
       CorotationalElement::add_stiffness_block(r, g, a, b, sl, sm, &blk);
+      blk.diagonal().array() += geo(a, b);
       auto target = matrix_.block(slot >> 1);
       if (slot & 1) {
         target += blk.transpose();
@@ -51,7 +55,7 @@ int ElementAssembly::element(int e, const Eigen::Matrix3Xd& x, const Eigen::Matr
 
 int ElementAssembly::run(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v, double c,
                          double force_scale, bool assemble, double mass_scale,
-                         double stiffness_scale) {
+                         double stiffness_scale, bool geometric) {
   forces_.setZero();
   if (assemble) {
     // Start from the (constant) mass part: block k is mass_scale * m_k * I.
@@ -65,7 +69,7 @@ int ElementAssembly::run(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v, d
   }
   int inverted = 0;
   for (int e = 0; e < model_.element_count(); ++e)
-    inverted += element(e, x, v, c, force_scale, assemble, stiffness_scale);
+    inverted += element(e, x, v, c, force_scale, assemble, stiffness_scale, geometric);
   return inverted;
 }
 
@@ -73,8 +77,43 @@ int ElementAssembly::run_subset(const std::vector<int>& elements, const Eigen::M
                                 const Eigen::Matrix3Xd* v, double c) {
   forces_.setZero();
   int inverted = 0;
-  for (int e : elements) inverted += element(e, x, v, c, 1.0, false, 0.0);
+  for (int e : elements) inverted += element(e, x, v, c, 1.0, false, 0.0, false);
   return inverted;
+}
+
+void ElementAssembly::project_sliding(double* rhs) {
+  if (model_.sliding_nodes().empty()) return;
+  const auto& rs = matrix_.row_start();
+  const auto& cs = matrix_.columns();
+  int I = 0;
+  for (int k : model_.sliding_blocks()) {
+    while (k >= rs[I + 1]) ++I;
+    const int J = cs[k];
+    auto b = matrix_.block(k);
+    b = (model_.allowed(I) * b * model_.allowed(J)).eval();
+    if (I == J) b += Eigen::Matrix3d::Identity() - model_.allowed(I);
+  }
+  for (const SlidingNode& sn : model_.sliding_nodes()) {
+    const int f = model_.free_index(sn.node);
+    Eigen::Map<Eigen::Vector3d> r(rhs + 3 * f);
+    r = (sn.allowed * r).eval();
+  }
+}
+
+double ElementAssembly::elastic_energy(const Eigen::Matrix3Xd& x) const {
+  double w = 0;
+  for (int e = 0; e < model_.element_count(); ++e) {
+    const Tet& t = model_.mesh().tets[e];
+    const CorotationalElement& el = model_.elements()[e];
+    Eigen::Matrix3d ds;
+    for (int k = 0; k < 3; ++k) ds.col(k) = x.col(t[k + 1]) - x.col(t[0]);
+    const Eigen::Matrix3d F = el.deformation_gradient(ds);
+    const Eigen::Matrix3d R = el.rotation(ds, F, model_.options().rotation);
+    const Eigen::Matrix3d H = R.transpose() * F - Eigen::Matrix3d::Identity();
+    const Eigen::Matrix3d eps = 0.5 * (H + H.transpose());
+    w += el.volume * (el.mu * eps.squaredNorm() + 0.5 * el.lambda * eps.trace() * eps.trace());
+  }
+  return w;
 }
 
 int ElementAssembly::count_inverted(const Eigen::Matrix3Xd& x) const {

@@ -19,12 +19,23 @@ class ElementAssembly {
   /// -c K(R) v (pass v = nullptr for c = 0), over all nodes including fixed ones. When
   /// `assemble` is true also sets matrix() = mass_scale M + stiffness_scale K(R).
   /// @return the number of elements with det F <= 0 (inverted or flat) at x.
+  /// With `geometric` the matrix also gets the initial-stress (geometric) stiffness
+  /// K_sigma,ab = V (g_a^T sigma g_b) I of each element's current stress: the tension
+  /// stiffening (a taut tendon's lateral stiffness T/L) that K(R) alone leaves out.
   int run(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v, double c, double force_scale,
-          bool assemble, double mass_scale, double stiffness_scale);
+          bool assemble, double mass_scale, double stiffness_scale, bool geometric = false);
 
   /// Same force over `elements` only (no matrix), into forces(), which is zeroed first.
   int run_subset(const std::vector<int>& elements, const Eigen::Matrix3Xd& x,
                  const Eigen::Matrix3Xd* v, double c);
+
+  /// Applies the sliding-node projection to matrix() and to `rhs` (free dofs):
+  /// A_IJ <- P_I A_IJ P_J, A_II += I - P_I, b_I <- P_I b_I. Solutions then satisfy P x = x.
+  void project_sliding(double* rhs);
+
+  /// Elastic energy (J) of the corotational law at positions x:
+  /// sum_e V (mu eps:eps + lambda/2 tr(eps)^2), eps = sym(R^T F - I).
+  double elastic_energy(const Eigen::Matrix3Xd& x) const;
 
   /// Number of elements with det F <= 0 at positions x.
   int count_inverted(const Eigen::Matrix3Xd& x) const;
@@ -37,7 +48,7 @@ class ElementAssembly {
 
  private:
   int element(int e, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v, double c,
-              double force_scale, bool assemble, double stiffness_scale);
+              double force_scale, bool assemble, double stiffness_scale, bool geometric);
 
   const FemModel& model_;
   Eigen::Matrix3Xd forces_;

@@ -8,8 +8,11 @@
 namespace myofem {
 
 FemModel::FemModel(TetMesh mesh, const RegionMaterials& materials, std::vector<int> fixed_nodes,
-                   const FemOptions& options)
-    : mesh_(std::move(mesh)), options_(options), fixed_nodes_(std::move(fixed_nodes)) {
+                   const FemOptions& options, std::vector<SlidingNode> sliding)
+    : mesh_(std::move(mesh)),
+      options_(options),
+      fixed_nodes_(std::move(fixed_nodes)),
+      sliding_(std::move(sliding)) {
   validate_mesh(mesh_, "FEM mesh");
   validate_material(materials.muscle, "material.muscle");
   validate_material(materials.tendon, "material.tendon");
@@ -95,6 +98,26 @@ FemModel::FemModel(TetMesh mesh, const RegionMaterials& materials, std::vector<i
     }
     if (touches_fixed) boundary_elements_.push_back(e);
   }
+
+  // Sliding nodes: projectors per free node and the blocks they touch.
+  allowed_.assign(nf, Eigen::Matrix3d::Identity());
+  std::vector<char> slides(nf, 0);
+  for (const SlidingNode& sn : sliding_) {
+    if (sn.node < 0 || sn.node >= n || free_index_[sn.node] < 0)
+      throw std::invalid_argument("sliding node " + std::to_string(sn.node) +
+                                  " is out of range or fixed");
+    const Eigen::Matrix3d& P = sn.allowed;
+    if (!P.allFinite() || !P.isApprox(P.transpose(), 1e-12) || !(P * P).isApprox(P, 1e-12))
+      throw std::invalid_argument("sliding node " + std::to_string(sn.node) +
+                                  ": 'allowed' must be a symmetric projector (P = P^T = P^2)");
+    allowed_[free_index_[sn.node]] = P;
+    slides[free_index_[sn.node]] = 1;
+  }
+  const auto& rs = pattern_.row_start();
+  const auto& cs = pattern_.columns();
+  for (int I = 0; I < nf; ++I)
+    for (int k = rs[I]; k < rs[I + 1]; ++k)
+      if (slides[I] || slides[cs[k]]) sliding_blocks_.push_back(k);
 }
 
 Eigen::Vector3d sum_over_fixed(const FemModel& model, const Eigen::Matrix3Xd& per_fixed,

@@ -28,6 +28,15 @@ enum class MassKind {
   kConsistent,  ///< M_ab = rho V (1 + delta_ab) / 20 I per tet
 };
 
+/// A node that may move only within a subspace (a roller or a slider), enforced by projection:
+/// its rows and columns of the system are projected and its blocked directions get identity.
+struct SlidingNode {
+  int node = -1;
+  /// Orthogonal projector onto the directions the node may move in, e.g. I - n n^T for a
+  /// roller on the plane of normal n.
+  Eigen::Matrix3d allowed = Eigen::Matrix3d::Identity();
+};
+
 /// Model-wide FEM settings.
 struct FemOptions {
   RotationMethod rotation = RotationMethod::kQr;
@@ -46,8 +55,9 @@ class FemModel {
   /// @param fixed_nodes nodes held by Dirichlet conditions (eliminated from the system); their
   ///   positions are whatever the state holds (rest, or moved by the caller).
   /// @throws std::invalid_argument for an invalid mesh, material, option or fixed-node index.
+  /// @param sliding nodes constrained to a subspace (not fixed ones); see SlidingNode.
   FemModel(TetMesh mesh, const RegionMaterials& materials, std::vector<int> fixed_nodes,
-           const FemOptions& options = {});
+           const FemOptions& options = {}, std::vector<SlidingNode> sliding = {});
 
   const TetMesh& mesh() const { return mesh_; }
   const FemOptions& options() const { return options_; }
@@ -76,6 +86,12 @@ class FemModel {
   const Eigen::VectorXd& node_mass() const { return node_mass_; }
   /// Gravity force per node M g (N), 3 x nodes.
   const Eigen::Matrix3Xd& gravity_forces() const { return gravity_forces_; }
+  /// Sliding nodes, and the pattern blocks whose row or column is one (for the projection).
+  const std::vector<SlidingNode>& sliding_nodes() const { return sliding_; }
+  /// Projector of free node I (identity unless it slides).
+  const Eigen::Matrix3d& allowed(int free_node) const { return allowed_[free_node]; }
+  const std::vector<int>& sliding_blocks() const { return sliding_blocks_; }
+
   /// Elements with at least one fixed node (reaction forces come from these alone).
   const std::vector<int>& boundary_elements() const { return boundary_elements_; }
 
@@ -95,6 +111,9 @@ class FemModel {
   Eigen::VectorXd node_mass_;
   Eigen::Matrix3Xd gravity_forces_;
   std::vector<int> boundary_elements_;
+  std::vector<SlidingNode> sliding_;
+  std::vector<Eigen::Matrix3d> allowed_;
+  std::vector<int> sliding_blocks_;
 };
 
 /// Sum over `nodes` (each fixed) of a per-fixed-node quantity `per_fixed` (3 x fixed nodes, in

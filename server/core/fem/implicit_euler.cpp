@@ -50,6 +50,7 @@ StepReport ImplicitEulerStepper::step(double h, const Eigen::Matrix3Xd& external
   assembly_.run(s->x, &s->v, o.rayleigh_stiffness + h, h, true, mass_scale, stiffness_scale);
   assembly_.subtract_mass_times(s->v, h * o.rayleigh_mass);
   gather_rhs(h, external);
+  assembly_.project_sliding(rhs_.data());
   report.solve = solver_->solve(assembly_.matrix(), rhs_.data(), dv_.data());
   for (size_t I = 0; I < free.size(); ++I) {
     const int node = free[I];
@@ -63,6 +64,7 @@ StepReport ImplicitEulerStepper::step(double h, const Eigen::Matrix3Xd& external
     w_ = mass_scale * s->v - v_start_;
     assembly_.subtract_mass_times(w_, 1.0);
     gather_rhs(h, external);
+    assembly_.project_sliding(rhs_.data());
     correction_.setZero();
     const int before = report.solve.iterations;
     report.solve = solver_->solve(assembly_.matrix(), rhs_.data(), correction_.data());

@@ -14,6 +14,9 @@ namespace myofem {
 struct StaticOptions {
   double tolerance = 1e-9;  ///< stop at ||residual|| <= tol * (||f_ext + M g|| + ||f_int(x0)||)
   int max_iterations = 200;
+  /// Add the initial-stress stiffness to the tangent (see ElementAssembly::run): without it the
+  /// iteration diverges for taut tendons sagging under gravity.
+  bool geometric_stiffness = true;
 };
 
 struct StaticReport {
@@ -36,12 +39,17 @@ class StaticSolver {
   Eigen::Vector3d reaction_sum(const std::vector<int>& nodes) const;
 
  private:
+  // Residual f_int(x) + f_ext + M g on the free dofs into rhs_; returns its norm. Assembles
+  // K(R) + shift M when asked.
+  double residual(const Eigen::Matrix3Xd& external, const Eigen::Matrix3Xd& x, bool assemble,
+                  double shift);
+
   const FemModel& model_;
   std::unique_ptr<LinearSolver> solver_;
   StaticOptions options_;
   ElementAssembly assembly_;
   Eigen::VectorXd rhs_, dx_;
-  Eigen::Matrix3Xd reactions_;
+  Eigen::Matrix3Xd reactions_, trial_;
 };
 
 }  // namespace myofem
