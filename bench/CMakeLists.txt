@@ -1,1 +1,5 @@
-
+find_package(benchmark REQUIRED)
+add_executable(step_benchmark step_benchmark.cpp)
+target_link_libraries(step_benchmark PRIVATE myofem_core benchmark::benchmark)
+add_executable(kernel_benchmark kernel_benchmark.cpp)
+target_link_libraries(kernel_benchmark PRIVATE myofem_core benchmark::benchmark)

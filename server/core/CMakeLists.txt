@@ -16,12 +16,15 @@ add_library(myofem_fem
   fem/fem_model.cpp
   fem/element_assembly.cpp
   fem/cholmod_factor.cpp
+  fem/supernodal_solve.cpp
   fem/cholmod_solver.cpp
   fem/pcg_solver.cpp
   fem/linear_solver.cpp
   fem/implicit_euler.cpp
   fem/static_solver.cpp)
 target_link_libraries(myofem_fem PUBLIC myofem_mesh PRIVATE SuiteSparse::CHOLMOD)
+# The float solve's reductions are vectorised through OpenMP simd pragmas (no OpenMP runtime).
+set_source_files_properties(fem/supernodal_solve.cpp PROPERTIES COMPILE_OPTIONS "-fopenmp-simd")
 
 add_library(myofem_core INTERFACE)
 target_link_libraries(myofem_core INTERFACE myofem_mesh myofem_fem)

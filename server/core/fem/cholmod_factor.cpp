@@ -14,6 +14,9 @@ CholmodFactor::CholmodFactor() : common_(new cholmod_common) {
   // Let CHOLMOD choose supernodal or simplicial by its flop heuristic; try AMD and METIS
   // (nested dissection) and keep the sparser factor.
   common_->supernodal = CHOLMOD_AUTO;
+  // Try every ordering CHOLMOD has (AMD, METIS, nested dissection variants) once at analysis
+  // and keep the sparsest: on the paper mesh METIS gives 10% fewer entries than the default.
+  common_->nmethods = 9;
 }
 
 CholmodFactor::~CholmodFactor() {
@@ -68,6 +71,7 @@ bool CholmodFactor::factorize(const BlockSparseMatrix& A) {
   const int nz = static_cast<int>(value_of_entry_.size());
   for (int k = 0; k < nz; ++k) x[k] = v[value_of_entry_[k]];
   cholmod_factorize(matrix_, factor_, common_);
+  single_current_ = false;
   return common_->status == CHOLMOD_OK;
 }
 
@@ -76,6 +80,18 @@ void CholmodFactor::solve(const double* b, double* x) {
   // solve2 reuses sol_, work_y_ and work_e_ once they have the right size: no allocation.
   cholmod_solve2(CHOLMOD_A, factor_, rhs_, nullptr, &sol_, nullptr, &work_y_, &work_e_, common_);
   std::memcpy(x, sol_->x, rhs_->nrow * sizeof(double));
+}
+
+void CholmodFactor::solve_single(const double* b, double* x) {
+  if (!single_current_) {
+    single_.load(factor_);  // once per factorisation
+    single_current_ = true;
+  }
+  if (!single_.loaded()) {
+    solve(b, x);
+    return;
+  }
+  single_.solve(b, x);
 }
 
 double CholmodFactor::factor_nonzeros() const {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fem/block_sparse_matrix.hpp"
+#include "fem/supernodal_solve.hpp"
 
 struct cholmod_common_struct;
 struct cholmod_sparse_struct;
@@ -27,6 +28,10 @@ class CholmodFactor {
   bool factorize(const BlockSparseMatrix& A);
   /// x = A^-1 b with the last factor. @pre factorize() succeeded.
   void solve(const double* b, double* x);
+  /// The same through a single-precision copy of the factor (a preconditioner's accuracy, about
+  /// 1e-7 relative times the condition number, at a fraction of the cost); falls back to
+  /// solve() when the factor is not supernodal.
+  void solve_single(const double* b, double* x);
 
   /// Entries in the factor L (after factorize()).
   double factor_nonzeros() const;
@@ -39,7 +44,9 @@ class CholmodFactor {
   cholmod_dense_struct* sol_ = nullptr;
   cholmod_dense_struct* work_y_ = nullptr;
   cholmod_dense_struct* work_e_ = nullptr;
-  std::vector<int> value_of_entry_;  // CSC entry -> index into BlockSparseMatrix::values()
+  std::vector<int> value_of_entry_;
+  SupernodalSolve single_;
+  bool single_current_ = false;  // CSC entry -> index into BlockSparseMatrix::values()
 };
 
 }  // namespace myofem

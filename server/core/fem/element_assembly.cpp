@@ -2,6 +2,8 @@
 
 #include <Eigen/LU>
 
+#include <utility>
+
 namespace myofem {
 
 ElementAssembly::ElementAssembly(const FemModel& model)
@@ -29,25 +31,34 @@ int ElementAssembly::element(int e, const Eigen::Matrix3Xd& x, const Eigen::Matr
   for (int k = 0; k < 4; ++k) forces_.col(t[k]) += force_scale * f.col(k);
 
   if (assemble) {
+    // K_ab = V (lambda r_a r_b^T + mu r_b r_a^T + mu (g_a . g_b) I) [+ V (g_a^T sigma g_b) I],
+    // written out in scalars: this loop is most of the assembly's time.
     const Eigen::Matrix<double, 3, 4> g = el.gradients();
     const Eigen::Matrix<double, 3, 4> r = R * g;
     const double sl = stiffness_scale * el.volume * el.lambda;
     const double sm = stiffness_scale * el.volume * el.mu;
-    Eigen::Matrix4d geo = Eigen::Matrix4d::Zero();
-    if (geometric) geo = (stiffness_scale * el.volume) * g.transpose() * el.stress(F, R) * g;
+    Eigen::Matrix4d diag = sm * (g.transpose() * g);
+    if (geometric) diag += (stiffness_scale * el.volume) * g.transpose() * el.stress(F, R) * g;
+    double* values = matrix_.values().data();
     for (int k = 0; k < 10; ++k) {
       const int slot = model_.block_slot(e, k);
       if (slot < 0) continue;
-      const auto [a, b] = kTetBlockPairs[k];
-      Eigen::Matrix3d blk = Eigen::Matrix3d::Zero();
-      CorotationalElement::add_stiffness_block(r, g, a, b, sl, sm, &blk);
-      blk.diagonal().array() += geo(a, b);
-      auto target = matrix_.block(slot >> 1);
-      if (slot & 1) {
-        target += blk.transpose();
-      } else {
-        target += blk;
+      // A transposed slot receives K_ab^T = K_ba: swap the pair instead of the block.
+      int a = kTetBlockPairs[k][0], b = kTetBlockPairs[k][1];
+      if (slot & 1) std::swap(a, b);
+      const double* ra = r.col(a).data();
+      const double* rb = r.col(b).data();
+      double* out = values + 9 * (slot >> 1);
+      for (int i = 0; i < 3; ++i) {
+        const double lai = sl * ra[i], mbi = sm * rb[i];
+        out[3 * i + 0] += lai * rb[0] + mbi * ra[0];
+        out[3 * i + 1] += lai * rb[1] + mbi * ra[1];
+        out[3 * i + 2] += lai * rb[2] + mbi * ra[2];
       }
+      const double d = diag(a, b);
+      out[0] += d;
+      out[4] += d;
+      out[8] += d;
     }
   }
   return F.determinant() <= 0.0 ? 1 : 0;

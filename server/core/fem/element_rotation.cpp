@@ -5,16 +5,6 @@
 
 namespace myofem {
 
-Eigen::Matrix3d edge_frame(const Eigen::Vector3d& e1, const Eigen::Vector3d& e2) {
-  Eigen::Matrix3d frame;
-  const Eigen::Vector3d a = e1.normalized();
-  const Eigen::Vector3d c = e1.cross(e2).normalized();
-  frame.col(0) = a;
-  frame.col(1) = c.cross(a);
-  frame.col(2) = c;
-  return frame;
-}
-
 Eigen::Matrix3d polar_rotation(const Eigen::Matrix3d& F) {
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(F, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Matrix3d U = svd.matrixU();

@@ -36,7 +36,7 @@ void PcgSolver::prepare(const BlockSparseMatrix& A, SolveReport* report) {
 
 void PcgSolver::apply_preconditioner(const double* r, double* z) {
   if (kind_ == Preconditioner::kFactor) {
-    factor_.solve(r, z);
+    factor_.solve_single(r, z);
     return;
   }
   for (size_t I = 0; I < block_inverse_.size(); ++I) {

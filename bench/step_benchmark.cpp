@@ -1,0 +1,109 @@
+// Steps per second of the implicit FEM step on the paper's muscle and its refinements.
+// Set-up (issue 2): muscle E = 1 MPa, tendon E = 400 MPa, nu = 0.45, rho = 1060 kg/m^3,
+// alpha = beta = 0.1, h = 1 ms, both tendon ends fixed, gravity on; the fibers' load is
+// stood in for by 61 pulls between the belly's junction sections, cycling 0 -> 1000 N -> 0
+// once per simulated second so every step sees a changing state. Each step's linear system
+// is solved to a relative residual of 1e-6.
+//
+//   build/bench/step_benchmark --benchmark_filter=Paper
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <string>
+
+#include "fem/implicit_euler.hpp"
+#include "sim/paper_muscle.hpp"
+
+namespace myofem {
+namespace {
+
+double peak_rss_mb() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return 0;
+}
+
+void contraction(const PaperMuscle& p, const Eigen::Matrix3Xd& x, double f, Eigen::Matrix3Xd* ext) {
+  const FusiformMuscle& m = p.muscle;
+  ext->setZero();
+  for (int i = 0; i < m.points_per_section; ++i) {
+    const int a = m.node(m.first_belly_section, i), b = m.node(m.last_belly_section, i);
+    const Eigen::Vector3d dir = (x.col(b) - x.col(a)).normalized();
+    ext->col(a) += f / m.points_per_section * dir;
+    ext->col(b) -= f / m.points_per_section * dir;
+  }
+}
+
+void run_steps(benchmark::State& state, int refine, SolverKind solver, RotationMethod rotation) {
+  PaperMuscle p = make_paper_muscle(refine, {.rotation = rotation});
+  ImplicitEulerStepper stepper(*p.model, make_linear_solver(solver, {.max_iterations = 20000}));
+  FemState s = FemState::at_rest(*p.model);
+  Eigen::Matrix3Xd ext = Eigen::Matrix3Xd::Zero(3, p.model->node_count());
+  const double h = 1e-3;
+  long k = 0;
+  double iterations = 0, worst = 0, refactors = 0;
+  auto step = [&] {
+    const double t = k * h;
+    contraction(p, s.x, 500.0 * (1 - std::cos(2 * std::numbers::pi * t)), &ext);
+    const StepReport r = stepper.step(h, ext, &s);
+    ++k;
+    return r;
+  };
+  for (int i = 0; i < 20; ++i) step();  // warm-up: first factorisation, caches
+  long timed = 0;
+  for (auto _ : state) {
+    const StepReport r = step();
+    if (!r.ok) {
+      state.SkipWithError("step failed");
+      break;
+    }
+    iterations += r.solve.iterations;
+    refactors += r.solve.refactored;
+    worst = std::max(worst, r.solve.relative_residual);
+    ++timed;
+  }
+  state.counters["steps_per_s"] = benchmark::Counter(double(timed), benchmark::Counter::kIsRate);
+  state.counters["cg_iters"] = iterations / std::max<long>(timed, 1);
+  state.counters["refactor_per_step"] = refactors / std::max<long>(timed, 1);
+  state.counters["max_rel_residual"] = worst;
+  state.counters["tets"] = p.model->element_count();
+  state.counters["dofs"] = p.model->free_dof_count();
+  state.counters["peak_rss_MB"] = peak_rss_mb();
+}
+
+void BM_PaperStep(benchmark::State& state) {
+  run_steps(state, 1, static_cast<SolverKind>(state.range(0)),
+            static_cast<RotationMethod>(state.range(1)));
+  state.SetLabel(to_string(static_cast<SolverKind>(state.range(0))) +
+                 (state.range(1) == int(RotationMethod::kQr) ? "/qr" : "/polar"));
+}
+BENCHMARK(BM_PaperStep)
+    ->ArgNames({"solver", "rotation"})
+    ->ArgsProduct({{int(SolverKind::kCholmod), int(SolverKind::kPcgFactor),
+                    int(SolverKind::kPcgJacobi)},
+                   {int(RotationMethod::kQr), int(RotationMethod::kPolar)}})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
+
+void BM_RefinedStep(benchmark::State& state) {
+  run_steps(state, static_cast<int>(state.range(0)), static_cast<SolverKind>(state.range(1)),
+            RotationMethod::kQr);
+  state.SetLabel("refine " + std::to_string(state.range(0)) + " " +
+                 to_string(static_cast<SolverKind>(state.range(1))));
+}
+BENCHMARK(BM_RefinedStep)
+    ->ArgNames({"refine", "solver"})
+    ->Args({2, int(SolverKind::kPcgFactor)})
+    ->Args({2, int(SolverKind::kCholmod)})
+    ->Args({4, int(SolverKind::kPcgFactor)})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(30);
+
+}  // namespace
+}  // namespace myofem
+
+BENCHMARK_MAIN();

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages myofem needs, only those missing. Sourced by the other
+# scripts; runs apt-get as root, or through sudo.
+set -euo pipefail
+
+MYOFEM_PACKAGES=(
+  build-essential cmake ninja-build ccache pkg-config clang-format
+  libeigen3-dev libsuitesparse-dev libopenblas-dev   # FEM: Eigen, CHOLMOD, optimised BLAS
+  libcli11-dev                                       # command lines
+  libgtest-dev libgmock-dev libbenchmark-dev         # tests and benchmarks
+  gmsh tetgen                                        # real mesh generators the tests use
+  gnuplot-nox                                        # figures
+)
+
+myofem_install_deps() {
+  local missing=()
+  for p in "${MYOFEM_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "installing: ${missing[*]}"
+  local sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+# Configures build/ (Release, warnings as errors when MYOFEM_WERROR=ON) and builds the given
+# targets (all when none).
+myofem_build() {
+  local root
+  root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+  cmake -S "$root" -B "$root/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+    -DMYOFEM_WERROR="${MYOFEM_WERROR:-OFF}" >/dev/null
+  local targets=()
+  for t in "$@"; do targets+=(--target "$t"); done
+  cmake --build "$root/build" -j "$(nproc)" "${targets[@]}"
+}
