@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "fem/cholmod_factor.hpp"
 #include "fem/element_assembly.hpp"
 #include "fem/implicit_euler.hpp"
 #include "sim/paper_muscle.hpp"
@@ -76,6 +77,20 @@ TEST(LinearSolver, FactorPreconditionedCgIsWarmAndFast) {
   EXPECT_FALSE(again.refactored);
   EXPECT_EQ(again.iterations, 0);
   EXPECT_LE(again.relative_residual, 1e-6);
+}
+
+TEST(LinearSolver, SinglePrecisionFactorSolveApproximatesTheDoubleSolve) {
+  PaperSystem sys;
+  const BlockSparseMatrix& A = sys.a.matrix();
+  CholmodFactor f;
+  f.analyze(A);
+  ASSERT_TRUE(f.factorize(A));
+  Eigen::VectorXd xd(A.rows()), xs(A.rows());
+  f.solve(sys.b.data(), xd.data());
+  f.solve_single(sys.b.data(), xs.data());
+  const double err = (xs - xd).norm() / xd.norm();
+  EXPECT_LT(err, 1e-3);  // float factor: good enough to precondition
+  EXPECT_GT(err, 0.0);   // and really the float path
 }
 
 TEST(LinearSolver, NamesRoundTripAndUnknownNamesAreRejected) {
