@@ -14,6 +14,7 @@ add_library(myofem_fem
   fem/corotational_element.cpp
   fem/block_sparse_matrix.cpp
   fem/fem_model.cpp
+  fem/batched_element_pass.cpp
   fem/element_assembly.cpp
   fem/cholmod_factor.cpp
   fem/supernodal_solve.cpp

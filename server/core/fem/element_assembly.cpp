@@ -9,7 +9,8 @@ namespace myofem {
 ElementAssembly::ElementAssembly(const FemModel& model)
     : model_(model),
       forces_(Eigen::Matrix3Xd::Zero(3, model.node_count())),
-      matrix_(model.pattern()) {}
+      matrix_(model.pattern()),
+      batched_(model) {}
 
 int ElementAssembly::element(int e, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v, double c,
                              double force_scale, bool assemble, double stiffness_scale,
@@ -78,10 +79,8 @@ int ElementAssembly::run(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v, d
       vals[9 * k] = vals[9 * k + 4] = vals[9 * k + 8] = m;
     }
   }
-  int inverted = 0;
-  for (int e = 0; e < model_.element_count(); ++e)
-    inverted += element(e, x, v, c, force_scale, assemble, stiffness_scale, geometric);
-  return inverted;
+  return batched_.run(x, v, c, force_scale, stiffness_scale, geometric, &forces_,
+                      assemble ? matrix_.values().data() : nullptr);
 }
 
 int ElementAssembly::run_subset(const std::vector<int>& elements, const Eigen::Matrix3Xd& x,

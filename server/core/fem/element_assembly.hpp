@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "fem/batched_element_pass.hpp"
 #include "fem/block_sparse_matrix.hpp"
 #include "fem/fem_model.hpp"
 
@@ -53,6 +54,7 @@ class ElementAssembly {
   const FemModel& model_;
   Eigen::Matrix3Xd forces_;
   BlockSparseMatrix matrix_;
+  BatchedElementPass batched_;
 };
 
 }  // namespace myofem
