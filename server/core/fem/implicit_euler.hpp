@@ -61,7 +61,7 @@ class ImplicitEulerStepper {
   std::unique_ptr<LinearSolver> solver_;
   StepperOptions options_;
   ElementAssembly assembly_;
-  Eigen::VectorXd rhs_, dv_, dv_prev_, guess_, correction_;  // dv_: last step's solution
+  Eigen::VectorXd rhs_, dv_, dv_prev_, dv_prev2_, guess_, correction_;  // dv_: last step's solution
   Eigen::Matrix3Xd v_start_, x_start_, w_, reactions_;
 };
 
