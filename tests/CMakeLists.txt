@@ -20,6 +20,7 @@ myofem_test(fem_tests
   core/fem/material_test.cpp
   core/fem/corotational_element_test.cpp
   core/fem/element_rotation_test.cpp
+  core/fem/batched_element_pass_test.cpp
   core/fem/bar_test.cpp
   core/fem/implicit_euler_test.cpp
   core/fem/linear_solver_test.cpp)

@@ -74,6 +74,43 @@ inline M3 volume_stress(const M3& R, const M3& F, v4 vl, v4 vm) {
   return s;
 }
 
+inline v4 determinant(const M3& F) {
+  return F.m[0] * (F.m[4] * F.m[8] - F.m[5] * F.m[7]) -
+         F.m[1] * (F.m[3] * F.m[8] - F.m[5] * F.m[6]) +
+         F.m[2] * (F.m[3] * F.m[7] - F.m[4] * F.m[6]);
+}
+
+// Polar factor by 6 scaled Newton steps X <- (g X + (g X)^-T) / 2 (Higham 1986), four lanes at
+// once: quadratic convergence takes an element's F to its rotation to round-off well within
+// that; the caller checks orthogonality and det F > 0 per lane.
+inline M3 polar_newton(const M3& F) {
+  M3 X = F;
+  for (int it = 0; it < 6; ++it) {
+    // (X^-1)^T = cofactor(X) / det X.
+    M3 C;
+    C.m[0] = X.m[4] * X.m[8] - X.m[5] * X.m[7];
+    C.m[1] = X.m[5] * X.m[6] - X.m[3] * X.m[8];
+    C.m[2] = X.m[3] * X.m[7] - X.m[4] * X.m[6];
+    C.m[3] = X.m[2] * X.m[7] - X.m[1] * X.m[8];
+    C.m[4] = X.m[0] * X.m[8] - X.m[2] * X.m[6];
+    C.m[5] = X.m[1] * X.m[6] - X.m[0] * X.m[7];
+    C.m[6] = X.m[1] * X.m[5] - X.m[2] * X.m[4];
+    C.m[7] = X.m[2] * X.m[3] - X.m[0] * X.m[5];
+    C.m[8] = X.m[0] * X.m[4] - X.m[1] * X.m[3];
+    const v4 inv_det = 1.0 / (X.m[0] * C.m[0] + X.m[1] * C.m[1] + X.m[2] * C.m[2]);
+    v4 nx = splat(0.0), ni = splat(0.0);
+    for (int f = 0; f < 9; ++f) {
+      C.m[f] *= inv_det;
+      nx += X.m[f] * X.m[f];
+      ni += C.m[f] * C.m[f];
+    }
+    const v4 g = vsqrt(vsqrt(ni / nx));
+    const v4 half_g = 0.5 * g, half_inv_g = 0.5 / g;
+    for (int f = 0; f < 9; ++f) X.m[f] = half_g * X.m[f] + half_inv_g * C.m[f];
+  }
+  return X;
+}
+
 }  // namespace
 
 BatchedElementPass::BatchedElementPass(const FemModel& model) : model_(model) {
@@ -152,7 +189,17 @@ int BatchedElementPass::run(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v
       const M3 frame{{a.x, bb.x, cz.x, a.y, bb.y, cz.y, a.z, bb.z, cz.z}};
       R = mul(frame, Rt);
     } else if (method == RotationMethod::kPolar) {
+      R = polar_newton(F);
+      // Lanes that are inverted or did not converge take the exact scalar path (SVD).
+      const v4 det = determinant(F);
+      const M3 RtR = mul_tn(R, R);
+      v4 err = splat(0.0);
+      for (int f = 0; f < 9; ++f) {
+        const v4 d = RtR.m[f] - (f % 4 == 0 ? 1.0 : 0.0);
+        err += d * d;
+      }
       for (int l = 0; l < 4; ++l) {
+        if (det[l] > 0.0 && err[l] < 1e-24) continue;
         Eigen::Matrix3d Fl;
         for (int f = 0; f < 9; ++f) Fl(f / 3, f % 3) = F.m[f][l];
         const Eigen::Matrix3d Rl = polar_rotation(Fl);
@@ -190,9 +237,7 @@ int BatchedElementPass::run(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v
                -(P.m[6] * g0 + P.m[7] * g1 + P.m[8] * g2)};
     }
     f[0] = {-(f[1].x + f[2].x + f[3].x), -(f[1].y + f[2].y + f[3].y), -(f[1].z + f[2].z + f[3].z)};
-    const v4 det = F.m[0] * (F.m[4] * F.m[8] - F.m[5] * F.m[7]) -
-                   F.m[1] * (F.m[3] * F.m[8] - F.m[5] * F.m[6]) +
-                   F.m[2] * (F.m[3] * F.m[7] - F.m[4] * F.m[6]);
+    const v4 det = determinant(F);
     for (int l = 0; l < 4; ++l) {
       if (node[0][l] < 0) continue;  // padding
       inverted += det[l] <= 0.0;
