@@ -39,3 +39,8 @@ if(CLANG_FORMAT)
   add_test(NAME lint.clang_format
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/clang_format.sh ${CLANG_FORMAT} ${PROJECT_SOURCE_DIR})
 endif()
+
+# The allocation guard interposes malloc: its own executable.
+add_executable(allocation_tests core/fem/step_allocation_test.cpp support/malloc_counter.cpp)
+target_link_libraries(allocation_tests PRIVATE myofem_test_support)
+gtest_discover_tests(allocation_tests DISCOVERY_TIMEOUT 60)

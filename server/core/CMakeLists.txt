@@ -17,6 +17,7 @@ add_library(myofem_fem
   fem/batched_element_pass.cpp
   fem/element_assembly.cpp
   fem/cholmod_factor.cpp
+  fem/recycling_allocator.cpp
   fem/supernodal_solve.cpp
   fem/cholmod_solver.cpp
   fem/pcg_solver.cpp

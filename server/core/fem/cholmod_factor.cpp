@@ -1,5 +1,7 @@
 #include "fem/cholmod_factor.hpp"
 
+#include "fem/recycling_allocator.hpp"
+
 #include <cholmod.h>
 
 #include <cstring>
@@ -11,7 +13,7 @@ extern "C" void openblas_set_num_threads(int) __attribute__((weak));
 
 namespace myofem {
 
-CholmodFactor::CholmodFactor() : common_(new cholmod_common) {
+CholmodFactor::CholmodFactor() : common_((install_recycling_allocator(), new cholmod_common)) {
   cholmod_start(common_);
   common_->print = 0;
   common_->error_handler = nullptr;

@@ -1,0 +1,54 @@
+// DESIGN.md's real-time rule, proved: the step loop never touches the heap.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "fem/implicit_euler.hpp"
+#include "sim/paper_muscle.hpp"
+#include "support/malloc_counter.hpp"
+
+namespace myofem {
+namespace {
+
+TEST(StepAllocation, CounterSeesAllocations) {
+  test::MallocCounter counter;
+  std::vector<double>* v = new std::vector<double>(100);
+  delete v;
+  EXPECT_GE(counter.count(), 2);
+}
+
+long allocations_over_steps(SolverKind kind, int steps) {
+  PaperMuscle p = make_paper_muscle();
+  ImplicitEulerStepper stepper(*p.model, make_linear_solver(kind));
+  FemState s = FemState::at_rest(*p.model);
+  Eigen::Matrix3Xd ext = Eigen::Matrix3Xd::Zero(3, p.model->node_count());
+  const FusiformMuscle& m = p.muscle;
+  auto step = [&](int k) {
+    const double f = 500.0 * (1 - std::cos(0.01 * k));
+    for (int i = 0; i < m.points_per_section; ++i) {
+      ext(2, m.node(m.first_belly_section, i)) = f / m.points_per_section;
+      ext(2, m.node(m.last_belly_section, i)) = -f / m.points_per_section;
+    }
+    return stepper.step(1e-3, ext, &s).ok;
+  };
+  for (int k = 0; k < 5; ++k) EXPECT_TRUE(step(k));  // first factorisation, lazy buffers
+  test::MallocCounter counter;
+  bool ok = true;
+  for (int k = 5; k < 5 + steps; ++k) ok = step(k) && ok;
+  const long n = counter.count();
+  EXPECT_TRUE(ok);
+  return n;
+}
+
+TEST(StepAllocation, ThousandStepsWithFactorPreconditionedCgAllocateNothing) {
+  EXPECT_EQ(allocations_over_steps(SolverKind::kPcgFactor, 1000), 0);
+}
+
+TEST(StepAllocation, RefactoringEveryStepAllocatesNothing) {
+  EXPECT_EQ(allocations_over_steps(SolverKind::kCholmod, 20), 0);
+}
+
+}  // namespace
+}  // namespace myofem

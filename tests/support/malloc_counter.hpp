@@ -1,0 +1,18 @@
+#pragma once
+// Counts heap allocations (malloc, calloc, realloc, operator new: all go through malloc in glibc)
+// made by this thread while a MallocCounter is alive. Link tests/support/malloc_counter.cpp
+// into a test executable to interpose malloc; C libraries (CHOLMOD, BLAS) are seen too.
+
+namespace myofem::test {
+
+class MallocCounter {
+ public:
+  MallocCounter();
+  ~MallocCounter();
+  MallocCounter(const MallocCounter&) = delete;
+  MallocCounter& operator=(const MallocCounter&) = delete;
+  /// Allocations counted so far.
+  long count() const;
+};
+
+}  // namespace myofem::test
