@@ -16,6 +16,10 @@ endfunction()
 myofem_test(mesh_tests
   core/mesh/fusiform_muscle_test.cpp
   core/mesh/tet_mesh_test.cpp)
+myofem_test(emg_tests
+  core/emg/filter_design_test.cpp
+  core/emg/emg_excitation_test.cpp
+  core/activation/activation_test.cpp)
 myofem_test(fem_tests
   core/fem/material_test.cpp
   core/fem/corotational_element_test.cpp

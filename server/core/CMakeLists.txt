@@ -35,3 +35,15 @@ add_library(myofem_sim
   sim/paper_muscle.cpp)
 target_link_libraries(myofem_sim PUBLIC myofem_fem)
 target_link_libraries(myofem_core INTERFACE myofem_sim)
+
+add_library(myofem_emg
+  emg/sos_filter.cpp
+  emg/filter_design.cpp
+  emg/emg_excitation.cpp)
+target_include_directories(myofem_emg PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_library(myofem_activation
+  activation/neural_activation.cpp
+  activation/first_order_activation.cpp)
+target_include_directories(myofem_activation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(myofem_core INTERFACE myofem_emg myofem_activation)
