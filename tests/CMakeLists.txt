@@ -20,6 +20,11 @@ myofem_test(emg_tests
   core/emg/filter_design_test.cpp
   core/emg/emg_excitation_test.cpp
   core/activation/activation_test.cpp)
+myofem_test(fiber_tests
+  core/fiber/hill_curves_test.cpp
+  core/fiber/embedded_fibers_test.cpp
+  core/fiber/hill_muscle_tendon_test.cpp
+  core/sim/muscle_simulator_test.cpp)
 myofem_test(fem_tests
   core/fem/material_test.cpp
   core/fem/corotational_element_test.cpp

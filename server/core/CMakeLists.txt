@@ -31,10 +31,6 @@ set_source_files_properties(fem/supernodal_solve.cpp PROPERTIES COMPILE_OPTIONS 
 add_library(myofem_core INTERFACE)
 target_link_libraries(myofem_core INTERFACE myofem_mesh myofem_fem)
 
-add_library(myofem_sim
-  sim/paper_muscle.cpp)
-target_link_libraries(myofem_sim PUBLIC myofem_fem)
-target_link_libraries(myofem_core INTERFACE myofem_sim)
 
 add_library(myofem_emg
   emg/sos_filter.cpp
@@ -47,3 +43,16 @@ add_library(myofem_activation
   activation/first_order_activation.cpp)
 target_include_directories(myofem_activation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(myofem_core INTERFACE myofem_emg myofem_activation)
+
+add_library(myofem_fiber
+  fiber/hill_curves.cpp
+  fiber/embedded_fibers.cpp
+  fiber/hill_muscle_tendon.cpp)
+target_link_libraries(myofem_fiber PUBLIC myofem_fem)
+target_link_libraries(myofem_core INTERFACE myofem_fiber)
+
+add_library(myofem_sim
+  sim/paper_muscle.cpp
+  sim/muscle_simulator.cpp)
+target_link_libraries(myofem_sim PUBLIC myofem_fem myofem_fiber myofem_activation)
+target_link_libraries(myofem_core INTERFACE myofem_sim)

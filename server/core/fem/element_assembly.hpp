@@ -46,6 +46,7 @@ class ElementAssembly {
 
   Eigen::Matrix3Xd& forces() { return forces_; }
   const BlockSparseMatrix& matrix() const { return matrix_; }
+  BlockSparseMatrix& matrix() { return matrix_; }
 
  private:
   int element(int e, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v, double c,

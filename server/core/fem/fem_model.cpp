@@ -8,7 +8,8 @@
 namespace myofem {
 
 FemModel::FemModel(TetMesh mesh, const RegionMaterials& materials, std::vector<int> fixed_nodes,
-                   const FemOptions& options, std::vector<SlidingNode> sliding)
+                   const FemOptions& options, std::vector<SlidingNode> sliding,
+                   const std::vector<std::array<int, 2>>& couplings)
     : mesh_(std::move(mesh)),
       options_(options),
       fixed_nodes_(std::move(fixed_nodes)),
@@ -67,6 +68,14 @@ FemModel::FemModel(TetMesh mesh, const RegionMaterials& materials, std::vector<i
       cols[std::min(A, B)].push_back(std::max(A, B));
     }
   }
+  for (const auto& [a, b] : couplings) {
+    if (a < 0 || a >= n || b < 0 || b >= n)
+      throw std::invalid_argument("coupling (" + std::to_string(a) + ", " + std::to_string(b) +
+                                  ") names a node outside [0, " + std::to_string(n - 1) + "]");
+    const int A = free_index_[a], B = free_index_[b];
+    if (A < 0 || B < 0 || A == B) continue;
+    cols[std::min(A, B)].push_back(std::max(A, B));
+  }
   for (auto& c : cols) {
     std::sort(c.begin(), c.end());
     c.erase(std::unique(c.begin(), c.end()), c.end());
@@ -118,6 +127,16 @@ FemModel::FemModel(TetMesh mesh, const RegionMaterials& materials, std::vector<i
   for (int I = 0; I < nf; ++I)
     for (int k = rs[I]; k < rs[I + 1]; ++k)
       if (slides[I] || slides[cs[k]]) sliding_blocks_.push_back(k);
+}
+
+int FemModel::node_pair_slot(int a, int b) const {
+  const int A = free_index_[a], B = free_index_[b];
+  if (A < 0 || B < 0) return -1;
+  const int blk = A <= B ? pattern_.find(A, B) : pattern_.find(B, A);
+  if (blk < 0)
+    throw std::invalid_argument("nodes " + std::to_string(a) + " and " + std::to_string(b) +
+                                " are not coupled in the system pattern");
+  return 2 * blk + (A > B ? 1 : 0);
 }
 
 Eigen::Vector3d sum_over_fixed(const FemModel& model, const Eigen::Matrix3Xd& per_fixed,

@@ -56,8 +56,11 @@ class FemModel {
   ///   positions are whatever the state holds (rest, or moved by the caller).
   /// @throws std::invalid_argument for an invalid mesh, material, option or fixed-node index.
   /// @param sliding nodes constrained to a subspace (not fixed ones); see SlidingNode.
+  /// @param couplings extra node pairs the system couples beyond the tets' edges (e.g. a
+  ///   ForceField's), added to the pattern.
   FemModel(TetMesh mesh, const RegionMaterials& materials, std::vector<int> fixed_nodes,
-           const FemOptions& options = {}, std::vector<SlidingNode> sliding = {});
+           const FemOptions& options = {}, std::vector<SlidingNode> sliding = {},
+           const std::vector<std::array<int, 2>>& couplings = {});
 
   const TetMesh& mesh() const { return mesh_; }
   const FemOptions& options() const { return options_; }
@@ -80,6 +83,11 @@ class FemModel {
   /// For element e and pair k of kTetBlockPairs: 2 * block + transposed, or -1 when a node is
   /// fixed. "transposed" means the global block is (b, a) and receives K_ab^T.
   int block_slot(int e, int k) const { return slots_[10 * e + k]; }
+  /// Slot of the block coupling nodes a and b (as block_slot: 2 * block + transposed), or -1
+  /// if either is fixed. @throws std::invalid_argument if the pair is not in the pattern.
+  /// For set-up only (binary search).
+  int node_pair_slot(int a, int b) const;
+
   /// Mass matrix on the pattern: block k of M is mass_coefficient(k) * I (kg).
   const std::vector<double>& mass_coefficients() const { return mass_coeff_; }
   /// Lumped node masses (kg), also the row sums of the consistent mass.

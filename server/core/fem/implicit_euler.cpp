@@ -26,6 +26,7 @@ ImplicitEulerStepper::ImplicitEulerStepper(const FemModel& model,
   x_start_.setZero(3, n);
   w_.setZero(3, n);
   reactions_.setZero(3, static_cast<int>(model.fixed_nodes().size()));
+  field_forces_.setZero(3, n);
   solver_->analyze(model.pattern());
 }
 
@@ -39,7 +40,8 @@ void ImplicitEulerStepper::gather_rhs(double h, const Eigen::Matrix3Xd& external
   }
 }
 
-StepReport ImplicitEulerStepper::step(double h, const Eigen::Matrix3Xd& external, FemState* s) {
+StepReport ImplicitEulerStepper::step(double h, const Eigen::Matrix3Xd& external, FemState* s,
+                                      ForceField* field) {
   const FemOptions& o = model_.options();
   const double mass_scale = 1.0 + h * o.rayleigh_mass;
   const double stiffness_scale = h * o.rayleigh_stiffness + h * h;
@@ -52,6 +54,9 @@ StepReport ImplicitEulerStepper::step(double h, const Eigen::Matrix3Xd& external
   // + h (external + gravity).
   assembly_.run(s->x, &s->v, o.rayleigh_stiffness + h, h, true, mass_scale, stiffness_scale);
   assembly_.subtract_mass_times(s->v, h * o.rayleigh_mass);
+  // The field linearised the same way: h f - h^2 K v in the rhs, h^2 K + h D in the matrix.
+  if (field != nullptr)
+    field->contribute(s->x, s->v, h, h * h, h * h, h, &assembly_.forces(), &assembly_.matrix());
   gather_rhs(h, external);
   assembly_.project_sliding(rhs_.data());
   // Initial guess: dv extrapolated quadratically from the last three steps; CG then starts
@@ -73,6 +78,8 @@ StepReport ImplicitEulerStepper::step(double h, const Eigen::Matrix3Xd& external
     assembly_.run(s->x, &s->v, o.rayleigh_stiffness, h, true, mass_scale, stiffness_scale);
     w_ = mass_scale * s->v - v_start_;
     assembly_.subtract_mass_times(w_, 1.0);
+    if (field != nullptr)
+      field->contribute(s->x, s->v, h, 0.0, h * h, h, &assembly_.forces(), &assembly_.matrix());
     gather_rhs(h, external);
     assembly_.project_sliding(rhs_.data());
     correction_.setZero();
@@ -90,7 +97,7 @@ StepReport ImplicitEulerStepper::step(double h, const Eigen::Matrix3Xd& external
     dvn = correction_.squaredNorm();
     if (std::sqrt(dvn) <= options_.newton_tolerance * (std::sqrt(vn) + 1e-12)) break;
   }
-  compute_reactions(h, external, *s);
+  compute_reactions(h, external, *s, field);
   report.inverted_elements = assembly_.count_inverted(s->x);
   report.ok =
       report.solve.ok && s->x.allFinite() && s->v.allFinite() && report.inverted_elements == 0;
@@ -98,7 +105,7 @@ StepReport ImplicitEulerStepper::step(double h, const Eigen::Matrix3Xd& external
 }
 
 void ImplicitEulerStepper::compute_reactions(double h, const Eigen::Matrix3Xd& external,
-                                             const FemState& s) {
+                                             const FemState& s, ForceField* field) {
   const FemOptions& o = model_.options();
   // Internal force at the end of the step, on the elements that touch a support: elastic,
   // stiffness damping, and -M (alpha v + a) for the mass-coupled terms (zero at fixed nodes for a
@@ -114,12 +121,17 @@ void ImplicitEulerStepper::compute_reactions(double h, const Eigen::Matrix3Xd& e
       for (int k = 0; k < 4; ++k) f.col(t[k]) += fe.col(k);
     }
   }
+  if (field != nullptr) {
+    field_forces_.setZero();
+    field->contribute(s.x, s.v, 1.0, 0.0, 0.0, 0.0, &field_forces_, nullptr);
+  }
   const auto& f = assembly_.forces();
   const auto& g = model_.gravity_forces();
   const auto& fixed = model_.fixed_nodes();
   for (size_t i = 0; i < fixed.size(); ++i) {
     const int node = fixed[i];
     reactions_.col(i) = -(f.col(node) + external.col(node) + g.col(node));
+    if (field != nullptr) reactions_.col(i) -= field_forces_.col(node);
   }
 }
 

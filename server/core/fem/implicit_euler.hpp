@@ -14,6 +14,7 @@
 #include "fem/element_assembly.hpp"
 #include "fem/fem_model.hpp"
 #include "fem/fem_state.hpp"
+#include "fem/force_field.hpp"
 #include "fem/linear_solver.hpp"
 
 namespace myofem {
@@ -39,9 +40,11 @@ class ImplicitEulerStepper {
                        const StepperOptions& options = {});
 
   /// Advances `state` by `h` seconds under node forces `external` (N, 3 x nodes; values at fixed
-  /// nodes only enter the reactions). Does not allocate.
+  /// nodes only enter the reactions) and, if given, the implicit `field` (its Jacobian enters
+  /// the system matrix). Does not allocate.
   /// @pre h > 0; state and external sized for the model.
-  StepReport step(double h, const Eigen::Matrix3Xd& external, FemState* state);
+  StepReport step(double h, const Eigen::Matrix3Xd& external, FemState* state,
+                  ForceField* field = nullptr);
 
   /// Reaction forces (N) that the supports exert on the fixed nodes after the last step,
   /// columns in FemModel::fixed_nodes() order.
@@ -55,14 +58,15 @@ class ImplicitEulerStepper {
 
  private:
   void gather_rhs(double h, const Eigen::Matrix3Xd& external);
-  void compute_reactions(double h, const Eigen::Matrix3Xd& external, const FemState& s);
+  void compute_reactions(double h, const Eigen::Matrix3Xd& external, const FemState& s,
+                         ForceField* field);
 
   const FemModel& model_;
   std::unique_ptr<LinearSolver> solver_;
   StepperOptions options_;
   ElementAssembly assembly_;
   Eigen::VectorXd rhs_, dv_, dv_prev_, dv_prev2_, guess_, correction_;  // dv_: last step's solution
-  Eigen::Matrix3Xd v_start_, x_start_, w_, reactions_;
+  Eigen::Matrix3Xd v_start_, x_start_, w_, reactions_, field_forces_;
 };
 
 }  // namespace myofem

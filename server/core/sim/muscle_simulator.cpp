@@ -1,0 +1,92 @@
+#include "sim/muscle_simulator.hpp"
+
+#include <stdexcept>
+
+namespace myofem {
+
+std::vector<std::vector<Eigen::Vector3d>> paper_fibers(const FusiformMuscle& m) {
+  std::vector<std::vector<Eigen::Vector3d>> fibers(m.points_per_section);
+  for (int p = 0; p < m.points_per_section; ++p)
+    for (int s = m.first_belly_section; s <= m.last_belly_section; ++s)
+      fibers[p].push_back(m.mesh.rest.col(m.node(s, p)));
+  return fibers;
+}
+
+namespace {
+
+std::variant<FirstOrderActivation, NeuralActivation> make_activation(const SimulatorConfig& c) {
+  if (!(c.step > 0 && c.step <= 0.05))
+    throw std::invalid_argument("sim.step = " + std::to_string(c.step) + ": accepted (0, 0.05] s");
+  if (c.activation == ActivationModel::kNeural) return NeuralActivation(c.neural, 1.0 / c.step);
+  return FirstOrderActivation(c.first_order, 1.0 / c.step);
+}
+
+// The model, with the fibers' couplings in its pattern.
+PaperMuscle build(const SimulatorConfig& c, std::unique_ptr<EmbeddedFibers>* fibers) {
+  PaperMuscle p = make_paper_muscle(c.refine, c.fem, c.materials);
+  *fibers = std::make_unique<EmbeddedFibers>(p.muscle.mesh, paper_fibers(p.muscle), c.hill,
+                                             c.optimal_length_ratio);
+  std::vector<int> fixed = p.model->fixed_nodes();
+  p.model = std::make_unique<FemModel>(p.muscle.mesh, c.materials, fixed, c.fem,
+                                       std::vector<SlidingNode>{}, (*fibers)->couplings());
+  (*fibers)->bind(*p.model);
+  return p;
+}
+
+}  // namespace
+
+MuscleSimulator::MuscleSimulator(const SimulatorConfig& config)
+    : config_(config),
+      fibers_(),
+      muscle_(build(config, &fibers_)),
+      stepper_(std::make_unique<ImplicitEulerStepper>(
+          *muscle_.model, make_linear_solver(config.solver), config.stepper)),
+      activation_(make_activation(config)),
+      state_(FemState::at_rest(*muscle_.model)),
+      no_external_(Eigen::Matrix3Xd::Zero(3, muscle_.model->node_count())),
+      rest_volume_(mesh_volume(muscle_.model->mesh(), muscle_.model->mesh().rest)) {}
+
+double MuscleSimulator::activate(double u) {
+  return std::visit([u](auto& a) { return a.step(u); }, activation_);
+}
+
+const MuscleOutputs& MuscleSimulator::step(double excitation) {
+  const double u = excitation < 0 ? 0 : (excitation > 1 ? 1 : excitation);
+  double a = activate(u);
+  if (override_ >= 0) a = override_ > 1 ? 1 : override_;
+  fibers_->set_activation(a);
+  if (config_.fiber_jacobian) {
+    out_.report = stepper_->step(config_.step, no_external_, &state_, fibers_.get());
+  } else {
+    // Explicit fibers: their force at the start of the step, as an external load.
+    no_external_.setZero();
+    fibers_->contribute(state_.x, state_.v, 1.0, 0.0, 0.0, 0.0, &no_external_, nullptr);
+    out_.report = stepper_->step(config_.step, no_external_, &state_);
+    // Statistics at the end of the step (force_scale 0 adds nothing), then clear the load.
+    fibers_->contribute(state_.x, state_.v, 0.0, 0.0, 0.0, 0.0, &no_external_, nullptr);
+    no_external_.setZero();
+  }
+  time_ += config_.step;
+  out_.time = time_;
+  out_.excitation = u;
+  out_.activation = a;
+  if (!out_.report.ok) {
+    // Diverged: back to rest, reported; the caller counts it.
+    ++failures_;
+    state_ = FemState::at_rest(*muscle_.model);
+  }
+  out_.force = stepper_->reaction_sum(muscle_.distal_end).z();
+  out_.contractile_force = fibers_->contractile_force();
+  out_.fibers = fibers_->stats();
+  out_.volume_ratio = mesh_volume(muscle_.model->mesh(), state_.x) / rest_volume_;
+  return out_;
+}
+
+void MuscleSimulator::reset() {
+  state_ = FemState::at_rest(*muscle_.model);
+  std::visit([](auto& a) { a.reset(); }, activation_);
+  time_ = 0;
+  out_ = {};
+}
+
+}  // namespace myofem

@@ -1,0 +1,87 @@
+#pragma once
+// One object that owns the paper muscle's mesh, fibers, FEM and activation state and advances
+// them by one step of h given the excitation (the composition of the pipeline's stages).
+
+#include <memory>
+#include <variant>
+
+#include "activation/first_order_activation.hpp"
+#include "activation/neural_activation.hpp"
+#include "fem/implicit_euler.hpp"
+#include "fiber/embedded_fibers.hpp"
+#include "sim/paper_muscle.hpp"
+
+namespace myofem {
+
+enum class ActivationModel { kFirstOrder, kNeural };
+
+struct SimulatorConfig {
+  int refine = 1;      ///< mesh refinement of the paper muscle
+  double step = 1e-3;  ///< h (s)
+  FemOptions fem;      ///< rotation, mass, damping, gravity
+  RegionMaterials materials = paper_materials();
+  SolverKind solver = SolverKind::kPcgFactor;
+  StepperOptions stepper;
+  HillParams hill;
+  double optimal_length_ratio = 1.0;  ///< fibers' optimal length / rest length
+  bool fiber_jacobian = true;         ///< add the fibers' Jacobian to the implicit step
+  ActivationModel activation = ActivationModel::kFirstOrder;
+  FirstOrderActivationParams first_order;
+  NeuralActivationParams neural;
+};
+
+/// What one step produced (SI units).
+struct MuscleOutputs {
+  double time = 0;               ///< s, end of the step
+  double excitation = 0;         ///< unitless
+  double activation = 0;         ///< unitless
+  double force = 0;              ///< N: axial reaction at the distal fixed end (tendon force)
+  double contractile_force = 0;  ///< N: the fibers' force, sum of Fce / elements per fiber
+  FiberStats fibers;             ///< contractile strain (unitless) and rate (1/s)
+  double volume_ratio = 1;       ///< V / V0 (unitless)
+  StepReport report;
+};
+
+class MuscleSimulator {
+ public:
+  /// @throws std::invalid_argument for invalid parameters (naming them).
+  explicit MuscleSimulator(const SimulatorConfig& config);
+
+  /// Advances one step h with excitation u in [0, 1]. Does not allocate. A failed step (solver,
+  /// NaN or inverted elements) resets the state to rest and is reported in outputs.report.
+  const MuscleOutputs& step(double excitation);
+
+  /// Back to rest: positions, velocities, activation, time.
+  void reset();
+
+  /// Overrides the activation (unitless, [0, 1]) for the next steps (tests, Fig. 3-5); a
+  /// negative value returns to the activation dynamics.
+  void set_activation_override(double a) { override_ = a; }
+
+  const MuscleOutputs& outputs() const { return out_; }
+  const FemState& state() const { return state_; }
+  FemState& mutable_state() { return state_; }
+  const PaperMuscle& muscle() const { return muscle_; }
+  const FemModel& model() const { return *muscle_.model; }
+  EmbeddedFibers& fibers() { return *fibers_; }
+  const SimulatorConfig& config() const { return config_; }
+
+ private:
+  double activate(double u);
+
+  SimulatorConfig config_;
+  std::unique_ptr<EmbeddedFibers> fibers_;  // before muscle_: build() fills it
+  PaperMuscle muscle_;
+  std::unique_ptr<ImplicitEulerStepper> stepper_;
+  std::variant<FirstOrderActivation, NeuralActivation> activation_;
+  FemState state_;
+  Eigen::Matrix3Xd no_external_;
+  double rest_volume_ = 0, time_ = 0, override_ = -1;
+  long failures_ = 0;
+  MuscleOutputs out_;
+};
+
+/// The paper's 61 fibers: one per section point through the belly's sections (rest positions).
+std::vector<std::vector<Eigen::Vector3d>> paper_fibers(const FusiformMuscle& m);
+
+}  // namespace myofem

@@ -1,0 +1,75 @@
+#include "sim/muscle_simulator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace myofem {
+namespace {
+
+// Largest distance (m) of a belly node from the muscle axis.
+double belly_radius(const MuscleSimulator& sim) {
+  const FusiformMuscle& m = sim.muscle().muscle;
+  double r = 0;
+  for (int s = m.first_belly_section; s <= m.last_belly_section; ++s)
+    for (int p = 0; p < m.points_per_section; ++p)
+      r = std::max(r, sim.state().x.col(m.node(s, p)).head<2>().norm());
+  return r;
+}
+
+TEST(MuscleSimulator, IsometricContractionPullsOnTheTendonsAndSwellsTheBelly) {
+  MuscleSimulator sim({});
+  const double r0 = belly_radius(sim);
+  for (int k = 0; k < 400; ++k) ASSERT_TRUE(sim.step(1.0).report.ok) << k;
+  const MuscleOutputs& out = sim.outputs();
+  EXPECT_GT(out.activation, 0.99);
+  // Fibers at their optimal length pull with close to F0; the tendon carries most of it (the
+  // belly's passive stiffness resists the rest), never more.
+  EXPECT_GT(out.contractile_force, 900.0);
+  EXPECT_LE(out.contractile_force, 1000.0);
+  EXPECT_GT(out.force, 0.8 * out.contractile_force);
+  EXPECT_LT(out.force, out.contractile_force);
+  // Shortening fibers, swelling belly, nearly conserved volume (nu = 0.45).
+  EXPECT_LT(out.fibers.strain_mean, 0.0);
+  EXPECT_GT(belly_radius(sim), r0);
+  EXPECT_NEAR(out.volume_ratio, 1.0, 0.02);
+}
+
+TEST(MuscleSimulator, RelaxedMuscleCarriesNoTendonForce) {
+  MuscleSimulator sim({.fem = {.gravity = Eigen::Vector3d::Zero()}});
+  for (int k = 0; k < 50; ++k) sim.step(0.0);
+  EXPECT_NEAR(sim.outputs().force, 0.0, 1e-6);
+  EXPECT_NEAR(sim.outputs().activation, 0.0, 1e-12);
+}
+
+TEST(MuscleSimulator, FiberJacobianKeepsFastFullContractionPhysicalAtLargeSteps) {
+  // Full activation switched on and off every 50 ms (activation override), h = 10 and 20 ms.
+  // With the fibers' Jacobian in the step the tendon force stays within [0, F0]. Treated
+  // explicitly (their force at the start of the step as a load) the same runs stay finite but
+  // overshoot: measured 1006 N at 10 ms and 1027 N at 20 ms (above F0 = 1000 N, which an
+  // isometric muscle at a <= 1 and shortening fibers cannot reach), and the tendon pushes
+  // (-2 N, -8 N) on relaxation. That is when the Jacobian is needed.
+  for (double h : {0.01, 0.02}) {
+    for (bool jacobian : {true, false}) {
+      MuscleSimulator sim({.step = h, .fiber_jacobian = jacobian});
+      double lo = 1e9, hi = -1e9;
+      for (int k = 0; k < static_cast<int>(0.6 / h); ++k) {
+        sim.set_activation_override(static_cast<int>(k * h / 0.05 + 1e-9) % 2 == 0 ? 1.0 : 0.0);
+        ASSERT_TRUE(sim.step(0.0).report.ok) << "h " << h << " step " << k;
+        lo = std::min(lo, sim.outputs().force);
+        hi = std::max(hi, sim.outputs().force);
+      }
+      if (jacobian) {
+        EXPECT_GE(lo, -1.0) << "h " << h;
+        EXPECT_LE(hi, 1000.0) << "h " << h;
+        EXPECT_GT(hi, 700.0) << "h " << h;
+      } else {
+        EXPECT_GT(hi, 1000.0) << "explicit fibers no longer overshoot at h " << h
+                              << ": update the comment above";
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace myofem
