@@ -36,6 +36,8 @@ myofem_test(fem_tests
 myofem_test(io_tests
   io/gmsh_mesh_test.cpp
   io/tetgen_mesh_test.cpp
+  io/emg_recording_test.cpp
+  io/simulation_config_test.cpp
   io/myofemd_cli_test.cpp)
 target_compile_definitions(io_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(io_tests myofemd)

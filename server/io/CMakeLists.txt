@@ -2,6 +2,16 @@
 add_library(myofem_io
   gmsh_mesh.cpp
   tetgen_mesh.cpp
-  vtk_writer.cpp)
+  vtk_writer.cpp
+  emg_recording.cpp
+  synthetic_emg.cpp
+  simulation_config.cpp)
 target_include_directories(myofem_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(myofem_io PUBLIC myofem_mesh)
+
+# libbiosig's pkg-config file carries malformed -D flags: find it by hand.
+find_path(BIOSIG_INCLUDE_DIR biosig.h REQUIRED)
+find_library(BIOSIG_LIBRARY biosig REQUIRED)
+find_package(yaml-cpp REQUIRED)
+target_include_directories(myofem_io PRIVATE ${BIOSIG_INCLUDE_DIR})
+target_link_libraries(myofem_io PUBLIC myofem_core PRIVATE ${BIOSIG_LIBRARY} yaml-cpp)

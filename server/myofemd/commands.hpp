@@ -12,4 +12,10 @@ void add_mesh_command(CLI::App& app);
 /// fiber lines by a ramped activation, written as a ParaView series.
 void add_contract_command(CLI::App& app);
 
+/// `myofemd simulate --config FILE --emg FILE --out DIR [--channel NAME]`.
+void add_simulate_command(CLI::App& app);
+
+/// `myofemd synth-emg --out FILE [--duration S] [--rate HZ] [--seed N]`.
+void add_synth_emg_command(CLI::App& app);
+
 }  // namespace myofem::cli

@@ -11,6 +11,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   myofem::cli::add_mesh_command(app);
   myofem::cli::add_contract_command(app);
+  myofem::cli::add_simulate_command(app);
+  myofem::cli::add_synth_emg_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

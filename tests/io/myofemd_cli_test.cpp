@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -66,6 +67,50 @@ TEST(MyofemdCli, ContractWritesAParaViewSeries) {
   int rows = 0;
   for (std::string line; std::getline(csv, line);) ++rows;
   EXPECT_EQ(rows, 50);
+}
+
+std::string slurp(const fs::path& p) {
+  std::stringstream s;
+  s << std::ifstream(p).rdbuf();
+  return s.str();
+}
+
+TEST(MyofemdCli, SimulateIsRepeatableAndWritesTheStateColumns) {
+  const fs::path dir = fs::temp_directory_path() / "myofemd_cli_simulate";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string text;
+  ASSERT_EQ(run("synth-emg --duration 1.2 --out " + (dir / "emg.csv").string(), &text), 0) << text;
+  const std::string cfg = std::string(MYOFEM_SOURCE_DIR) + "/config/paper.yaml";
+  for (const char* out : {"a", "b"}) {
+    ASSERT_EQ(run("simulate --config " + cfg + " --emg " + (dir / "emg.csv").string() + " --out " +
+                      (dir / out).string(),
+                  &text),
+              0)
+        << text;
+  }
+  const std::string a = slurp(dir / "a" / "state.csv"), b = slurp(dir / "b" / "state.csv");
+  EXPECT_EQ(a, b);  // the same run twice gives identical files
+  EXPECT_EQ(slurp(dir / "a" / "surface_00010.vtu"), slurp(dir / "b" / "surface_00010.vtu"));
+  EXPECT_EQ(a.rfind("time_s,excitation,activation,force_N,ce_strain_mean,ce_strain_min,"
+                    "ce_strain_max,",
+                    0),
+            0u);
+  EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 1 + 1200);  // header + one row per 1 ms step
+}
+
+TEST(MyofemdCli, SimulateRefusesABadConfigNamingTheLine) {
+  const fs::path dir = fs::temp_directory_path() / "myofemd_cli_badcfg";
+  fs::create_directories(dir);
+  std::ofstream(dir / "bad.yaml") << "fem:\n  step_s: 0.001\n  solver: lu\n";
+  std::ofstream(dir / "emg.csv") << "time_s,emg\n0,0\n0.001,1\n";
+  std::string text;
+  EXPECT_NE(run("simulate --config " + (dir / "bad.yaml").string() + " --emg " +
+                    (dir / "emg.csv").string() + " --out " + (dir / "out").string(),
+                &text),
+            0);
+  EXPECT_NE(text.find("bad.yaml:3: 'fem.solver' = 'lu'"), std::string::npos) << text;
+  EXPECT_FALSE(fs::exists(dir / "out" / "state.csv"));  // nothing runs on a bad config
 }
 
 }  // namespace

@@ -1,0 +1,169 @@
+#include "io/emg_recording.hpp"
+
+#include <biosig-dev.h>
+#include <biosig.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace myofem::io {
+
+int EmgRecording::channel(const std::string& name) const {
+  for (size_t i = 0; i < channels.size(); ++i)
+    if (channels[i] == name) return static_cast<int>(i);
+  std::string list;
+  for (const auto& c : channels) list += (list.empty() ? "" : ", ") + c;
+  throw std::invalid_argument(source + ": no channel '" + name + "'; channels are: " + list);
+}
+
+namespace {
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream s(line);
+  while (std::getline(s, cell, ',')) {
+    const auto a = cell.find_first_not_of(" \t\r"), b = cell.find_last_not_of(" \t\r");
+    cells.push_back(a == std::string::npos ? "" : cell.substr(a, b - a + 1));
+  }
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+}  // namespace
+
+EmgRecording read_emg_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open for reading");
+  auto fail = [&](int line, const std::string& what) -> void {
+    throw std::runtime_error(path + ":" + std::to_string(line) + ": " + what);
+  };
+  EmgRecording rec;
+  rec.source = path;
+  std::string line;
+  int n = 0;
+  if (!std::getline(in, line)) fail(1, "empty file: expected a header 'time_s,<channel>...'");
+  ++n;
+  const auto header = split(line);
+  if (header.size() < 2 || header[0] != "time_s")
+    fail(1, "header must be 'time_s,<channel>...' (got '" + line.substr(0, 80) + "')");
+  rec.channels.assign(header.begin() + 1, header.end());
+  for (const auto& c : rec.channels)
+    if (c.empty()) fail(1, "empty channel name in the header");
+  rec.data.assign(rec.channels.size(), {});
+  std::vector<double> times;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const auto cells = split(line);
+    if (cells.size() != header.size())
+      fail(n, std::to_string(cells.size()) + " cells, the header has " +
+                  std::to_string(header.size()));
+    for (size_t c = 0; c < cells.size(); ++c) {
+      char* end = nullptr;
+      const double v = std::strtod(cells[c].c_str(), &end);
+      if (cells[c].empty() || end != cells[c].c_str() + cells[c].size())
+        fail(n, "cell " + std::to_string(c + 1) + " ('" + cells[c] + "', column " + header[c] +
+                    ") is not a number");
+      if (c == 0) {
+        if (!std::isfinite(v)) fail(n, "time is not finite");
+        if (!times.empty() && !(v > times.back()))
+          fail(n, "time " + cells[c] + " s does not increase (previous " +
+                      std::to_string(times.back()) + " s)");
+        times.push_back(v);
+      } else if (std::isnan(v)) {
+        ++rec.nan_samples;
+        rec.data[c - 1].push_back(0.0);
+      } else {
+        rec.data[c - 1].push_back(v);
+      }
+    }
+  }
+  if (times.size() < 2) fail(n, "fewer than 2 samples");
+  const double dt = (times.back() - times.front()) / (times.size() - 1);
+  for (size_t i = 1; i < times.size(); ++i)
+    if (std::abs(times[i] - times[i - 1] - dt) > 0.01 * dt)
+      throw std::runtime_error(path + ": uneven sampling: interval " +
+                               std::to_string(times[i] - times[i - 1]) + " s before sample " +
+                               std::to_string(i) + " (mean " + std::to_string(dt) +
+                               " s); resample to a constant rate first");
+  rec.sample_rate_hz = 1.0 / dt;
+  rec.start_time_s = times.front();
+  return rec;
+}
+
+EmgRecording read_emg_biosig(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": cannot open for reading");
+  HDRTYPE* hdr = sopen(path.c_str(), "r", nullptr);
+  struct Close {
+    HDRTYPE* h;
+    ~Close() {
+      sclose(h);
+      destructHDR(h);
+    }
+  } close{hdr};
+  if (hdr == nullptr || serror2(hdr))
+    throw std::runtime_error(path +
+                             ": not a readable EDF, BDF or GDF file (libbiosig could not "
+                             "read its header)");
+  EmgRecording rec;
+  rec.source = path;
+  rec.sample_rate_hz = biosig_get_samplerate(hdr);
+  const long ns = biosig_get_number_of_channels(hdr);
+  if (!(rec.sample_rate_hz > 0) || ns < 1)
+    throw std::runtime_error(path + ": no channels or no sample rate in the header");
+  hdr->FLAG.ROW_BASED_CHANNELS = 0;
+  const size_t records = biosig_get_number_of_records(hdr);
+  if (sread(nullptr, 0, records, hdr) != records || serror2(hdr))
+    throw std::runtime_error(path + ": truncated or unreadable data records");
+  const size_t rows = hdr->data.size[0], cols = hdr->data.size[1];
+  if (cols != static_cast<size_t>(ns) || rows == 0)
+    throw std::runtime_error(path + ": channels of different sample rates are not supported");
+  for (long c = 0; c < ns; ++c) {
+    const char* label = biosig_channel_get_label(biosig_get_channel(hdr, static_cast<int>(c)));
+    rec.channels.emplace_back(label && *label ? label : "ch" + std::to_string(c + 1));
+    std::vector<double> ch(rows);
+    for (size_t i = 0; i < rows; ++i) {
+      const double v = hdr->data.block[c * rows + i];
+      if (std::isnan(v)) {
+        ++rec.nan_samples;
+        ch[i] = 0.0;
+      } else {
+        ch[i] = v;
+      }
+    }
+    rec.data.push_back(std::move(ch));
+  }
+  return rec;
+}
+
+EmgRecording read_emg(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".csv" || ext == ".CSV") return read_emg_csv(path);
+  return read_emg_biosig(path);
+}
+
+void write_emg_csv(const std::string& path, const EmgRecording& rec) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot open for writing");
+  out << "time_s";
+  for (const auto& c : rec.channels) out << ',' << c;
+  out << '\n';
+  char buf[64];
+  for (size_t i = 0; i < rec.sample_count(); ++i) {
+    std::snprintf(buf, sizeof buf, "%.6f", rec.start_time_s + i / rec.sample_rate_hz);
+    out << buf;
+    for (const auto& ch : rec.data) {
+      std::snprintf(buf, sizeof buf, ",%.6g", ch[i]);
+      out << buf;
+    }
+    out << '\n';
+  }
+  if (!out) throw std::runtime_error(path + ": write failed");
+}
+
+}  // namespace myofem::io

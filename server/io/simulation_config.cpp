@@ -1,0 +1,264 @@
+#include "io/simulation_config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <set>
+#include <vector>
+
+namespace myofem::io {
+namespace {
+
+class Reader {
+ public:
+  Reader(RunConfig* cfg) : cfg_(cfg) {}
+
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& what) const {
+    throw std::runtime_error(cfg_->path + ":" + std::to_string(n.Mark().line + 1) + ": " + what);
+  }
+
+  // A map section: checks its keys against `allowed`.
+  YAML::Node section(const YAML::Node& parent, const std::string& name, const std::string& path,
+                     const std::set<std::string>& allowed) {
+    const YAML::Node n = parent[name];
+    if (!n) return n;
+    if (!n.IsMap()) fail(n, "'" + path + "' must be a map of keys");
+    cfg_->lines[path] = n.Mark().line + 1;
+    for (const auto& kv : n) {
+      const std::string key = kv.first.as<std::string>();
+      if (!allowed.count(key)) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        fail(kv.first, "unknown key '" + path + "." + key + "' (accepted: " + list + ")");
+      }
+      cfg_->lines[path + "." + key] = kv.first.Mark().line + 1;
+    }
+    return n;
+  }
+
+  template <typename T>
+  void get(const YAML::Node& sec, const std::string& key, const std::string& path, T* out,
+           const char* type) {
+    if (!sec || !sec[key]) return;
+    const YAML::Node v = sec[key];
+    try {
+      if (!v.IsScalar()) throw YAML::BadConversion(v.Mark());
+      *out = v.as<T>();
+    } catch (const YAML::BadConversion&) {
+      fail(v, "'" + path + "." + key + "' must be " + type);
+    }
+  }
+  void number(const YAML::Node& s, const std::string& k, const std::string& p, double* out) {
+    get(s, k, p, out, "a number");
+  }
+  void integer(const YAML::Node& s, const std::string& k, const std::string& p, int* out) {
+    get(s, k, p, out, "an integer");
+  }
+  void boolean(const YAML::Node& s, const std::string& k, const std::string& p, bool* out) {
+    get(s, k, p, out, "true or false");
+  }
+  std::string choice(const YAML::Node& s, const std::string& k, const std::string& p,
+                     const std::string& def, const std::set<std::string>& allowed) {
+    std::string v = def;
+    get(s, k, p, &v, "a string");
+    if (!allowed.count(v)) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      fail(s[k], "'" + p + "." + k + "' = '" + v + "': accepted are " + list);
+    }
+    return v;
+  }
+
+ private:
+  RunConfig* cfg_;
+};
+
+void read_material(Reader& r, const YAML::Node& mats, const std::string& name, Material* m) {
+  const std::string p = "materials." + name;
+  const YAML::Node s = r.section(mats, name, p, {"youngs_modulus", "poisson_ratio", "density"});
+  r.number(s, "youngs_modulus", p, &m->youngs_modulus);
+  r.number(s, "poisson_ratio", p, &m->poisson_ratio);
+  r.number(s, "density", p, &m->density);
+}
+
+}  // namespace
+
+void RunConfig::fail(const std::exception& e) const {
+  // The longest key path the message names gives the line.
+  const std::string msg = e.what();
+  std::string best;
+  for (const auto& [key, line] : lines)
+    if (key.size() > best.size() && msg.find(key) != std::string::npos) best = key;
+  const int line = best.empty() ? 1 : lines.at(best);
+  throw std::runtime_error(path + ":" + std::to_string(line) + ": " + msg);
+}
+
+RunConfig load_run_config(const std::string& path) {
+  RunConfig cfg;
+  cfg.path = path;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw std::runtime_error(path + ": cannot open for reading");
+  } catch (const YAML::ParserException& e) {
+    throw std::runtime_error(path + ":" + std::to_string(e.mark.line + 1) +
+                             ": YAML syntax: " + e.msg);
+  }
+  if (!root.IsMap()) throw std::runtime_error(path + ":1: the config must be a map of sections");
+  Reader r(&cfg);
+  const std::set<std::string> sections = {"mesh", "materials",  "fem",   "fiber",
+                                          "emg",  "activation", "output"};
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    if (!sections.count(key)) {
+      std::string list;
+      for (const auto& a : sections) list += (list.empty() ? "" : ", ") + a;
+      r.fail(kv.first, "unknown section '" + key + "' (accepted: " + list + ")");
+    }
+  }
+  SimulatorConfig& sim = cfg.sim;
+
+  const YAML::Node mesh = r.section(root, "mesh", "mesh", {"refine"});
+  r.integer(mesh, "refine", "mesh", &sim.refine);
+
+  const YAML::Node mats = r.section(root, "materials", "materials", {"muscle", "tendon"});
+  if (mats) {
+    read_material(r, mats, "muscle", &sim.materials.muscle);
+    read_material(r, mats, "tendon", &sim.materials.tendon);
+  }
+
+  const YAML::Node fem =
+      r.section(root, "fem", "fem",
+                {"step_s", "rotation", "mass", "rayleigh_mass", "rayleigh_stiffness", "gravity",
+                 "solver", "newton_iterations"});
+  r.number(fem, "step_s", "fem", &sim.step);
+  if (fem && fem["rotation"]) {
+    const std::string rot = r.choice(fem, "rotation", "fem", "qr", {"qr", "polar", "none"});
+    sim.fem.rotation = rot == "qr"      ? RotationMethod::kQr
+                       : rot == "polar" ? RotationMethod::kPolar
+                                        : RotationMethod::kNone;
+  }
+  if (fem && fem["mass"])
+    sim.fem.mass = r.choice(fem, "mass", "fem", "lumped", {"lumped", "consistent"}) == "lumped"
+                       ? MassKind::kLumped
+                       : MassKind::kConsistent;
+  r.number(fem, "rayleigh_mass", "fem", &sim.fem.rayleigh_mass);
+  r.number(fem, "rayleigh_stiffness", "fem", &sim.fem.rayleigh_stiffness);
+  if (fem && fem["gravity"]) {
+    const YAML::Node g = fem["gravity"];
+    if (!g.IsSequence() || g.size() != 3) r.fail(g, "'fem.gravity' must be [x, y, z] in m/s^2");
+    for (int i = 0; i < 3; ++i) {
+      try {
+        sim.fem.gravity[i] = g[i].as<double>();
+      } catch (const YAML::BadConversion&) {
+        r.fail(g, "'fem.gravity' must be three numbers (m/s^2)");
+      }
+    }
+  }
+  if (fem && fem["solver"])
+    sim.solver = solver_kind_from_string(
+        r.choice(fem, "solver", "fem", "pcg-factor", {"cholmod", "pcg-factor", "pcg-jacobi"}));
+  r.integer(fem, "newton_iterations", "fem", &sim.stepper.newton_iterations);
+
+  const YAML::Node fiber =
+      r.section(root, "fiber", "fiber",
+                {"max_isometric_force", "fl_width", "shortening_shape", "max_velocity",
+                 "eccentric_plateau", "optimal_length_ratio", "jacobian"});
+  r.number(fiber, "max_isometric_force", "fiber", &sim.hill.max_isometric_force);
+  r.number(fiber, "fl_width", "fiber", &sim.hill.fl_width);
+  r.number(fiber, "shortening_shape", "fiber", &sim.hill.shortening_shape);
+  r.number(fiber, "max_velocity", "fiber", &sim.hill.max_velocity);
+  r.number(fiber, "eccentric_plateau", "fiber", &sim.hill.eccentric_plateau);
+  r.number(fiber, "optimal_length_ratio", "fiber", &sim.optimal_length_ratio);
+  r.boolean(fiber, "jacobian", "fiber", &sim.fiber_jacobian);
+
+  const YAML::Node emg = r.section(root, "emg", "emg",
+                                   {"channel", "highpass_order", "highpass_hz", "notch_hz",
+                                    "notch_q", "lowpass_order", "lowpass_hz", "mvc"});
+  r.get(emg, "channel", "emg", &cfg.channel, "a string");
+  r.integer(emg, "highpass_order", "emg", &cfg.emg.highpass_order);
+  r.number(emg, "highpass_hz", "emg", &cfg.emg.highpass_hz);
+  r.number(emg, "notch_hz", "emg", &cfg.emg.notch_hz);
+  r.number(emg, "notch_q", "emg", &cfg.emg.notch_q);
+  r.integer(emg, "lowpass_order", "emg", &cfg.emg.lowpass_order);
+  r.number(emg, "lowpass_hz", "emg", &cfg.emg.lowpass_hz);
+  if (emg && emg["mvc"]) {
+    const YAML::Node m = emg["mvc"];
+    if (m.IsScalar() && m.as<std::string>() == "calibrate") {
+      cfg.calibrate_mvc = true;
+    } else {
+      r.number(emg, "mvc", "emg", &cfg.emg.mvc);
+      cfg.calibrate_mvc = false;
+    }
+  }
+  // Validator names for the same keys, so their messages find the line.
+  for (const auto& [k, alias] :
+       {std::pair{"emg.highpass_hz", "emg.highpass"}, std::pair{"emg.lowpass_hz", "emg.lowpass"},
+        std::pair{"emg.notch_q", "emg.notch"}})
+    if (cfg.lines.count(k)) cfg.lines[alias] = cfg.lines[k];
+
+  const YAML::Node act =
+      r.section(root, "activation", "activation",
+                {"model", "tau_activation_ms", "tau_deactivation_ms", "min_activation", "gamma1",
+                 "gamma2", "reference_rate_hz", "delay_ms", "shape"});
+  if (act && act["model"])
+    sim.activation =
+        r.choice(act, "model", "activation", "first_order", {"first_order", "neural"}) == "neural"
+            ? ActivationModel::kNeural
+            : ActivationModel::kFirstOrder;
+  r.number(act, "tau_activation_ms", "activation", &sim.first_order.tau_activation_ms);
+  r.number(act, "tau_deactivation_ms", "activation", &sim.first_order.tau_deactivation_ms);
+  r.number(act, "min_activation", "activation", &sim.first_order.min_activation);
+  r.number(act, "gamma1", "activation", &sim.neural.gamma1);
+  r.number(act, "gamma2", "activation", &sim.neural.gamma2);
+  r.number(act, "reference_rate_hz", "activation", &sim.neural.reference_rate_hz);
+  r.number(act, "delay_ms", "activation", &sim.neural.delay_ms);
+  r.number(act, "shape", "activation", &sim.neural.shape);
+  // The validators say activation.first_order.x / activation.neural.x.
+  for (const char* k : {"tau_activation_ms", "tau_deactivation_ms", "min_activation"})
+    if (cfg.lines.count(std::string("activation.") + k))
+      cfg.lines[std::string("activation.first_order.") + k] =
+          cfg.lines[std::string("activation.") + k];
+  for (const char* k : {"gamma1", "gamma2", "reference_rate_hz", "delay_ms", "shape"})
+    if (cfg.lines.count(std::string("activation.") + k))
+      cfg.lines[std::string("activation.neural.") + k] = cfg.lines[std::string("activation.") + k];
+
+  const YAML::Node out = r.section(root, "output", "output", {"surface_rate_hz"});
+  r.number(out, "surface_rate_hz", "output", &cfg.surface_rate_hz);
+
+  // Ranges that do not need the EMG's sample rate.
+  try {
+    if (sim.refine < 1 || sim.refine > 8)
+      throw std::invalid_argument("mesh.refine = " + std::to_string(sim.refine) +
+                                  ": accepted range is 1..8");
+    validate_material(sim.materials.muscle, "materials.muscle");
+    validate_material(sim.materials.tendon, "materials.tendon");
+    if (!(sim.step > 0 && sim.step <= 0.05))
+      throw std::invalid_argument("fem.step_s = " + std::to_string(sim.step) +
+                                  ": accepted range is (0, 0.05] s");
+    if (!(sim.fem.rayleigh_mass >= 0))
+      throw std::invalid_argument("fem.rayleigh_mass: must be >= 0 (1/s)");
+    if (!(sim.fem.rayleigh_stiffness >= 0))
+      throw std::invalid_argument("fem.rayleigh_stiffness: must be >= 0 (s)");
+    if (sim.stepper.newton_iterations < 0 || sim.stepper.newton_iterations > 50)
+      throw std::invalid_argument("fem.newton_iterations: accepted range is 0..50");
+    validate_hill(sim.hill, "fiber");
+    if (!(sim.optimal_length_ratio > 0.5 && sim.optimal_length_ratio < 2))
+      throw std::invalid_argument("fiber.optimal_length_ratio: accepted range is (0.5, 2)");
+    if (!cfg.calibrate_mvc && !(cfg.emg.mvc > 0))
+      throw std::invalid_argument("emg.mvc = " + std::to_string(cfg.emg.mvc) +
+                                  ": must be > 0 or 'calibrate'");
+    const double fs_step = 1.0 / sim.step;
+    if (sim.activation == ActivationModel::kNeural)
+      validate_neural_activation(sim.neural, fs_step);
+    else
+      validate_first_order_activation(sim.first_order, fs_step);
+    if (!(cfg.surface_rate_hz > 0 && cfg.surface_rate_hz <= 1000))
+      throw std::invalid_argument("output.surface_rate_hz: accepted range is (0, 1000] Hz");
+  } catch (const std::invalid_argument& e) {
+    cfg.fail(e);
+  }
+  return cfg;
+}
+
+}  // namespace myofem::io

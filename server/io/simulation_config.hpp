@@ -1,0 +1,35 @@
+#pragma once
+// The YAML configuration of a simulation run (config/paper.yaml is the paper's muscle).
+// Strict: unknown keys, wrong types and out-of-range values are errors naming the file, the
+// line and the key; nothing runs on a half-read config.
+
+#include <map>
+#include <stdexcept>
+#include <string>
+
+#include "emg/emg_excitation.hpp"
+#include "sim/muscle_simulator.hpp"
+
+namespace myofem::io {
+
+struct RunConfig {
+  std::string path;  ///< the file it was read from
+  SimulatorConfig sim;
+  EmgFilterParams emg;
+  bool calibrate_mvc = true;         ///< emg.mvc: calibrate (peak envelope of the recording)
+  std::string channel;               ///< emg.channel; empty: the recording's first
+  double surface_rate_hz = 30;       ///< output.surface_rate_hz: .vtu frames per simulated second
+  std::map<std::string, int> lines;  ///< key path -> line, for messages
+
+  /// Rethrows `e` (a validator's message naming a key) as "FILE:LINE: message" with the line of
+  /// the key it names.
+  [[noreturn]] void fail(const std::exception& e) const;
+};
+
+/// Reads and validates everything that does not depend on the EMG (whose sample rate checks the
+/// filter cutoffs: see RunConfig::fail).
+/// @throws std::runtime_error "FILE:LINE: ..." for YAML syntax errors, unknown keys (listing
+/// the accepted ones), wrong types and out-of-range values.
+RunConfig load_run_config(const std::string& path);
+
+}  // namespace myofem::io

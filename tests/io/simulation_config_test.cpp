@@ -1,0 +1,90 @@
+#include "io/simulation_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace myofem::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string write(const std::string& name, const std::string& text) {
+  const fs::path d = fs::temp_directory_path() / "myofem_config_test";
+  fs::create_directories(d);
+  std::ofstream(d / name) << text;
+  return (d / name).string();
+}
+
+std::string error_of(const std::string& path) {
+  try {
+    load_run_config(path);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SimulationConfig, PaperConfigLoadsWithThePapersValues) {
+  const RunConfig c = load_run_config(std::string(MYOFEM_SOURCE_DIR) + "/config/paper.yaml");
+  EXPECT_EQ(c.sim.refine, 1);
+  EXPECT_EQ(c.sim.materials.tendon.youngs_modulus, 400e6);
+  EXPECT_EQ(c.sim.hill.max_isometric_force, 1000);
+  EXPECT_EQ(c.sim.step, 0.001);
+  EXPECT_EQ(c.emg.notch_hz, 50);
+  EXPECT_TRUE(c.calibrate_mvc);
+  EXPECT_EQ(c.sim.activation, ActivationModel::kFirstOrder);
+}
+
+TEST(SimulationConfig, UnknownKeysAreErrorsWithTheirLine) {
+  const std::string p = write("unknown.yaml", "fem:\n  step_s: 0.001\n  stpe: 2\n");
+  EXPECT_NE(error_of(p).find(p + ":3: unknown key 'fem.stpe' (accepted:"), std::string::npos)
+      << error_of(p);
+  const std::string s = write("section.yaml", "mesh:\n  refine: 1\nfibre:\n  x: 1\n");
+  EXPECT_NE(error_of(s).find(":3: unknown section 'fibre'"), std::string::npos) << error_of(s);
+}
+
+TEST(SimulationConfig, WrongTypesAreErrorsWithTheirLine) {
+  const std::string p = write("type.yaml", "fiber:\n  max_isometric_force: strong\n");
+  EXPECT_NE(error_of(p).find(":2: 'fiber.max_isometric_force' must be a number"), std::string::npos)
+      << error_of(p);
+  const std::string g = write("gravity.yaml", "fem:\n  gravity: [0, 1]\n");
+  EXPECT_NE(error_of(g).find("'fem.gravity' must be [x, y, z]"), std::string::npos);
+  const std::string c = write("choice.yaml", "fem:\n  rotation: euler\n");
+  EXPECT_NE(error_of(c).find(":2: 'fem.rotation' = 'euler': accepted are none, polar, qr"),
+            std::string::npos)
+      << error_of(c);
+}
+
+TEST(SimulationConfig, OutOfRangeValuesNameKeyAndLine) {
+  const std::string p = write(
+      "range.yaml", "materials:\n  muscle:\n    youngs_modulus: 1.0e6\n    poisson_ratio: 0.5\n");
+  EXPECT_NE(error_of(p).find(":4: materials.muscle.poisson_ratio = 0.5"), std::string::npos)
+      << error_of(p);
+  const std::string a = write("act.yaml", "activation:\n  model: neural\n  delay_ms: 90\n");
+  EXPECT_NE(error_of(a).find(":3: activation.neural.delay_ms = 90"), std::string::npos)
+      << error_of(a);
+  const std::string syntax = write("syntax.yaml", "fem: [\n");
+  EXPECT_NE(error_of(syntax).find("YAML syntax"), std::string::npos);
+}
+
+TEST(SimulationConfig, EmgRangesAreCheckedAgainstTheRecordingsRate) {
+  const std::string p = write("emg.yaml", "emg:\n  lowpass_hz: 6\n  highpass_hz: 800\n");
+  const RunConfig c = load_run_config(p);
+  try {
+    validate_emg_params(c.emg, 1000, "emg");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    try {
+      c.fail(e);
+    } catch (const std::runtime_error& r) {
+      EXPECT_NE(std::string(r.what()).find(p + ":3: emg.highpass.cutoff_hz = 800"),
+                std::string::npos)
+          << r.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace myofem::io
