@@ -55,3 +55,6 @@ endif()
 add_executable(allocation_tests core/fem/step_allocation_test.cpp support/malloc_counter.cpp)
 target_link_libraries(allocation_tests PRIVATE myofem_test_support)
 gtest_discover_tests(allocation_tests DISCOVERY_TIMEOUT 60)
+
+myofem_test(validation_tests validation/paper_figures_test.cpp)
+target_compile_definitions(validation_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

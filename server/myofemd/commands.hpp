@@ -2,6 +2,10 @@
 // Subcommands of myofemd. Each registers its options on the CLI app and runs when chosen.
 
 #include <CLI/App.hpp>
+#include <filesystem>
+
+#include "io/emg_recording.hpp"
+#include "io/simulation_config.hpp"
 
 namespace myofem::cli {
 
@@ -17,5 +21,17 @@ void add_simulate_command(CLI::App& app);
 
 /// `myofemd synth-emg --out FILE [--duration S] [--rate HZ] [--seed N]`.
 void add_synth_emg_command(CLI::App& app);
+
+/// `myofemd paper --out DIR`: the paper's figures.
+void add_paper_command(CLI::App& app);
+
+/// Fig. 6: the recording through the 3D model and the 1D Hill model; each force normalised by
+/// its peak. Writes fig6.csv and fig6.png into *dir when given.
+struct Figure6 {
+  double correlation = 0, rms_difference = 0;   ///< of the normalised forces (unitless)
+  double peak_force_3d = 0, peak_force_1d = 0;  ///< N
+};
+Figure6 figure6(const io::RunConfig& config, const io::EmgRecording& rec,
+                const std::filesystem::path* dir);
 
 }  // namespace myofem::cli

@@ -67,6 +67,7 @@ EmbeddedFibers::EmbeddedFibers(const TetMesh& mesh,
         throw std::invalid_argument("fiber " + std::to_string(f) + " segment " + std::to_string(i) +
                                     " has zero length");
       elements_.push_back({first + static_cast<int>(i), first + static_cast<int>(i) + 1, l0, l0});
+      last_of_fiber_.push_back(i + 2 == fibers[f].size());
     }
     elements_per_fiber_ =
         std::max<int>(elements_per_fiber_, static_cast<int>(fibers[f].size()) - 1);
@@ -153,7 +154,7 @@ void EmbeddedFibers::contribute(const Eigen::Matrix3Xd& x, const Eigen::Matrix3X
                                 double force_scale, double kv_scale, double k_scale, double d_scale,
                                 Eigen::Matrix3Xd* forces, BlockSparseMatrix* matrix) {
   const double f_unit = hill_.max_isometric_force / fiber_count_;  // F0 / Nf (N)
-  double sum_e = 0, sum_rate = 0, total = 0;
+  double sum_e = 0, sum_rate = 0, total = 0, axial = 0;
   double min_e = std::numeric_limits<double>::infinity(), max_e = -min_e;
   double* values = matrix ? matrix->values().data() : nullptr;
   for (size_t k = 0; k < elements_.size(); ++k) {
@@ -173,6 +174,7 @@ void EmbeddedFibers::contribute(const Eigen::Matrix3Xd& x, const Eigen::Matrix3X
     min_e = std::min(min_e, eps);
     max_e = std::max(max_e, eps);
     total += F;
+    if (last_of_fiber_[k]) axial += F * std::abs(u.dot(axis_));
 
     // Tangent G (symmetric): K_pp = K_qq = G, K_pq = -G.
     const double dF_dl = std::max(
@@ -196,6 +198,7 @@ void EmbeddedFibers::contribute(const Eigen::Matrix3Xd& x, const Eigen::Matrix3X
   const double n = static_cast<double>(elements_.size());
   stats_ = {sum_e / n, min_e, max_e, sum_rate / n};
   contractile_force_ = total / elements_per_fiber_;
+  axial_force_ = axial;
 }
 
 }  // namespace myofem

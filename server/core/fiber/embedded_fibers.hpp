@@ -56,6 +56,11 @@ class EmbeddedFibers final : public ForceField {
   /// Sum over elements of Fce (N) at the last contribute(), divided by the elements per fiber:
   /// the muscle's contractile force.
   double contractile_force() const { return contractile_force_; }
+  /// The fibers' pull on their last points along `axis` (unit vector): sum over fibers of the
+  /// last element's force component along it (N). This is what the distal attachment feels from
+  /// the fibers; less than contractile_force() where the spindle slants the fibers.
+  double axial_force() const { return axial_force_; }
+  void set_axis(const Eigen::Vector3d& axis) { axis_ = axis.normalized(); }
 
   int fiber_count() const { return fiber_count_; }
   int element_count() const { return static_cast<int>(elements_.size()); }
@@ -88,8 +93,10 @@ class EmbeddedFibers final : public ForceField {
   std::vector<Element> elements_;
   std::vector<int> entry_start_;
   std::vector<MatrixEntry> entries_;
+  std::vector<char> last_of_fiber_;  // per element: the fiber's last
   FiberStats stats_;
-  double contractile_force_ = 0;
+  double contractile_force_ = 0, axial_force_ = 0;
+  Eigen::Vector3d axis_ = Eigen::Vector3d::UnitZ();
 };
 
 }  // namespace myofem

@@ -77,6 +77,7 @@ const MuscleOutputs& MuscleSimulator::step(double excitation) {
   }
   out_.force = stepper_->reaction_sum(muscle_.distal_end).z();
   out_.contractile_force = fibers_->contractile_force();
+  out_.axial_fiber_force = fibers_->axial_force();
   out_.fibers = fibers_->stats();
   out_.volume_ratio = mesh_volume(muscle_.model->mesh(), state_.x) / rest_volume_;
   return out_;

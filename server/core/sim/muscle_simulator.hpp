@@ -37,6 +37,7 @@ struct MuscleOutputs {
   double activation = 0;         ///< unitless
   double force = 0;              ///< N: axial reaction at the distal fixed end (tendon force)
   double contractile_force = 0;  ///< N: the fibers' force, sum of Fce / elements per fiber
+  double axial_fiber_force = 0;  ///< N: the same, of the components along the muscle axis
   FiberStats fibers;             ///< contractile strain (unitless) and rate (1/s)
   double volume_ratio = 1;       ///< V / V0 (unitless)
   StepReport report;

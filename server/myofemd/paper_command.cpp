@@ -1,0 +1,194 @@
+// `myofemd paper`: the paper's figures (Berranen et al. Fig. 3-6) as CSV files and gnuplot PNGs.
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "commands.hpp"
+#include "emg/emg_excitation.hpp"
+#include "io/emg_recording.hpp"
+#include "io/simulation_config.hpp"
+#include "io/vtk_writer.hpp"
+#include "sim/paper_experiments.hpp"
+
+namespace myofem::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct PaperOptions {
+  std::string out = "out/paper";
+  std::string config = "config/paper.yaml";
+  std::string emg = "data/emg/sample_emg.csv";
+};
+
+std::vector<double> range(double a, double b, double step) {
+  std::vector<double> v;
+  for (double x = a; x <= b + 1e-9; x += step) v.push_back(std::round(x * 1e6) / 1e6);
+  return v;
+}
+
+void plot(const fs::path& dir, const std::string& script) {
+  const fs::path gp = dir / "plot.gp";
+  std::ofstream(gp) << "set terminal pngcairo size 900,560\nset datafile separator ','\n"
+                       "set termoption noenhanced\nset key top left\nset grid\n"
+                    << script;
+  const std::string cmd = "cd '" + dir.string() + "' && gnuplot plot.gp 2>/dev/null";
+  if (std::system(cmd.c_str()) != 0) std::cerr << "gnuplot not available: CSVs only\n";
+  fs::remove(gp);
+}
+
+void figure3(const SimulatorConfig& base, const fs::path& dir) {
+  std::ofstream csv(dir / "fig3.csv");
+  csv << "method,parameter,activation,strain_mean,strain_min,strain_max,force_norm,gaussian,"
+         "settled\n";
+  const double b = base.hill.fl_width;
+  auto write = [&](const char* method, const std::vector<SettledPoint>& pts) {
+    for (const SettledPoint& p : pts) {
+      csv << method << ',' << p.parameter << ',' << p.activation << ',' << p.strain_mean << ','
+          << p.strain_min << ',' << p.strain_max << ','
+          << p.contractile_force / (p.activation * base.hill.max_isometric_force) << ','
+          << std::exp(-std::pow(p.strain_mean / b, 2)) << ',' << p.settled << '\n';
+    }
+  };
+  // Full activation where the uniform state is stable (ascending limb); on the descending limb
+  // it is not, and the fibers run at a = 0.1 (Fce is proportional to a: force_norm divides it).
+  write("ends", sweep_initial_length(base, range(0.90, 1.00, 0.02), 1.0));
+  write("ends", sweep_initial_length(base, range(1.02, 1.10, 0.02), 0.1));
+  write("optimal_length", sweep_optimal_length(base, range(1.0, 1.6, 0.1)));
+  SimulatorConfig low = base;
+  std::vector<SettledPoint> desc;
+  for (double r : range(0.6, 0.95, 0.05)) {
+    low.optimal_length_ratio = r;
+    MuscleSimulator sim(low);
+    SettledPoint p = settle(sim, 0.1);
+    p.parameter = r;
+    desc.push_back(p);
+  }
+  write("optimal_length", desc);
+  csv.close();  // flush before gnuplot reads it
+  plot(dir,
+       "set output 'fig3.png'\nset xlabel 'contractile strain eps_c'\n"
+       "set ylabel 'Fce / (a F0)'\nset title 'Fig. 3: force-length of the contractile elements'\n"
+       "g(x) = exp(-(x/" +
+           std::to_string(b) +
+           ")**2)\nset xrange [-0.8:0.8]\n"
+           "plot g(x) title 'exp(-(eps/b)^2)' lw 2, "
+           "'fig3.csv' using (strcol(1) eq 'ends' ? $4 : 1/0):7 skip 1 with points pt 7 title "
+           "'ends moved', "
+           "'' using (strcol(1) eq 'optimal_length' ? $4 : 1/0):7 skip 1 with points pt 5 "
+           "title 'optimal length set apart'\n");
+}
+
+void figure5(const SimulatorConfig& base, const fs::path& dir) {
+  const auto lambdas = range(0.90, 1.10, 0.02);
+  const auto passive = sweep_initial_length(base, lambdas, 0.0);
+  const auto active = sweep_initial_length(base, lambdas, 1.0);
+  std::ofstream csv(dir / "fig5.csv");
+  csv << "length_ratio,passive_N,total_N,active_N,active_axial_N,passive_settled,total_settled\n";
+  for (size_t i = 0; i < lambdas.size(); ++i)
+    csv << lambdas[i] << ',' << passive[i].tendon_force << ',' << active[i].tendon_force << ','
+        << active[i].contractile_force << ',' << active[i].axial_fiber_force << ','
+        << passive[i].settled << ',' << active[i].settled << '\n';
+  csv.close();
+  plot(dir,
+       "set output 'fig5.png'\nset xlabel 'initial length / natural length'\n"
+       "set ylabel 'force (N)'\nset title 'Fig. 5: force-length with the passive solid'\n"
+       "plot 'fig5.csv' using 1:3 skip 1 with linespoints lw 2 title 'total (tendon, a = 1)', "
+       "'' using 1:4 skip 1 with linespoints title 'active (fibers)', "
+       "'' using 1:5 skip 1 with linespoints title 'active along the axis', "
+       "'' using 1:2 skip 1 with linespoints title 'passive (a = 0)'\n");
+}
+
+void figure4(const SimulatorConfig& base, const fs::path& dir) {
+  std::ofstream csv(dir / "fig4.csv");
+  csv << "activation,max_belly_radius_m,volume_ratio,tendon_force_N\n";
+  for (double a : {0.0, 0.5, 1.0}) {
+    MuscleSimulator sim(base);
+    const SettledPoint p = settle(sim, a);
+    csv << a << ',' << p.max_belly_radius << ',' << p.volume_ratio << ',' << p.tendon_force << '\n';
+    char name[32];
+    std::snprintf(name, sizeof name, "fig4_a%.1f.vtu", a);
+    io::write_vtu_volume((dir / name).string(), sim.model().mesh(), sim.state().x);
+  }
+  csv.close();
+  plot(dir,
+       "set output 'fig4.png'\nset xlabel 'activation'\nset ylabel 'max belly radius (mm)'\n"
+       "set y2label 'V / V0'\nset y2tics\nset title 'Fig. 4: swelling in isometric contraction'\n"
+       "plot 'fig4.csv' using 1:($2*1000) skip 1 with linespoints lw 2 title 'radius', "
+       "'' using 1:3 skip 1 axes x1y2 with linespoints title 'volume ratio'\n");
+}
+
+}  // namespace
+
+Figure6 figure6(const io::RunConfig& cfg_in, const io::EmgRecording& rec, const fs::path* dir) {
+  io::RunConfig cfg = cfg_in;
+  const std::vector<double>& emg =
+      rec.data[rec.channel(cfg.channel.empty() ? rec.channels.front() : cfg.channel)];
+  try {
+    validate_emg_params(cfg.emg, rec.sample_rate_hz, "emg");
+  } catch (const std::invalid_argument& e) {
+    cfg.fail(e);
+  }
+  if (cfg.calibrate_mvc)
+    cfg.emg.mvc = calibrate_mvc(cfg.emg, rec.sample_rate_hz, emg, 0, emg.size());
+  const HillComparison c = compare_with_hill_1d(cfg.sim, cfg.emg, rec.sample_rate_hz, emg);
+  Figure6 r{c.correlation, c.rms_difference,
+            *std::max_element(c.force_3d.begin(), c.force_3d.end()),
+            *std::max_element(c.force_1d.begin(), c.force_1d.end())};
+  if (dir != nullptr) {
+    std::ofstream csv(*dir / "fig6.csv");
+    csv << "time_s,excitation,activation,force_3d_norm,force_1d_norm\n";
+    char row[160];
+    for (size_t k = 0; k < c.time.size(); ++k) {
+      std::snprintf(row, sizeof row, "%.4f,%.6f,%.6f,%.6f,%.6f\n", c.time[k], c.excitation[k],
+                    c.activation[k], c.force_3d[k] / r.peak_force_3d,
+                    c.force_1d[k] / r.peak_force_1d);
+      csv << row;
+    }
+    csv.close();
+    plot(*dir,
+         "set output 'fig6.png'\nset xlabel 'time (s)'\nset ylabel 'normalised force'\n"
+         "set title 'Fig. 6: 3D FEM muscle vs 1D Hill model, correlation " +
+             std::to_string(r.correlation).substr(0, 5) +
+             "'\nplot 'fig6.csv' using 1:4 skip 1 with lines lw 2 title '3D model', "
+             "'' using 1:5 skip 1 with lines title '1D Hill', '' using 1:2 skip 1 with lines lc "
+             "rgb '#bbbbbb' title 'excitation'\n");
+  }
+  return r;
+}
+
+void add_paper_command(CLI::App& app) {
+  auto opt = std::make_shared<PaperOptions>();
+  auto* c = app.add_subcommand("paper", "Reproduce the paper's Fig. 3-6 (CSV + PNG)");
+  c->add_option("--out", opt->out, "Output folder")->capture_default_str();
+  c->add_option("--config", opt->config, "YAML run configuration")->capture_default_str();
+  c->add_option("--emg", opt->emg, "Recording for Fig. 6")->capture_default_str();
+  c->callback([opt] {
+    const fs::path dir = opt->out;
+    fs::create_directories(dir);
+    const io::RunConfig cfg = io::load_run_config(opt->config);
+    // Figures 3-5: settled isometric states, without gravity (the paper's force-length curves
+    // are of the muscle alone), 5 ms steps to reach equilibrium sooner.
+    SimulatorConfig statics = cfg.sim;
+    statics.fem.gravity.setZero();
+    statics.step = 0.005;
+    figure3(statics, dir);
+    std::cout << "Fig. 3: " << (dir / "fig3.csv").string() << "\n";
+    figure4(statics, dir);
+    std::cout << "Fig. 4: " << (dir / "fig4.csv").string() << "\n";
+    figure5(statics, dir);
+    std::cout << "Fig. 5: " << (dir / "fig5.csv").string() << "\n";
+    const Figure6 f6 = figure6(cfg, io::read_emg(opt->emg), &dir);
+    std::cout << "Fig. 6: " << (dir / "fig6.csv").string() << ": correlation 3D vs 1D "
+              << f6.correlation << ", RMS difference " << f6.rms_difference
+              << " (normalised), peaks " << f6.peak_force_3d << " N and " << f6.peak_force_1d
+              << " N\n";
+  });
+}
+
+}  // namespace myofem::cli

@@ -1,0 +1,85 @@
+// The paper's figures as assertions (Berranen et al. Fig. 3, 5, 6), on the same experiment code
+// `myofemd paper` runs, with fewer points.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "io/emg_recording.hpp"
+#include "io/simulation_config.hpp"
+#include "sim/paper_experiments.hpp"
+
+namespace myofem {
+namespace {
+
+SimulatorConfig statics() {
+  SimulatorConfig c =
+      io::load_run_config(std::string(MYOFEM_SOURCE_DIR) + "/config/paper.yaml").sim;
+  c.fem.gravity.setZero();
+  c.step = 0.005;
+  return c;
+}
+
+void expect_on_gaussian(const std::vector<SettledPoint>& pts, double b, const char* method) {
+  for (const SettledPoint& p : pts) {
+    ASSERT_TRUE(p.settled) << method << " " << p.parameter;
+    const double norm = p.contractile_force / (p.activation * 1000.0);
+    EXPECT_NEAR(norm, std::exp(-std::pow(p.strain_mean / b, 2)), 0.02)
+        << method << " parameter " << p.parameter << " strain " << p.strain_mean;
+  }
+}
+
+TEST(PaperFigures, Fig3ForceLengthFollowsTheGaussianWithin2Percent) {
+  const SimulatorConfig c = statics();
+  // Ends moved: full activation on the ascending limb; a = 0.1 past the peak, where the uniform
+  // state at full activation is unstable (Fce is proportional to a).
+  expect_on_gaussian(sweep_initial_length(c, {0.9, 0.95, 1.0}, 1.0), c.hill.fl_width, "ends");
+  expect_on_gaussian(sweep_initial_length(c, {1.05, 1.1}, 0.1), c.hill.fl_width, "ends");
+  // Optimal length set apart from the rest length: the whole curve, eps from -0.39 to +0.66.
+  const auto up = sweep_optimal_length(c, {1.2, 1.6});
+  expect_on_gaussian(up, c.hill.fl_width, "optimal");
+  EXPECT_LT(up.back().strain_mean, -0.35);
+  SimulatorConfig low = c;
+  std::vector<SettledPoint> down;
+  for (double r : {0.6, 0.8}) {
+    low.optimal_length_ratio = r;
+    MuscleSimulator sim(low);
+    down.push_back(settle(sim, 0.1));
+  }
+  expect_on_gaussian(down, c.hill.fl_width, "optimal, descending");
+  EXPECT_GT(down.front().strain_mean, 0.6);
+}
+
+TEST(PaperFigures, Fig5PassiveForceIsZeroAtNaturalLengthAndGrowsBeyond) {
+  const SimulatorConfig c = statics();
+  const std::vector<double> lengths = {0.96, 1.0, 1.02, 1.05, 1.1};
+  const auto passive = sweep_initial_length(c, lengths, 0.0);
+  const auto total = sweep_initial_length(c, {1.02}, 1.0);
+  EXPECT_NEAR(passive[1].tendon_force, 0.0, 1e-6);
+  for (size_t i = 1; i < passive.size(); ++i) {
+    ASSERT_TRUE(passive[i].settled);
+    EXPECT_GT(passive[i].tendon_force, passive[i - 1].tendon_force) << lengths[i];
+  }
+  // Shorter than natural, the linear solid held at both ends pushes back (the model's answer).
+  EXPECT_LT(passive[0].tendon_force, 0.0);
+  // Active = total - passive at the same length (the experimental definition): beyond the
+  // natural length the total carries the passive force on top of it.
+  ASSERT_TRUE(total[0].settled);
+  const double active = total[0].tendon_force - passive[2].tendon_force;
+  EXPECT_GE(total[0].tendon_force, active);
+  EXPECT_GT(active, 800.0);
+}
+
+TEST(PaperFigures, Fig6ThreeDimensionalForceFollowsTheHillModel) {
+  io::RunConfig cfg = io::load_run_config(std::string(MYOFEM_SOURCE_DIR) + "/config/paper.yaml");
+  const io::EmgRecording rec =
+      io::read_emg(std::string(MYOFEM_SOURCE_DIR) + "/data/emg/sample_emg.csv");
+  cfg.emg.mvc = calibrate_mvc(cfg.emg, rec.sample_rate_hz, rec.data[0], 0, rec.sample_count());
+  const HillComparison r = compare_with_hill_1d(cfg.sim, cfg.emg, rec.sample_rate_hz, rec.data[0]);
+  EXPECT_GE(r.correlation, 0.9);
+  EXPECT_LT(r.rms_difference, 0.1);
+  RecordProperty("correlation", std::to_string(r.correlation));
+}
+
+}  // namespace
+}  // namespace myofem
