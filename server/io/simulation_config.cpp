@@ -172,9 +172,10 @@ RunConfig load_run_config(const std::string& path) {
   r.number(fiber, "optimal_length_ratio", "fiber", &sim.optimal_length_ratio);
   r.boolean(fiber, "jacobian", "fiber", &sim.fiber_jacobian);
 
-  const YAML::Node emg = r.section(root, "emg", "emg",
-                                   {"channel", "highpass_order", "highpass_hz", "notch_hz",
-                                    "notch_q", "lowpass_order", "lowpass_hz", "mvc"});
+  const YAML::Node emg =
+      r.section(root, "emg", "emg",
+                {"channel", "highpass_order", "highpass_hz", "notch_hz", "notch_q", "lowpass_order",
+                 "lowpass_hz", "mvc", "mvc_window_s"});
   r.get(emg, "channel", "emg", &cfg.channel, "a string");
   r.integer(emg, "highpass_order", "emg", &cfg.emg.highpass_order);
   r.number(emg, "highpass_hz", "emg", &cfg.emg.highpass_hz);
@@ -190,6 +191,18 @@ RunConfig load_run_config(const std::string& path) {
       r.number(emg, "mvc", "emg", &cfg.emg.mvc);
       cfg.calibrate_mvc = false;
     }
+  }
+  if (emg && emg["mvc_window_s"]) {
+    const YAML::Node w = emg["mvc_window_s"];
+    try {
+      if (!w.IsSequence() || w.size() != 2) throw YAML::BadConversion(w.Mark());
+      cfg.mvc_window_start_s = w[0].as<double>();
+      cfg.mvc_window_end_s = w[1].as<double>();
+    } catch (const YAML::BadConversion&) {
+      r.fail(w, "'emg.mvc_window_s' must be [start, end] in seconds");
+    }
+    if (!(cfg.mvc_window_end_s > cfg.mvc_window_start_s && cfg.mvc_window_start_s >= 0))
+      r.fail(w, "'emg.mvc_window_s' must have 0 <= start < end (s)");
   }
   // Validator names for the same keys, so their messages find the line.
   for (const auto& [k, alias] :

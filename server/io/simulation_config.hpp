@@ -18,6 +18,8 @@ struct RunConfig {
   EmgFilterParams emg;
   bool calibrate_mvc = true;         ///< emg.mvc: calibrate (peak envelope of the recording)
   std::string channel;               ///< emg.channel; empty: the recording's first
+  double mvc_window_start_s = 0;     ///< emg.mvc_window_s[0]: calibration window start (s)
+  double mvc_window_end_s = 1e300;   ///< emg.mvc_window_s[1]; past the end: to the end
   double surface_rate_hz = 30;       ///< output.surface_rate_hz: .vtu frames per simulated second
   std::map<std::string, int> lines;  ///< key path -> line, for messages
 

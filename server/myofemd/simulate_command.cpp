@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -41,7 +42,17 @@ void run_simulate(const SimulateOptions& o) {
   } catch (const std::invalid_argument& e) {
     cfg.fail(e);
   }
-  if (cfg.calibrate_mvc) cfg.emg.mvc = calibrate_mvc(cfg.emg, fs_emg, emg, 0, emg.size());
+  if (cfg.calibrate_mvc) {
+    // The window in recording time, clipped to the recording.
+    const auto index = [&](double t) {
+      const double i = std::max(0.0, (t - rec.start_time_s) * fs_emg);
+      return static_cast<size_t>(std::min<double>(i, static_cast<double>(emg.size())));
+    };
+    const size_t begin = index(cfg.mvc_window_start_s), end = index(cfg.mvc_window_end_s);
+    if (begin >= end)
+      throw std::runtime_error(cfg.path + ": emg.mvc_window_s lies outside the recording " + o.emg);
+    cfg.emg.mvc = calibrate_mvc(cfg.emg, fs_emg, emg, begin, end);
+  }
   if (!(cfg.emg.mvc > 0))
     throw std::runtime_error(o.emg + ": channel '" + channel_name +
                              "' is flat: no MVC can be calibrated from it");

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fem/implicit_euler.hpp"
+#include "sim/muscle_simulator.hpp"
 #include "sim/paper_muscle.hpp"
 #include "support/malloc_counter.hpp"
 
@@ -48,6 +49,14 @@ TEST(StepAllocation, ThousandStepsWithFactorPreconditionedCgAllocateNothing) {
 
 TEST(StepAllocation, RefactoringEveryStepAllocatesNothing) {
   EXPECT_EQ(allocations_over_steps(SolverKind::kCholmod, 20), 0);
+}
+
+TEST(StepAllocation, MuscleSimulatorStepWithFibersAllocatesNothing) {
+  MuscleSimulator sim({});
+  for (int k = 0; k < 5; ++k) sim.step(0.5);
+  test::MallocCounter counter;
+  for (int k = 0; k < 300; ++k) sim.step(k % 100 < 50 ? 1.0 : 0.0);
+  EXPECT_EQ(counter.count(), 0);
 }
 
 }  // namespace
