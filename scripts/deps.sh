@@ -26,13 +26,14 @@ myofem_install_deps() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
-# Configures build/ (Release, warnings as errors when MYOFEM_WERROR=ON) and builds the given
+# Configures build/ (Release, warnings as errors unless MYOFEM_WERROR=OFF: the demo and the
+# tests share one configuration, so switching between them does not rebuild) and builds the given
 # targets (all when none).
 myofem_build() {
   local root
   root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
   cmake -S "$root" -B "$root/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-    -DMYOFEM_WERROR="${MYOFEM_WERROR:-OFF}" >/dev/null
+    -DMYOFEM_WERROR="${MYOFEM_WERROR:-ON}" >/dev/null
   local targets=()
   for t in "$@"; do targets+=(--target "$t"); done
   cmake --build "$root/build" -j "$(nproc)" "${targets[@]}"

@@ -18,7 +18,7 @@ namespace myofem {
 
 /// Materials of the mesh's regions.
 struct RegionMaterials {
-  Material muscle;                                                  ///< region 1
+  Material muscle{};                                                ///< region 1
   Material tendon{.youngs_modulus = 400e6, .poisson_ratio = 0.45};  ///< region 2
   const Material& of(Region r) const { return r == Region::kTendon ? tendon : muscle; }
 };

@@ -10,7 +10,7 @@
 namespace myofem {
 
 struct HillMuscleTendonParams {
-  HillParams hill;
+  HillParams hill{};
   double optimal_length = 0.10;       ///< L_opt (m): the paper's 10 cm contractile length
   double tendon_slack_length = 0.12;  ///< L_ts (m): the paper's two 6 cm tendons
   double tendon_stiffness = 2.6e5;    ///< k_t (N/m): E A / L_ts of the 3D tendons,

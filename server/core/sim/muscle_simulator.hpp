@@ -18,16 +18,16 @@ enum class ActivationModel { kFirstOrder, kNeural };
 struct SimulatorConfig {
   int refine = 1;      ///< mesh refinement of the paper muscle
   double step = 1e-3;  ///< h (s)
-  FemOptions fem;      ///< rotation, mass, damping, gravity
+  FemOptions fem{};    ///< rotation, mass, damping, gravity
   RegionMaterials materials = paper_materials();
   SolverKind solver = SolverKind::kPcgFactor;
-  StepperOptions stepper;
-  HillParams hill;
+  StepperOptions stepper{};
+  HillParams hill{};
   double optimal_length_ratio = 1.0;  ///< fibers' optimal length / rest length
   bool fiber_jacobian = true;         ///< add the fibers' Jacobian to the implicit step
   ActivationModel activation = ActivationModel::kFirstOrder;
-  FirstOrderActivationParams first_order;
-  NeuralActivationParams neural;
+  FirstOrderActivationParams first_order{};
+  NeuralActivationParams neural{};
 };
 
 /// What one step produced (SI units).
