@@ -8,8 +8,6 @@
 
 namespace myofem {
 
-namespace {
-
 double max_belly_radius(const MuscleSimulator& sim) {
   const FusiformMuscle& m = sim.muscle().muscle;
   double r = 0;
@@ -18,8 +16,6 @@ double max_belly_radius(const MuscleSimulator& sim) {
       r = std::max(r, sim.state().x.col(m.node(s, p)).head<2>().norm());
   return r;
 }
-
-}  // namespace
 
 SettledPoint settle(MuscleSimulator& sim, double activation, double max_time) {
   sim.set_activation_override(activation);

@@ -26,6 +26,9 @@ struct SettledPoint {
   bool settled = false;          ///< the force stopped changing (else: no equilibrium reached)
 };
 
+/// Largest distance (m) of a belly node from the muscle axis in sim's current state.
+double max_belly_radius(const MuscleSimulator& sim);
+
 /// Settles `sim` at a constant activation: steps until the tendon force changes by less than
 /// 1e-4 N per step for 20 steps, or `max_time` (s) has passed.
 SettledPoint settle(MuscleSimulator& sim, double activation, double max_time = 3.0);

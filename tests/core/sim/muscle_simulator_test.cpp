@@ -4,22 +4,14 @@
 
 #include <cmath>
 
+#include "sim/paper_experiments.hpp"
+
 namespace myofem {
 namespace {
 
-// Largest distance (m) of a belly node from the muscle axis.
-double belly_radius(const MuscleSimulator& sim) {
-  const FusiformMuscle& m = sim.muscle().muscle;
-  double r = 0;
-  for (int s = m.first_belly_section; s <= m.last_belly_section; ++s)
-    for (int p = 0; p < m.points_per_section; ++p)
-      r = std::max(r, sim.state().x.col(m.node(s, p)).head<2>().norm());
-  return r;
-}
-
 TEST(MuscleSimulator, IsometricContractionPullsOnTheTendonsAndSwellsTheBelly) {
   MuscleSimulator sim({});
-  const double r0 = belly_radius(sim);
+  const double r0 = max_belly_radius(sim);
   for (int k = 0; k < 400; ++k) ASSERT_TRUE(sim.step(1.0).report.ok) << k;
   const MuscleOutputs& out = sim.outputs();
   EXPECT_GT(out.activation, 0.99);
@@ -31,7 +23,7 @@ TEST(MuscleSimulator, IsometricContractionPullsOnTheTendonsAndSwellsTheBelly) {
   EXPECT_LT(out.force, out.contractile_force);
   // Shortening fibers, swelling belly, nearly conserved volume (nu = 0.45).
   EXPECT_LT(out.fibers.strain_mean, 0.0);
-  EXPECT_GT(belly_radius(sim), r0);
+  EXPECT_GT(max_belly_radius(sim), r0);
   EXPECT_NEAR(out.volume_ratio, 1.0, 0.02);
 }
 
