@@ -24,6 +24,7 @@ fem:
   gravity: [0, -9.81, 0]    # m/s^2, across the muscle's axis (+z)
   solver: pcg-factor        # pcg-factor | cholmod | pcg-jacobi
   newton_iterations: 0
+  refresh_iterations: 4     # refactor the CG preconditioner when a solve needs more
 
 fiber:
   max_isometric_force: 1000 # N, F0 (the paper)

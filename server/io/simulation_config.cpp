@@ -130,7 +130,7 @@ RunConfig load_run_config(const std::string& path) {
   const YAML::Node fem =
       r.section(root, "fem", "fem",
                 {"step_s", "rotation", "mass", "rayleigh_mass", "rayleigh_stiffness", "gravity",
-                 "solver", "newton_iterations"});
+                 "solver", "newton_iterations", "refresh_iterations"});
   r.number(fem, "step_s", "fem", &sim.step);
   if (fem && fem["rotation"]) {
     const std::string rot = r.choice(fem, "rotation", "fem", "qr", {"qr", "polar", "none"});
@@ -159,6 +159,7 @@ RunConfig load_run_config(const std::string& path) {
     sim.solver = solver_kind_from_string(
         r.choice(fem, "solver", "fem", "pcg-factor", {"cholmod", "pcg-factor", "pcg-jacobi"}));
   r.integer(fem, "newton_iterations", "fem", &sim.stepper.newton_iterations);
+  r.integer(fem, "refresh_iterations", "fem", &sim.pcg.refresh_iterations);
 
   const YAML::Node fiber =
       r.section(root, "fiber", "fiber",
@@ -255,6 +256,9 @@ RunConfig load_run_config(const std::string& path) {
       throw std::invalid_argument("fem.rayleigh_stiffness: must be >= 0 (s)");
     if (sim.stepper.newton_iterations < 0 || sim.stepper.newton_iterations > 50)
       throw std::invalid_argument("fem.newton_iterations: accepted range is 0..50");
+    if (sim.pcg.refresh_iterations < 1)
+      throw std::invalid_argument("fem.refresh_iterations = " +
+                                  std::to_string(sim.pcg.refresh_iterations) + ": must be >= 1");
     validate_hill(sim.hill, "fiber");
     if (!(sim.optimal_length_ratio > 0.5 && sim.optimal_length_ratio < 2))
       throw std::invalid_argument("fiber.optimal_length_ratio: accepted range is (0.5, 2)");

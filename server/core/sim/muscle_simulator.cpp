@@ -40,7 +40,7 @@ MuscleSimulator::MuscleSimulator(const SimulatorConfig& config)
       fibers_(),
       muscle_(build(config, &fibers_)),
       stepper_(std::make_unique<ImplicitEulerStepper>(
-          *muscle_.model, make_linear_solver(config.solver), config.stepper)),
+          *muscle_.model, make_linear_solver(config.solver, config.pcg), config.stepper)),
       activation_(make_activation(config)),
       state_(FemState::at_rest(*muscle_.model)),
       no_external_(Eigen::Matrix3Xd::Zero(3, muscle_.model->node_count())),

@@ -21,6 +21,12 @@ struct SimulatorConfig {
   FemOptions fem{};    ///< rotation, mass, damping, gravity
   RegionMaterials materials = paper_materials();
   SolverKind solver = SolverKind::kPcgFactor;
+  /// Refresh the factor preconditioner past 4 CG iterations: the fibers' Jacobian (its
+  /// force-velocity damping) moves the system far from the rest state as activation changes.
+  /// Measured on the bundled recording (6 s): 4.11 iterations and 4 refactorisations per
+  /// 6000 steps at the solver's default 12, 2.59 and 14 at 4, about 1.04 vs 0.69 ms of solve
+  /// per step.
+  PcgOptions pcg{.refresh_iterations = 4};
   StepperOptions stepper{};
   HillParams hill{};
   double optimal_length_ratio = 1.0;  ///< fibers' optimal length / rest length
