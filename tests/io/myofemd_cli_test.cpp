@@ -20,7 +20,11 @@ std::string myofemd() {
 }
 
 int run(const std::string& args, std::string* output = nullptr) {
-  const fs::path log = fs::temp_directory_path() / "myofemd_cli_test.log";
+  // One log per test: ctest runs tests in parallel.
+  const fs::path log =
+      fs::temp_directory_path() /
+      ("myofemd_cli_" +
+       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".log");
   const int rc = std::system((myofemd() + " " + args + " > " + log.string() + " 2>&1").c_str());
   if (output) {
     std::stringstream s;
