@@ -27,17 +27,6 @@ double peak_rss_mb() {
   return 0;
 }
 
-void contraction(const PaperMuscle& p, const Eigen::Matrix3Xd& x, double f, Eigen::Matrix3Xd* ext) {
-  const FusiformMuscle& m = p.muscle;
-  ext->setZero();
-  for (int i = 0; i < m.points_per_section; ++i) {
-    const int a = m.node(m.first_belly_section, i), b = m.node(m.last_belly_section, i);
-    const Eigen::Vector3d dir = (x.col(b) - x.col(a)).normalized();
-    ext->col(a) += f / m.points_per_section * dir;
-    ext->col(b) -= f / m.points_per_section * dir;
-  }
-}
-
 void run_steps(benchmark::State& state, int refine, SolverKind solver, RotationMethod rotation) {
   PaperMuscle p = make_paper_muscle(refine, {.rotation = rotation});
   ImplicitEulerStepper stepper(*p.model, make_linear_solver(solver, {.max_iterations = 20000}));
@@ -48,7 +37,7 @@ void run_steps(benchmark::State& state, int refine, SolverKind solver, RotationM
   double iterations = 0, worst = 0, refactors = 0;
   auto step = [&] {
     const double t = k * h;
-    contraction(p, s.x, 500.0 * (1 - std::cos(2 * std::numbers::pi * t)), &ext);
+    set_junction_pulls(p, s.x, 500.0 * (1 - std::cos(2 * std::numbers::pi * t)), &ext);
     const StepReport r = stepper.step(h, ext, &s);
     ++k;
     return r;

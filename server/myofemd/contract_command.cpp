@@ -35,12 +35,10 @@ void run_contract(const ContractOptions& o) {
   fs::create_directories(o.out);
   PaperMuscle p = make_paper_muscle(o.refine);
   const FemModel& model = *p.model;
-  const FusiformMuscle& m = p.muscle;
   ImplicitEulerStepper stepper(model, make_linear_solver(solver_kind_from_string(o.solver)));
   FemState state = FemState::at_rest(model);
   const Surface surface = extract_surface(model.mesh());
   const double v0 = mesh_volume(model.mesh(), model.mesh().rest);
-  const int nf = m.points_per_section;
 
   io::PvdSeries series((fs::path(o.out) / "surface.pvd").string());
   std::ofstream csv(fs::path(o.out) / "state.csv");
@@ -53,13 +51,7 @@ void run_contract(const ContractOptions& o) {
     const double t = k * o.step;
     if (k > 0) {
       const double a = std::clamp(t / o.ramp, 0.0, 1.0);
-      external.setZero();
-      for (int i = 0; i < nf; ++i) {
-        const int na = m.node(m.first_belly_section, i), nb = m.node(m.last_belly_section, i);
-        const Eigen::Vector3d dir = (state.x.col(nb) - state.x.col(na)).normalized();
-        external.col(na) += a * o.max_force / nf * dir;
-        external.col(nb) -= a * o.max_force / nf * dir;
-      }
+      set_junction_pulls(p, state.x, a * o.max_force, &external);
       const StepReport r = stepper.step(o.step, external, &state);
       if (!r.ok)
         throw std::runtime_error("step " + std::to_string(k) + " failed (solver or state)");

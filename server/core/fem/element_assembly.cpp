@@ -2,8 +2,6 @@
 
 #include <Eigen/LU>
 
-#include <utility>
-
 namespace myofem {
 
 ElementAssembly::ElementAssembly(const FemModel& model)
@@ -12,12 +10,12 @@ ElementAssembly::ElementAssembly(const FemModel& model)
       matrix_(model.pattern()),
       batched_(model) {}
 
-int ElementAssembly::element(int e, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v, double c,
-                             double force_scale, bool assemble, double stiffness_scale,
-                             bool geometric) {
+int ElementAssembly::element(int e, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v,
+                             double c) {
+  // The scalar path of the element force, for small subsets (the supports' elements); full
+  // passes go through BatchedElementPass.
   const Tet& t = model_.mesh().tets[e];
   const CorotationalElement& el = model_.elements()[e];
-  // Current edges, deformation gradient and rotation.
   Eigen::Matrix3d ds, vs;
   for (int k = 0; k < 3; ++k) ds.col(k) = x.col(t[k + 1]) - x.col(t[0]);
   const Eigen::Matrix3d F = el.deformation_gradient(ds);
@@ -29,39 +27,7 @@ int ElementAssembly::element(int e, const Eigen::Matrix3Xd& x, const Eigen::Matr
     F_eff.noalias() += c * vs * el.dm_inv;
   }
   const Eigen::Matrix<double, 3, 4> f = el.forces(F_eff, R);
-  for (int k = 0; k < 4; ++k) forces_.col(t[k]) += force_scale * f.col(k);
-
-  if (assemble) {
-    // K_ab = V (lambda r_a r_b^T + mu r_b r_a^T + mu (g_a . g_b) I) [+ V (g_a^T sigma g_b) I],
-    // written out in scalars: this loop is most of the assembly's time.
-    const Eigen::Matrix<double, 3, 4> g = el.gradients();
-    const Eigen::Matrix<double, 3, 4> r = R * g;
-    const double sl = stiffness_scale * el.volume * el.lambda;
-    const double sm = stiffness_scale * el.volume * el.mu;
-    Eigen::Matrix4d diag = sm * (g.transpose() * g);
-    if (geometric) diag += (stiffness_scale * el.volume) * g.transpose() * el.stress(F, R) * g;
-    double* values = matrix_.values().data();
-    for (int k = 0; k < 10; ++k) {
-      const int slot = model_.block_slot(e, k);
-      if (slot < 0) continue;
-      // A transposed slot receives K_ab^T = K_ba: swap the pair instead of the block.
-      int a = kTetBlockPairs[k][0], b = kTetBlockPairs[k][1];
-      if (slot & 1) std::swap(a, b);
-      const double* ra = r.col(a).data();
-      const double* rb = r.col(b).data();
-      double* out = values + 9 * (slot >> 1);
-      for (int i = 0; i < 3; ++i) {
-        const double lai = sl * ra[i], mbi = sm * rb[i];
-        out[3 * i + 0] += lai * rb[0] + mbi * ra[0];
-        out[3 * i + 1] += lai * rb[1] + mbi * ra[1];
-        out[3 * i + 2] += lai * rb[2] + mbi * ra[2];
-      }
-      const double d = diag(a, b);
-      out[0] += d;
-      out[4] += d;
-      out[8] += d;
-    }
-  }
+  for (int k = 0; k < 4; ++k) forces_.col(t[k]) += f.col(k);
   return F.determinant() <= 0.0 ? 1 : 0;
 }
 
@@ -87,7 +53,7 @@ int ElementAssembly::run_subset(const std::vector<int>& elements, const Eigen::M
                                 const Eigen::Matrix3Xd* v, double c) {
   forces_.setZero();
   int inverted = 0;
-  for (int e : elements) inverted += element(e, x, v, c, 1.0, false, 0.0, false);
+  for (int e : elements) inverted += element(e, x, v, c);
   return inverted;
 }
 

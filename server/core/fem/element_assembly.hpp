@@ -49,8 +49,7 @@ class ElementAssembly {
   BlockSparseMatrix& matrix() { return matrix_; }
 
  private:
-  int element(int e, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v, double c,
-              double force_scale, bool assemble, double stiffness_scale, bool geometric);
+  int element(int e, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v, double c);
 
   const FemModel& model_;
   Eigen::Matrix3Xd forces_;

@@ -9,6 +9,19 @@ RegionMaterials paper_materials() {
   };
 }
 
+void set_junction_pulls(const PaperMuscle& p, const Eigen::Matrix3Xd& x, double force,
+                        Eigen::Matrix3Xd* external) {
+  const FusiformMuscle& m = p.muscle;
+  external->setZero();
+  const double each = force / m.points_per_section;
+  for (int i = 0; i < m.points_per_section; ++i) {
+    const int a = m.node(m.first_belly_section, i), b = m.node(m.last_belly_section, i);
+    const Eigen::Vector3d dir = (x.col(b) - x.col(a)).normalized();
+    external->col(a) += each * dir;
+    external->col(b) -= each * dir;
+  }
+}
+
 PaperMuscle make_paper_muscle(int refine, const FemOptions& options,
                               const RegionMaterials& materials) {
   PaperMuscle p;

@@ -25,6 +25,13 @@ struct PaperMuscle {
   std::unique_ptr<FemModel> model;
 };
 
+/// Sets `external` (3 x nodes, N) to 61 equal pulls, totalling `force` (N), between each section
+/// point of the belly's two junction sections along the line joining them at positions `x`:
+/// the fibers' load on the mesh without force-length or force-velocity scaling (used by
+/// `myofemd contract`, the step benchmark and FEM tests).
+void set_junction_pulls(const PaperMuscle& p, const Eigen::Matrix3Xd& x, double force,
+                        Eigen::Matrix3Xd* external);
+
 /// Builds the set-up on the paper's mesh refined `refine` times (1 = the paper's 7128 tets).
 PaperMuscle make_paper_muscle(int refine = 1, const FemOptions& options = {},
                               const RegionMaterials& materials = paper_materials());

@@ -9,17 +9,9 @@
 namespace myofem {
 namespace {
 
-// Equal and opposite pulls between the belly's two junction sections, one per section point:
-// the load the contractile fibers put on the mesh, at total force `f` (N).
 Eigen::Matrix3Xd contraction_load(const PaperMuscle& p, const Eigen::Matrix3Xd& x, double f) {
-  const FusiformMuscle& m = p.muscle;
-  Eigen::Matrix3Xd ext = Eigen::Matrix3Xd::Zero(3, m.mesh.node_count());
-  for (int i = 0; i < m.points_per_section; ++i) {
-    const int a = m.node(m.first_belly_section, i), b = m.node(m.last_belly_section, i);
-    const Eigen::Vector3d dir = (x.col(b) - x.col(a)).normalized();
-    ext.col(a) += f / m.points_per_section * dir;
-    ext.col(b) -= f / m.points_per_section * dir;
-  }
+  Eigen::Matrix3Xd ext(3, x.cols());
+  set_junction_pulls(p, x, f, &ext);
   return ext;
 }
 
