@@ -37,6 +37,8 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
+find_package(CycloneDDS 0.10 REQUIRED)
+find_package(spdlog REQUIRED)
 
 # SuiteSparse 5.12 ships no CMake package on Debian 12: find CHOLMOD by hand. Its BLAS is the
 # system libblas.so.3, which Debian points at OpenBLAS once libopenblas0 is installed.
@@ -48,6 +50,7 @@ set_target_properties(SuiteSparse::CHOLMOD PROPERTIES
   INTERFACE_INCLUDE_DIRECTORIES ${CHOLMOD_INCLUDE_DIR}
   INTERFACE_LINK_LIBRARIES "${CHOLMOD_LIBRARY};${SUITESPARSECONFIG_LIBRARY}")
 
+add_subdirectory(msgs)
 add_subdirectory(server)
 
 if(MYOFEM_BUILD_TESTS)

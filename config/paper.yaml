@@ -25,6 +25,8 @@ fem:
   solver: pcg-factor        # pcg-factor | cholmod | pcg-jacobi
   newton_iterations: 0
   refresh_iterations: 4     # refactor the CG preconditioner when a solve needs more
+  refresh_lag_steps: 50     # ... and swap the new factor in this many steps later (the daemon
+                            # factorises it on another core meanwhile; 0: at the next step)
 
 fiber:
   max_isometric_force: 1000 # N, F0 (the paper)

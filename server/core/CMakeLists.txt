@@ -51,6 +51,10 @@ add_library(myofem_fiber
 target_link_libraries(myofem_fiber PUBLIC myofem_fem)
 target_link_libraries(myofem_core INTERFACE myofem_fiber)
 
+add_library(myofem_outputs outputs/surface_strain.cpp)
+target_link_libraries(myofem_outputs PUBLIC myofem_fiber)
+target_link_libraries(myofem_core INTERFACE myofem_outputs)
+
 add_library(myofem_sim
   sim/paper_muscle.cpp
   sim/muscle_simulator.cpp

@@ -5,7 +5,8 @@ add_library(myofem_io
   vtk_writer.cpp
   emg_recording.cpp
   synthetic_emg.cpp
-  simulation_config.cpp)
+  simulation_config.cpp
+  daemon_config.cpp)
 target_include_directories(myofem_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(myofem_io PUBLIC myofem_mesh)
 

@@ -5,74 +5,12 @@
 #include <set>
 #include <vector>
 
+#include "io/yaml_reader.hpp"
+
 namespace myofem::io {
 namespace {
 
-class Reader {
- public:
-  Reader(RunConfig* cfg) : cfg_(cfg) {}
-
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& what) const {
-    throw std::runtime_error(cfg_->path + ":" + std::to_string(n.Mark().line + 1) + ": " + what);
-  }
-
-  // A map section: checks its keys against `allowed`.
-  YAML::Node section(const YAML::Node& parent, const std::string& name, const std::string& path,
-                     const std::set<std::string>& allowed) {
-    const YAML::Node n = parent[name];
-    if (!n) return n;
-    if (!n.IsMap()) fail(n, "'" + path + "' must be a map of keys");
-    cfg_->lines[path] = n.Mark().line + 1;
-    for (const auto& kv : n) {
-      const std::string key = kv.first.as<std::string>();
-      if (!allowed.count(key)) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        fail(kv.first, "unknown key '" + path + "." + key + "' (accepted: " + list + ")");
-      }
-      cfg_->lines[path + "." + key] = kv.first.Mark().line + 1;
-    }
-    return n;
-  }
-
-  template <typename T>
-  void get(const YAML::Node& sec, const std::string& key, const std::string& path, T* out,
-           const char* type) {
-    if (!sec || !sec[key]) return;
-    const YAML::Node v = sec[key];
-    try {
-      if (!v.IsScalar()) throw YAML::BadConversion(v.Mark());
-      *out = v.as<T>();
-    } catch (const YAML::BadConversion&) {
-      fail(v, "'" + path + "." + key + "' must be " + type);
-    }
-  }
-  void number(const YAML::Node& s, const std::string& k, const std::string& p, double* out) {
-    get(s, k, p, out, "a number");
-  }
-  void integer(const YAML::Node& s, const std::string& k, const std::string& p, int* out) {
-    get(s, k, p, out, "an integer");
-  }
-  void boolean(const YAML::Node& s, const std::string& k, const std::string& p, bool* out) {
-    get(s, k, p, out, "true or false");
-  }
-  std::string choice(const YAML::Node& s, const std::string& k, const std::string& p,
-                     const std::string& def, const std::set<std::string>& allowed) {
-    std::string v = def;
-    get(s, k, p, &v, "a string");
-    if (!allowed.count(v)) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      fail(s[k], "'" + p + "." + k + "' = '" + v + "': accepted are " + list);
-    }
-    return v;
-  }
-
- private:
-  RunConfig* cfg_;
-};
-
-void read_material(Reader& r, const YAML::Node& mats, const std::string& name, Material* m) {
+void read_material(YamlReader& r, const YAML::Node& mats, const std::string& name, Material* m) {
   const std::string p = "materials." + name;
   const YAML::Node s = r.section(mats, name, p, {"youngs_modulus", "poisson_ratio", "density"});
   r.number(s, "youngs_modulus", p, &m->youngs_modulus);
@@ -105,7 +43,7 @@ RunConfig load_run_config(const std::string& path) {
                              ": YAML syntax: " + e.msg);
   }
   if (!root.IsMap()) throw std::runtime_error(path + ":1: the config must be a map of sections");
-  Reader r(&cfg);
+  YamlReader r(cfg.path, &cfg.lines);
   const std::set<std::string> sections = {"mesh", "materials",  "fem",   "fiber",
                                           "emg",  "activation", "output"};
   for (const auto& kv : root) {
@@ -130,7 +68,7 @@ RunConfig load_run_config(const std::string& path) {
   const YAML::Node fem =
       r.section(root, "fem", "fem",
                 {"step_s", "rotation", "mass", "rayleigh_mass", "rayleigh_stiffness", "gravity",
-                 "solver", "newton_iterations", "refresh_iterations"});
+                 "solver", "newton_iterations", "refresh_iterations", "refresh_lag_steps"});
   r.number(fem, "step_s", "fem", &sim.step);
   if (fem && fem["rotation"]) {
     const std::string rot = r.choice(fem, "rotation", "fem", "qr", {"qr", "polar", "none"});
@@ -160,6 +98,7 @@ RunConfig load_run_config(const std::string& path) {
         r.choice(fem, "solver", "fem", "pcg-factor", {"cholmod", "pcg-factor", "pcg-jacobi"}));
   r.integer(fem, "newton_iterations", "fem", &sim.stepper.newton_iterations);
   r.integer(fem, "refresh_iterations", "fem", &sim.pcg.refresh_iterations);
+  r.integer(fem, "refresh_lag_steps", "fem", &sim.pcg.refresh_lag_solves);
 
   const YAML::Node fiber =
       r.section(root, "fiber", "fiber",
@@ -256,6 +195,10 @@ RunConfig load_run_config(const std::string& path) {
       throw std::invalid_argument("fem.rayleigh_stiffness: must be >= 0 (s)");
     if (sim.stepper.newton_iterations < 0 || sim.stepper.newton_iterations > 50)
       throw std::invalid_argument("fem.newton_iterations: accepted range is 0..50");
+    if (sim.pcg.refresh_lag_solves < 0 || sim.pcg.refresh_lag_solves > 100000)
+      throw std::invalid_argument(
+          "fem.refresh_lag_steps = " + std::to_string(sim.pcg.refresh_lag_solves) +
+          ": accepted 0..100000");
     if (sim.pcg.refresh_iterations < 1)
       throw std::invalid_argument("fem.refresh_iterations = " +
                                   std::to_string(sim.pcg.refresh_iterations) + ": must be >= 1");

@@ -1,8 +1,19 @@
+# The daemon's pieces that tests drive directly: frame checking, queues.
+add_library(myofemd_service STATIC
+  emg_frame_check.cpp
+  realtime.cpp
+  muscle_host.cpp
+  muscle_step_loop.cpp)
+target_include_directories(myofemd_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(myofemd_service PUBLIC myofem_core myofem_io myofem_msgs spdlog::spdlog)
+
 add_executable(myofemd
   main.cpp
   mesh_command.cpp
   contract_command.cpp
   simulate_command.cpp
   synth_emg_command.cpp
-  paper_command.cpp)
-target_link_libraries(myofemd PRIVATE myofem_core myofem_io CLI11::CLI11)
+  paper_command.cpp
+  run_command.cpp)
+target_link_libraries(myofemd PRIVATE myofemd_service CLI11::CLI11)
+target_compile_definitions(myofemd PRIVATE MYOFEM_VERSION="${PROJECT_VERSION}")

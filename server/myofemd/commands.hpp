@@ -25,6 +25,9 @@ void add_synth_emg_command(CLI::App& app);
 /// `myofemd paper --out DIR`: the paper's figures.
 void add_paper_command(CLI::App& app);
 
+/// `myofemd run --config FILE`: the real-time DDS daemon.
+void add_run_command(CLI::App& app);
+
 /// Fig. 6: the recording through the 3D model and the 1D Hill model; each force normalised by
 /// its peak. Writes fig6.csv and fig6.png into *dir when given.
 struct Figure6 {

@@ -1,5 +1,8 @@
 // `myofemd simulate`: an EMG recording through the paper's muscle, as fast as the machine
-// allows, bit-for-bit repeatable.
+// allows, bit-for-bit repeatable. Samples enter the EMG chain rounded to float32, the wire
+// contract's precision (24 bits, more than any EMG converter), and the state is written with
+// 17 significant digits, so a replay of the same file through `myofemd run` gives the same
+// numbers exactly.
 
 #include <unistd.h>
 
@@ -17,6 +20,7 @@
 #include "io/simulation_config.hpp"
 #include "io/vtk_writer.hpp"
 #include "mesh/surface_extraction.hpp"
+#include "sim/emg_step_schedule.hpp"
 #include "sim/muscle_simulator.hpp"
 
 namespace myofem::cli {
@@ -78,12 +82,13 @@ void run_simulate(const SimulateOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   for (long k = 0; k < steps; ++k) {
     // Step k covers (k h, (k + 1) h]: feed the EMG samples up to its end.
-    const double t_end = (k + 1) * h;
-    while (next_sample < emg.size() && next_sample / fs_emg < t_end - 1e-12)
-      u = chain.step(emg[next_sample++]);
+    while (next_sample < emg.size() &&
+           sample_due_before_step_end(static_cast<long>(next_sample), k, fs_emg, h))
+      u = chain.step(static_cast<float>(emg[next_sample++]));  // the wire's precision
     const MuscleOutputs& out = sim.step(u);
     failures += !out.report.ok;
-    std::snprintf(row, sizeof row, "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%.3g\n",
+    std::snprintf(row, sizeof row,
+                  "%.6f,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.3g\n",
                   rec.start_time_s + out.time, out.excitation, out.activation, out.force,
                   out.fibers.strain_mean, out.fibers.strain_min, out.fibers.strain_max,
                   out.fibers.strain_rate_mean, out.volume_ratio, out.contractile_force,

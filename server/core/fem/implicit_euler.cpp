@@ -139,4 +139,12 @@ Eigen::Vector3d ImplicitEulerStepper::reaction_sum(const std::vector<int>& nodes
   return sum_over_fixed(model_, reactions_, nodes);
 }
 
+void ImplicitEulerStepper::reset() {
+  dv_.setZero();
+  dv_prev_.setZero();
+  dv_prev2_.setZero();
+  guess_.setZero();
+  solver_->reset();
+}
+
 }  // namespace myofem

@@ -55,6 +55,9 @@ class ImplicitEulerStepper {
 
   const FemModel& model() const { return model_; }
   LinearSolver& solver() { return *solver_; }
+  /// Forgets the warm-start history and the solver's preconditioner: the next step is solved
+  /// as the first step of a fresh stepper would be (bit for bit).
+  void reset();
 
  private:
   void gather_rhs(double h, const Eigen::Matrix3Xd& external);

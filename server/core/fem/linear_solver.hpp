@@ -28,6 +28,8 @@ class LinearSolver {
   /// @pre analyze() was called with this pattern; b and x of size A.rows().
   virtual SolveReport solve(const BlockSparseMatrix& A, const double* b, double* x) = 0;
   virtual std::string name() const = 0;
+  /// Forgets everything learnt from earlier solves (preconditioners), as if just analysed.
+  virtual void reset() {}
 };
 
 enum class SolverKind {
@@ -44,6 +46,12 @@ struct PcgOptions {
   /// kPcgFactor: refactor the preconditioner on the next solve once a solve needs more than this
   /// many iterations.
   int refresh_iterations = 12;
+  /// kPcgFactor: 0 refactors at the next solve. L > 0 refreshes off the step path: the matrix
+  /// is copied when a solve needs more than refresh_iterations, and the factor of that copy
+  /// replaces the old one exactly L solves later, so the result does not depend on when the
+  /// factorisation ran (another thread: PcgSolver::factorize_pending; else inline at the swap).
+  /// A solve that does not converge with the old factor still refactors at once.
+  int refresh_lag_solves = 0;
 };
 
 /// Builds a solver. @throws std::invalid_argument for non-positive tolerance or iteration limits.

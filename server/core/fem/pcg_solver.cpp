@@ -1,5 +1,7 @@
 #include "fem/pcg_solver.hpp"
 
+#include <algorithm>
+
 #include <Eigen/LU>
 
 namespace myofem {
@@ -18,7 +20,14 @@ void PcgSolver::analyze(const BlockSparseMatrix& A) {
   p_.resize(n);
   ap_.resize(n);
   block_inverse_.resize(A.block_rows());
-  if (kind_ == Preconditioner::kFactor) factor_.analyze(A);
+  if (kind_ == Preconditioner::kFactor) {
+    active().analyze(A);
+    if (options_.refresh_lag_solves > 0) {
+      factors_[1 - active_].analyze(A);
+      snapshot_ = std::make_unique<BlockSparseMatrix>(A);
+    }
+  }
+  refresh_.store(kIdle, std::memory_order_release);
   stale_ = true;
 }
 
@@ -27,16 +36,29 @@ void PcgSolver::prepare(const BlockSparseMatrix& A, SolveReport* report) {
     for (int I = 0; I < A.block_rows(); ++I) block_inverse_[I] = A.block(A.diagonal(I)).inverse();
     return;
   }
+  if (refresh_.load(std::memory_order_acquire) != kIdle && solves_ >= swap_at_)
+    swap_in_refresh(report);
   if (stale_) {
     report->refactored = true;
-    if (!factor_.factorize(A)) report->ok = false;
+    ++inline_refactors_;
+    if (!active().factorize(A)) report->ok = false;
     stale_ = false;
+    if (options_.refresh_lag_solves > 0 && !spare_allocated_) {
+      // The spare's first factorisation allocates its numeric storage: do it here, at start-up,
+      // not at the first deferred refresh in the step loop.
+      // So do the single-precision copy's arrays, built on its first solve.
+      spare_allocated_ = factors_[1 - active_].factorize(A);
+      if (spare_allocated_) {
+        r_.setZero();
+        factors_[1 - active_].solve_single(r_.data(), z_.data());
+      }
+    }
   }
 }
 
 void PcgSolver::apply_preconditioner(const double* r, double* z) {
   if (kind_ == Preconditioner::kFactor) {
-    factor_.solve_single(r, z);
+    active().solve_single(r, z);
     return;
   }
   for (size_t I = 0; I < block_inverse_.size(); ++I) {
@@ -82,6 +104,7 @@ int PcgSolver::iterate(const BlockSparseMatrix& A, const Eigen::Map<const Eigen:
 
 SolveReport PcgSolver::solve(const BlockSparseMatrix& A, const double* b, double* x) {
   SolveReport report;
+  ++solves_;
   const int n = A.rows();
   const Eigen::Map<const Eigen::VectorXd> bv(b, n);
   Eigen::Map<Eigen::VectorXd> xv(x, n);
@@ -96,10 +119,48 @@ SolveReport PcgSolver::solve(const BlockSparseMatrix& A, const double* b, double
     if (!report.ok) return report;
     report.iterations += iterate(A, bv, xv, &report.relative_residual);
   }
-  if (kind_ == Preconditioner::kFactor && report.iterations > options_.refresh_iterations)
-    stale_ = true;
+  if (kind_ == Preconditioner::kFactor && report.iterations > options_.refresh_iterations) {
+    if (options_.refresh_lag_solves <= 0) {
+      stale_ = true;
+    } else if (refresh_.load(std::memory_order_acquire) == kIdle) {
+      std::copy(A.values().begin(), A.values().end(), snapshot_->values().begin());
+      swap_at_ = solves_ + options_.refresh_lag_solves;
+      refresh_.store(kRequested, std::memory_order_release);
+    }
+  }
   report.ok = report.relative_residual <= options_.tolerance;
   return report;
+}
+
+bool PcgSolver::factorize_pending() {
+  int expected = kRequested;
+  if (!refresh_.compare_exchange_strong(expected, kWorking, std::memory_order_acq_rel))
+    return false;
+  // active_ changes only in kReady, so the spare is this thread's until it publishes it.
+  const bool ok = factors_[1 - active_].factorize(*snapshot_);
+  refresh_.store(ok ? kReady : kIdle, std::memory_order_release);
+  return true;
+}
+
+void PcgSolver::swap_in_refresh(SolveReport* report) {
+  factorize_pending();  // no-op unless nobody has started it
+  if (refresh_.load(std::memory_order_acquire) == kWorking) {
+    ++swap_waits_;
+    while (refresh_.load(std::memory_order_acquire) == kWorking) __builtin_ia32_pause();
+  }
+  if (refresh_.load(std::memory_order_acquire) == kReady) {
+    active_ = 1 - active_;
+    ++deferred_swaps_;
+    report->refactored = true;
+  }
+  refresh_.store(kIdle, std::memory_order_release);
+}
+
+void PcgSolver::reset() {
+  while (refresh_.load(std::memory_order_acquire) == kWorking) __builtin_ia32_pause();
+  refresh_.store(kIdle, std::memory_order_release);
+  stale_ = true;
+  solves_ = swap_at_ = 0;
 }
 
 }  // namespace myofem

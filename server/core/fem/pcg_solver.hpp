@@ -1,6 +1,8 @@
 #pragma once
 // Preconditioned conjugate gradient, warm-started from the caller's guess.
 
+#include <atomic>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -26,6 +28,23 @@ class PcgSolver final : public LinearSolver {
   /// Forces a refactorisation of the kFactor preconditioner on the next solve.
   void invalidate_preconditioner() { stale_ = true; }
 
+  /// Deferred refresh (PcgOptions::refresh_lag_solves = L > 0): when a solve needs more than
+  /// refresh_iterations, solve() copies the matrix into a snapshot (no allocation) and raises
+  /// refresh_pending(); another thread may then call factorize_pending(), which touches only
+  /// the snapshot and a spare factor. The L-th solve after the request swaps the fresh factor
+  /// in, factorising it there if no other thread did and waiting if one is at it.
+  /// Thread-safe between one solving thread and one factorising thread.
+  bool refresh_pending() const { return refresh_.load(std::memory_order_acquire) == kRequested; }
+  /// Factorises the pending snapshot into the spare factor; returns false when none was
+  /// pending. A snapshot that is not positive definite is dropped (the old factor stays).
+  bool factorize_pending();
+  void reset() override;
+  /// Factors swapped in by deferred refreshes, refactorisations done inside solve(), and swaps
+  /// that had to wait for the other thread.
+  long deferred_refreshes() const { return deferred_swaps_; }
+  long inline_refactors() const { return inline_refactors_; }
+  long swap_waits() const { return swap_waits_; }
+
  private:
   void prepare(const BlockSparseMatrix& A, SolveReport* report);
   void apply_preconditioner(const double* r, double* z);
@@ -35,8 +54,18 @@ class PcgSolver final : public LinearSolver {
 
   Preconditioner kind_;
   PcgOptions options_;
-  CholmodFactor factor_;
+  enum : int { kIdle, kRequested, kWorking, kReady };
+  void swap_in_refresh(SolveReport* report);
+  CholmodFactor& active() { return factors_[active_]; }
+
+  CholmodFactor factors_[2];  // the active one and, with deferred refresh, the spare
+  int active_ = 0;
   bool stale_ = true;
+  bool spare_allocated_ = false;
+  std::unique_ptr<BlockSparseMatrix> snapshot_;
+  std::atomic<int> refresh_{kIdle};
+  long solves_ = 0, swap_at_ = 0;
+  long deferred_swaps_ = 0, inline_refactors_ = 0, swap_waits_ = 0;
   std::vector<Eigen::Matrix3d> block_inverse_;
   Eigen::VectorXd r_, z_, p_, ap_;
 };

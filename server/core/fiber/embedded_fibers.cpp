@@ -72,6 +72,7 @@ EmbeddedFibers::EmbeddedFibers(const TetMesh& mesh,
     elements_per_fiber_ =
         std::max<int>(elements_per_fiber_, static_cast<int>(fibers[f].size()) - 1);
   }
+  element_strain_.assign(elements_.size(), 0.0);
   set_optimal_length_ratio(ratio);
 }
 
@@ -150,6 +151,11 @@ Eigen::Matrix3Xd EmbeddedFibers::point_positions(const Eigen::Matrix3Xd& x) cons
   return out;
 }
 
+Eigen::Vector3d EmbeddedFibers::element_rest_midpoint(const TetMesh& mesh, int k) const {
+  const Element& el = elements_[k];
+  return 0.5 * (at(points_[el.p], mesh.rest) + at(points_[el.q], mesh.rest));
+}
+
 void EmbeddedFibers::contribute(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v,
                                 double force_scale, double kv_scale, double k_scale, double d_scale,
                                 Eigen::Matrix3Xd* forces, BlockSparseMatrix* matrix) {
@@ -169,6 +175,7 @@ void EmbeddedFibers::contribute(const Eigen::Matrix3Xd& x, const Eigen::Matrix3X
     const double rate = u.dot(dv) / el.optimal_length;
     const double fl = force_length(hill_, eps), fv = force_velocity(hill_, rate);
     const double F = activation_ * fl * fv * f_unit;
+    element_strain_[k] = eps;
     sum_e += eps;
     sum_rate += rate;
     min_e = std::min(min_e, eps);

@@ -62,6 +62,10 @@ class EmbeddedFibers final : public ForceField {
   double axial_force() const { return axial_force_; }
   void set_axis(const Eigen::Vector3d& axis) { axis_ = axis.normalized(); }
 
+  /// Contractile strain (unitless) of every element at the last contribute().
+  const std::vector<double>& element_strains() const { return element_strain_; }
+  /// Rest midpoint (m) of element k.
+  Eigen::Vector3d element_rest_midpoint(const TetMesh& mesh, int k) const;
   int fiber_count() const { return fiber_count_; }
   int element_count() const { return static_cast<int>(elements_.size()); }
   const HillParams& hill() const { return hill_; }
@@ -95,6 +99,7 @@ class EmbeddedFibers final : public ForceField {
   std::vector<MatrixEntry> entries_;
   std::vector<char> last_of_fiber_;  // per element: the fiber's last
   FiberStats stats_;
+  std::vector<double> element_strain_;
   double contractile_force_ = 0, axial_force_ = 0;
   Eigen::Vector3d axis_ = Eigen::Vector3d::UnitZ();
 };

@@ -75,7 +75,8 @@ const MuscleOutputs& MuscleSimulator::step(double excitation) {
     ++failures_;
     state_ = FemState::at_rest(*muscle_.model);
   }
-  out_.force = stepper_->reaction_sum(muscle_.distal_end).z();
+  out_.force_vector = stepper_->reaction_sum(muscle_.distal_end);
+  out_.force = out_.force_vector.z();
   out_.contractile_force = fibers_->contractile_force();
   out_.axial_fiber_force = fibers_->axial_force();
   out_.fibers = fibers_->stats();
@@ -86,6 +87,7 @@ const MuscleOutputs& MuscleSimulator::step(double excitation) {
 void MuscleSimulator::reset() {
   state_ = FemState::at_rest(*muscle_.model);
   std::visit([](auto& a) { a.reset(); }, activation_);
+  stepper_->reset();
   time_ = 0;
   out_ = {};
 }

@@ -26,7 +26,10 @@ struct SimulatorConfig {
   /// Measured on the bundled recording (6 s): 4.11 iterations and 4 refactorisations per
   /// 6000 steps at the solver's default 12, 2.59 and 14 at 4, about 1.04 vs 0.69 ms of solve
   /// per step.
-  PcgOptions pcg{.refresh_iterations = 4};
+  /// The refreshed factor replaces the old one 50 solves after the request (refresh_lag_solves),
+  /// so a real-time host factorises it on another core while the muscle steps on, with the
+  /// same result as the offline runner, which factorises it at the swap.
+  PcgOptions pcg{.refresh_iterations = 4, .refresh_lag_solves = 50};
   StepperOptions stepper{};
   HillParams hill{};
   double optimal_length_ratio = 1.0;  ///< fibers' optimal length / rest length
@@ -38,10 +41,11 @@ struct SimulatorConfig {
 
 /// What one step produced (SI units).
 struct MuscleOutputs {
-  double time = 0;               ///< s, end of the step
-  double excitation = 0;         ///< unitless
-  double activation = 0;         ///< unitless
-  double force = 0;              ///< N: axial reaction at the distal fixed end (tendon force)
+  double time = 0;        ///< s, end of the step
+  double excitation = 0;  ///< unitless
+  double activation = 0;  ///< unitless
+  double force = 0;       ///< N: axial reaction at the distal fixed end (tendon force)
+  Eigen::Vector3d force_vector = Eigen::Vector3d::Zero();  ///< N: that end's whole reaction
   double contractile_force = 0;  ///< N: the fibers' force, sum of Fce / elements per fiber
   double axial_fiber_force = 0;  ///< N: the same, of the components along the muscle axis
   FiberStats fibers;             ///< contractile strain (unitless) and rate (1/s)
@@ -58,8 +62,16 @@ class MuscleSimulator {
   /// NaN or inverted elements) resets the state to rest and is reported in outputs.report.
   const MuscleOutputs& step(double excitation);
 
-  /// Back to rest: positions, velocities, activation, time.
+  /// Back to rest: positions, velocities, activation, time, and the solver's warm start and
+  /// preconditioner, so that the next steps repeat those of a fresh simulator exactly.
   void reset();
+
+  /// Advances the clock by `steps` steps without simulating them (a real-time host catching
+  /// up: the state and activation stay as they are).
+  void skip(long steps) { time_ += static_cast<double>(steps) * config_.step; }
+
+  /// The implicit step's linear solver (a real-time host drives PcgSolver's deferred refresh).
+  LinearSolver& linear_solver() { return stepper_->solver(); }
 
   /// Overrides the activation (unitless, [0, 1]) for the next steps (tests, Fig. 3-5); a
   /// negative value returns to the activation dynamics.

@@ -1,0 +1,11 @@
+# The wire contract: IDL compiled by Cyclone's idlc into C types, and the RAII layer over the
+# Cyclone DDS C API. Nothing else in myofem calls dds_*.
+idlc_generate(TARGET myofem_msg_types
+  FILES
+    idl/EmgFrame.idl idl/EmgStreamInfo.idl idl/MuscleInfo.idl idl/MuscleState.idl
+    idl/SurfaceTopology.idl idl/SurfaceFrame.idl idl/ServerStatus.idl idl/Command.idl
+  WARNINGS no-implicit-extensibility)
+
+add_library(myofem_msgs STATIC dds.cpp topics.cpp)
+target_include_directories(myofem_msgs PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(myofem_msgs PUBLIC myofem_msg_types CycloneDDS::ddsc)

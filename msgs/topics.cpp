@@ -1,0 +1,43 @@
+#include "msgs/topics.hpp"
+
+namespace myofem::msgs {
+
+bool valid_name(std::string_view name) {
+  if (name.empty() || name.size() > 64) return false;
+  for (const char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '_' || c == '-';
+    if (!ok) return false;
+  }
+  // "emg" and "muscles" are the contract's own path elements under rt/myofem/.
+  return name != "emg" && name != "muscles";
+}
+
+std::string emg_topic(std::string_view s) { return "rt/myofem/emg/" + std::string(s); }
+std::string emg_info_topic(std::string_view s) { return emg_topic(s) + "/info"; }
+std::string state_topic(std::string_view m) { return "rt/myofem/" + std::string(m) + "/state"; }
+std::string topology_topic(std::string_view m) {
+  return "rt/myofem/" + std::string(m) + "/mesh_topology";
+}
+std::string mesh_topic(std::string_view m) { return "rt/myofem/" + std::string(m) + "/mesh"; }
+std::string status_topic(std::string_view m) { return "rt/myofem/" + std::string(m) + "/status"; }
+std::string command_topic(std::string_view m) { return "rt/myofem/" + std::string(m) + "/command"; }
+std::string reply_topic(std::string_view m) {
+  return "rt/myofem/" + std::string(m) + "/command_reply";
+}
+
+const char* run_state_name(myofem_msg_dds__RunState_ s) {
+  switch (s) {
+    case myofem_msg_dds__RUNNING:
+      return "running";
+    case myofem_msg_dds__EMG_STALE:
+      return "emg-stale";
+    case myofem_msg_dds__PAUSED:
+      return "paused";
+    case myofem_msg_dds__FAULT:
+      return "fault";
+  }
+  return "unknown";
+}
+
+}  // namespace myofem::msgs

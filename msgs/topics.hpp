@@ -1,0 +1,63 @@
+#pragma once
+// The wire contract's topic names and the C types that travel on them (DESIGN.md's table).
+
+#include <string>
+#include <string_view>
+
+#include "Command.h"
+#include "EmgFrame.h"
+#include "EmgStreamInfo.h"
+#include "MuscleInfo.h"
+#include "MuscleState.h"
+#include "ServerStatus.h"
+#include "SurfaceFrame.h"
+#include "SurfaceTopology.h"
+#include "msgs/dds.hpp"
+
+namespace myofem::msgs {
+
+using EmgFrame = myofem_msg_dds__EmgFrame_;
+using EmgStreamInfo = myofem_msg_dds__EmgStreamInfo_;
+using HostedMuscle = myofem_msg_dds__HostedMuscle_;
+using MuscleInfo = myofem_msg_dds__MuscleInfo_;
+using MuscleState = myofem_msg_dds__MuscleState_;
+using SurfaceTopology = myofem_msg_dds__SurfaceTopology_;
+using SurfaceFrame = myofem_msg_dds__SurfaceFrame_;
+using ServerStatus = myofem_msg_dds__ServerStatus_;
+using RejectCounts = myofem_msg_dds__RejectCounts_;
+using Command = myofem_msg_dds__Command_;
+using CommandReply = myofem_msg_dds__CommandReply_;
+
+#define MYOFEM_TOPIC_TRAITS(T)                                                                \
+  template <>                                                                                 \
+  struct TopicTraits<myofem_msg_dds__##T> {                                                   \
+    static const dds_topic_descriptor_t* descriptor() { return &myofem_msg_dds__##T##_desc; } \
+  };
+MYOFEM_TOPIC_TRAITS(EmgFrame_)
+MYOFEM_TOPIC_TRAITS(EmgStreamInfo_)
+MYOFEM_TOPIC_TRAITS(MuscleInfo_)
+MYOFEM_TOPIC_TRAITS(MuscleState_)
+MYOFEM_TOPIC_TRAITS(SurfaceTopology_)
+MYOFEM_TOPIC_TRAITS(SurfaceFrame_)
+MYOFEM_TOPIC_TRAITS(ServerStatus_)
+MYOFEM_TOPIC_TRAITS(Command_)
+MYOFEM_TOPIC_TRAITS(CommandReply_)
+#undef MYOFEM_TOPIC_TRAITS
+
+/// True for a name usable as a <muscle> or <stream> path element: 1..64 of [A-Za-z0-9_-].
+bool valid_name(std::string_view name);
+
+std::string emg_topic(std::string_view stream);       ///< rt/myofem/emg/<stream>
+std::string emg_info_topic(std::string_view stream);  ///< rt/myofem/emg/<stream>/info
+inline std::string muscles_topic() { return "rt/myofem/muscles"; }
+std::string state_topic(std::string_view muscle);     ///< rt/myofem/<muscle>/state
+std::string topology_topic(std::string_view muscle);  ///< rt/myofem/<muscle>/mesh_topology
+std::string mesh_topic(std::string_view muscle);      ///< rt/myofem/<muscle>/mesh
+std::string status_topic(std::string_view muscle);    ///< rt/myofem/<muscle>/status
+std::string command_topic(std::string_view muscle);   ///< rt/myofem/<muscle>/command
+std::string reply_topic(std::string_view muscle);     ///< rt/myofem/<muscle>/command_reply
+
+/// "running", "emg-stale", "paused", "fault".
+const char* run_state_name(myofem_msg_dds__RunState_ s);
+
+}  // namespace myofem::msgs

@@ -1,0 +1,200 @@
+#include "io/daemon_config.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "emg/emg_excitation.hpp"
+#include "io/emg_recording.hpp"
+#include "io/yaml_reader.hpp"
+
+namespace myofem::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string resolve(const std::string& base_file, const std::string& name) {
+  if (name.empty()) return name;
+  const fs::path p(name);
+  return p.is_absolute() ? name
+                         : (fs::path(base_file).parent_path() / p).lexically_normal().string();
+}
+
+bool valid_name(const std::string& s) {
+  if (s.empty() || s.size() > 64 || s == "emg" || s == "muscles") return false;
+  for (const char c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') return false;
+  return true;
+}
+
+// Peak envelope of `channel` over the config's MVC window of a recorded MVC trial.
+double calibrate_from(const MuscleHostConfig& m, const std::string& file) {
+  const EmgRecording rec = read_emg(file);
+  if (std::abs(rec.sample_rate_hz - m.sample_rate_hz) > 1e-9)
+    throw std::runtime_error(file + ": sampled at " + std::to_string(rec.sample_rate_hz) +
+                             " Hz, but muscle '" + m.name + "' expects " +
+                             std::to_string(m.sample_rate_hz) + " Hz");
+  if (m.channel >= static_cast<int>(rec.data.size()))
+    throw std::runtime_error(file + ": has " + std::to_string(rec.data.size()) +
+                             " channels; muscle '" + m.name + "' uses channel " +
+                             std::to_string(m.channel));
+  const std::vector<double>& x = rec.data[m.channel];
+  const auto index = [&](double t) {
+    const double i = std::max(0.0, (t - rec.start_time_s) * rec.sample_rate_hz);
+    return static_cast<size_t>(std::min<double>(i, static_cast<double>(x.size())));
+  };
+  const size_t begin = index(m.run.mvc_window_start_s), end = index(m.run.mvc_window_end_s);
+  if (begin >= end)
+    throw std::runtime_error(m.run.path + ": emg.mvc_window_s lies outside " + file);
+  const double mvc = calibrate_mvc(m.run.emg, rec.sample_rate_hz, x, begin, end);
+  if (!(mvc > 0)) throw std::runtime_error(file + ": channel is flat, no MVC in it");
+  return mvc;
+}
+
+}  // namespace
+
+void DaemonConfig::fail(const std::exception& e) const {
+  const std::string msg = e.what();
+  std::string best;
+  for (const auto& [key, line] : lines)
+    if (key.size() > best.size() && msg.find(key) != std::string::npos) best = key;
+  const int line = best.empty() ? 1 : lines.at(best);
+  throw std::runtime_error(path + ":" + std::to_string(line) + ": " + msg);
+}
+
+DaemonConfig load_daemon_config(const std::string& path) {
+  DaemonConfig cfg;
+  cfg.path = path;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw std::runtime_error(path + ": cannot open for reading");
+  } catch (const YAML::ParserException& e) {
+    throw std::runtime_error(path + ":" + std::to_string(e.mark.line + 1) +
+                             ": YAML syntax: " + e.msg);
+  }
+  if (!root.IsMap()) throw std::runtime_error(path + ":1: the config must be a map of sections");
+  YamlReader r(path, &cfg.lines);
+  const std::set<std::string> sections = {"daemon", "dds", "muscles"};
+  for (const auto& kv : root)
+    if (!sections.count(kv.first.as<std::string>()))
+      r.fail(kv.first, "unknown section '" + kv.first.as<std::string>() +
+                           "' (accepted: daemon, dds, muscles)");
+
+  const YAML::Node d =
+      r.section(root, "daemon", "daemon",
+                {"mesh_rate_hz", "status_rate_hz", "stale_timeout_s", "max_lag_s", "max_gap_s",
+                 "max_frame_samples", "queue_frames", "realtime", "log_level"});
+  r.number(d, "mesh_rate_hz", "daemon", &cfg.mesh_rate_hz);
+  r.number(d, "status_rate_hz", "daemon", &cfg.status_rate_hz);
+  r.number(d, "stale_timeout_s", "daemon", &cfg.stale_timeout_s);
+  r.number(d, "max_lag_s", "daemon", &cfg.max_lag_s);
+  r.number(d, "max_gap_s", "daemon", &cfg.max_gap_s);
+  r.integer(d, "max_frame_samples", "daemon", &cfg.max_frame_samples);
+  r.integer(d, "queue_frames", "daemon", &cfg.queue_frames);
+  r.boolean(d, "realtime", "daemon", &cfg.realtime);
+  if (d && d["log_level"])
+    cfg.log_level = r.choice(d, "log_level", "daemon", "info",
+                             {"trace", "debug", "info", "warn", "error", "off"});
+
+  const YAML::Node dds = r.section(root, "dds", "dds", {"domain_id", "config"});
+  int domain = 0;
+  r.integer(dds, "domain_id", "dds", &domain);
+  r.get(dds, "config", "dds", &cfg.dds_config, "a file name");
+  cfg.dds_config = resolve(path, cfg.dds_config);
+
+  const YAML::Node ms = root["muscles"];
+  if (!ms || !ms.IsSequence() || ms.size() == 0)
+    throw std::runtime_error(path + ":" + std::to_string(ms ? ms.Mark().line + 1 : 1) +
+                             ": 'muscles' must be a list of at least one muscle");
+  cfg.lines["muscles"] = ms.Mark().line + 1;
+  std::set<std::string> names;
+  for (size_t i = 0; i < ms.size(); ++i) {
+    const std::string p = "muscles[" + std::to_string(i) + "]";
+    YAML::Node holder;
+    holder[p] = ms[i];
+    const YAML::Node m = r.section(holder, p, p,
+                                   {"name", "simulation", "emg_stream", "channel", "channel_count",
+                                    "sample_rate_hz", "mvc", "mvc_calibration"});
+    if (!m) r.fail(ms[i], "'" + p + "' must be a map");
+    MuscleHostConfig h;
+    std::string sim = "paper.yaml";
+    r.get(m, "name", p, &h.name, "a string");
+    r.get(m, "simulation", p, &sim, "a file name");
+    r.get(m, "emg_stream", p, &h.emg_stream, "a string");
+    r.integer(m, "channel", p, &h.channel);
+    r.integer(m, "channel_count", p, &h.channel_count);
+    r.number(m, "sample_rate_hz", p, &h.sample_rate_hz);
+    r.number(m, "mvc", p, &h.mvc);
+    r.get(m, "mvc_calibration", p, &h.mvc_calibration, "a file name");
+    if (!valid_name(h.name))
+      r.fail(m["name"] ? m["name"] : ms[i],
+             "'" + p + ".name' = '" + h.name +
+                 "': accepted 1..64 of A-Z a-z 0-9 _ - (not 'emg' or 'muscles')");
+    if (!names.insert(h.name).second)
+      r.fail(m["name"], "'" + p + ".name' = '" + h.name + "' is hosted twice");
+    if (!valid_name(h.emg_stream))
+      r.fail(m["emg_stream"] ? m["emg_stream"] : ms[i],
+             "'" + p + ".emg_stream' = '" + h.emg_stream + "': accepted 1..64 of A-Z a-z 0-9 _ -");
+    h.run = load_run_config(resolve(path, sim));
+    h.mvc_calibration = resolve(path, h.mvc_calibration);
+    try {
+      if (h.channel_count < 1 || h.channel_count > 256)
+        throw std::invalid_argument(p + ".channel_count = " + std::to_string(h.channel_count) +
+                                    ": accepted 1..256");
+      if (h.channel < 0 || h.channel >= h.channel_count)
+        throw std::invalid_argument(p + ".channel = " + std::to_string(h.channel) +
+                                    ": accepted 0.." + std::to_string(h.channel_count - 1));
+      if (!(h.sample_rate_hz >= 100 && h.sample_rate_hz <= 100000))
+        throw std::invalid_argument(p + ".sample_rate_hz = " + std::to_string(h.sample_rate_hz) +
+                                    ": accepted 100..100000 Hz");
+      if (cfg.lines.count(p + ".mvc") && !(h.mvc > 0))
+        throw std::invalid_argument(p + ".mvc = " + std::to_string(h.mvc) + ": must be > 0");
+    } catch (const std::invalid_argument& e) {
+      cfg.fail(e);
+    }
+    try {
+      validate_emg_params(h.run.emg, h.sample_rate_hz, "emg");
+    } catch (const std::invalid_argument& e) {
+      h.run.fail(e);
+    }
+    if (!(h.mvc > 0) && !h.run.calibrate_mvc) h.mvc = h.run.emg.mvc;
+    if (!(h.mvc > 0)) {
+      if (h.mvc_calibration.empty())
+        r.fail(ms[i], "'" + p + "': a live stream cannot calibrate MVC from the whole recording (" +
+                          h.run.path + " says emg.mvc: calibrate): give " + p + ".mvc (V) or " + p +
+                          ".mvc_calibration (a recording of an MVC trial)");
+      h.mvc = calibrate_from(h, h.mvc_calibration);
+    }
+    h.run.emg.mvc = h.mvc;
+    cfg.muscles.push_back(std::move(h));
+  }
+
+  try {
+    if (domain < 0 || domain > 230)
+      throw std::invalid_argument("dds.domain_id = " + std::to_string(domain) +
+                                  ": accepted 0..230");
+    cfg.domain_id = static_cast<uint32_t>(domain);
+    const auto positive = [](const char* key, double v, double lo, double hi, const char* unit) {
+      if (!(v >= lo && v <= hi))
+        throw std::invalid_argument(std::string(key) + " = " + std::to_string(v) + ": accepted " +
+                                    std::to_string(lo) + ".." + std::to_string(hi) + " " + unit);
+    };
+    positive("daemon.mesh_rate_hz", cfg.mesh_rate_hz, 1, 1000, "Hz");
+    positive("daemon.status_rate_hz", cfg.status_rate_hz, 0.1, 100, "Hz");
+    positive("daemon.stale_timeout_s", cfg.stale_timeout_s, 0.01, 60, "s");
+    positive("daemon.max_lag_s", cfg.max_lag_s, 0.005, 60, "s");
+    positive("daemon.max_gap_s", cfg.max_gap_s, 0, 60, "s");
+    positive("daemon.max_frame_samples", cfg.max_frame_samples, 1, 1 << 20, "samples");
+    positive("daemon.queue_frames", cfg.queue_frames, 4, 1 << 16, "frames");
+    if (!cfg.dds_config.empty() && !fs::exists(cfg.dds_config))
+      throw std::invalid_argument("dds.config = " + cfg.dds_config + ": no such file");
+  } catch (const std::invalid_argument& e) {
+    cfg.fail(e);
+  }
+  return cfg;
+}
+
+}  // namespace myofem::io

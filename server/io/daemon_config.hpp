@@ -1,0 +1,55 @@
+#pragma once
+// The YAML configuration of `myofemd run` (config/myofemd.yaml): the muscles a daemon hosts,
+// each with the simulation config that defines it (the same file `myofemd simulate` takes, so
+// live and offline runs share one definition), the EMG stream and channel that drive it, and
+// the daemon's rates, time-model limits and DDS settings. Strict like load_run_config.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "io/simulation_config.hpp"
+
+namespace myofem::io {
+
+struct MuscleHostConfig {
+  std::string name;              ///< the <muscle> of rt/myofem/<muscle>/...
+  RunConfig run;                 ///< muscles[i].simulation: mesh, materials, fibers, filters
+  std::string emg_stream;        ///< the <stream> of rt/myofem/emg/<stream>
+  int channel = 0;               ///< channel index in the stream's frames
+  int channel_count = 1;         ///< channels the stream's frames must carry
+  double sample_rate_hz = 2000;  ///< Hz the stream's frames must carry
+  /// Envelope at MVC (signal units): muscles[i].mvc, else the simulation config's emg.mvc
+  /// when it is a number, else calibrated from `mvc_calibration` (a recording of an MVC trial
+  /// over the simulation config's emg.mvc_window_s).
+  double mvc = 0;
+  std::string mvc_calibration;  ///< resolved path, or empty
+};
+
+struct DaemonConfig {
+  std::string path;
+  std::vector<MuscleHostConfig> muscles;
+  double mesh_rate_hz = 60;      ///< SurfaceFrame_ per second of simulation
+  double status_rate_hz = 2;     ///< ServerStatus_ per wall second
+  double stale_timeout_s = 0.5;  ///< no EMG for this long: step on the wall clock, emg-stale
+  double max_lag_s = 0.1;        ///< behind real time by more than this: skip ahead
+  double max_gap_s = 1.0;        ///< gaps up to this are filled with zeros; longer: restart
+  int max_frame_samples = 8192;  ///< samples per frame (all channels), larger frames rejected
+  int queue_frames = 512;        ///< EMG frames buffered per muscle between DDS and stepping
+  bool realtime = true;          ///< SCHED_FIFO step threads and locked memory when permitted
+  std::string log_level = "info";
+  uint32_t domain_id = 0;  ///< dds.domain_id
+  std::string dds_config;  ///< dds.config: resolved path of a Cyclone XML; empty: none
+  std::map<std::string, int> lines;
+
+  /// Rethrows `e` as "FILE:LINE: message" with the line of the key it names.
+  [[noreturn]] void fail(const std::exception& e) const;
+};
+
+/// Reads the daemon config; relative file names resolve against its folder. Each muscle's
+/// simulation config is read too (its errors name that file). Calibrates MVC from
+/// mvc_calibration recordings.
+/// @throws std::runtime_error "FILE:LINE: ..." naming the key and what is accepted.
+DaemonConfig load_daemon_config(const std::string& path);
+
+}  // namespace myofem::io

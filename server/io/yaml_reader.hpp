@@ -1,0 +1,82 @@
+#pragma once
+// Strict reading of YAML config sections: every key checked against the accepted ones, every
+// value against its type, and every error "FILE:LINE: what" naming the key. Records the line of
+// each key path it sees, so later range checks can name the line too.
+
+#include <yaml-cpp/yaml.h>
+
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace myofem::io {
+
+class YamlReader {
+ public:
+  YamlReader(std::string path, std::map<std::string, int>* lines)
+      : path_(std::move(path)), lines_(lines) {}
+
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& what) const {
+    throw std::runtime_error(path_ + ":" + std::to_string(n.Mark().line + 1) + ": " + what);
+  }
+
+  // A map section: checks its keys against `allowed`.
+  YAML::Node section(const YAML::Node& parent, const std::string& name, const std::string& path,
+                     const std::set<std::string>& allowed) {
+    const YAML::Node n = parent[name];
+    if (!n) return n;
+    if (!n.IsMap()) fail(n, "'" + path + "' must be a map of keys");
+    (*lines_)[path] = n.Mark().line + 1;
+    for (const auto& kv : n) {
+      const std::string key = kv.first.as<std::string>();
+      if (!allowed.count(key)) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        fail(kv.first, "unknown key '" + path + "." + key + "' (accepted: " + list + ")");
+      }
+      (*lines_)[path + "." + key] = kv.first.Mark().line + 1;
+    }
+    return n;
+  }
+
+  template <typename T>
+  void get(const YAML::Node& sec, const std::string& key, const std::string& path, T* out,
+           const char* type) {
+    if (!sec || !sec[key]) return;
+    const YAML::Node v = sec[key];
+    try {
+      if (!v.IsScalar()) throw YAML::BadConversion(v.Mark());
+      *out = v.as<T>();
+    } catch (const YAML::BadConversion&) {
+      fail(v, "'" + path + "." + key + "' must be " + type);
+    }
+  }
+  void number(const YAML::Node& s, const std::string& k, const std::string& p, double* out) {
+    get(s, k, p, out, "a number");
+  }
+  void integer(const YAML::Node& s, const std::string& k, const std::string& p, int* out) {
+    get(s, k, p, out, "an integer");
+  }
+  void boolean(const YAML::Node& s, const std::string& k, const std::string& p, bool* out) {
+    get(s, k, p, out, "true or false");
+  }
+  std::string choice(const YAML::Node& s, const std::string& k, const std::string& p,
+                     const std::string& def, const std::set<std::string>& allowed) {
+    std::string v = def;
+    get(s, k, p, &v, "a string");
+    if (!allowed.count(v)) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      fail(s[k], "'" + p + "." + k + "' = '" + v + "': accepted are " + list);
+    }
+    return v;
+  }
+
+ private:
+  std::string path_;
+  std::map<std::string, int>* lines_;
+};
+
+}  // namespace myofem::io

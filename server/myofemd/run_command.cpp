@@ -1,0 +1,132 @@
+// `myofemd run`: the real-time daemon. Hosts the configured muscles, each driven by its EMG
+// stream over DDS, until SIGINT or SIGTERM.
+
+#include <pthread.h>
+#include <signal.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <memory>
+#include <thread>
+
+#include "commands.hpp"
+#include "doorbell.hpp"
+#include "io/daemon_config.hpp"
+#include "msgs/topics.hpp"
+#include "muscle_host.hpp"
+#include "realtime.hpp"
+
+namespace myofem::cli {
+namespace {
+
+struct RunOptions {
+  std::string config = "config/myofemd.yaml";
+  int domain_id = -1;
+  std::string dds_config;
+  std::string log_level;
+};
+
+// Refactorises the muscles' CG preconditioners beside their step loops (PcgSolver's deferred
+// refresh): the step thread rings, this thread factorises the snapshot on the other core.
+class RefreshWorker {
+ public:
+  explicit RefreshWorker(std::vector<std::unique_ptr<daemon::MuscleHost>>* hosts)
+      : hosts_(hosts), thread_([this] { loop(); }) {}
+  ~RefreshWorker() {
+    stop_ = true;
+    bell_.ring();
+    thread_.join();
+  }
+  daemon::Doorbell* bell() { return &bell_; }
+
+ private:
+  void loop() {
+    while (!stop_) {
+      const uint32_t ticket = bell_.ticket();
+      for (auto& h : *hosts_) h->run_pending_refresh();
+      bell_.wait(ticket, 100'000'000);
+    }
+  }
+  std::vector<std::unique_ptr<daemon::MuscleHost>>* hosts_;
+  daemon::Doorbell bell_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+int run_daemon(const RunOptions& o) {
+  io::DaemonConfig cfg = io::load_daemon_config(o.config);
+  if (o.domain_id >= 0) cfg.domain_id = static_cast<uint32_t>(o.domain_id);
+  if (!o.dds_config.empty()) cfg.dds_config = o.dds_config;
+  spdlog::set_level(spdlog::level::from_str(o.log_level.empty() ? cfg.log_level : o.log_level));
+  spdlog::set_pattern("%Y-%m-%d %H:%M:%S.%e %^%l%$ myofemd: %v");
+
+  // Signals go to the main thread's sigtimedwait only: block them before any thread (DDS's
+  // included) exists, so every thread inherits the mask.
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+
+  if (cfg.realtime) {
+    const std::string why = daemon::lock_memory();
+    if (!why.empty()) spdlog::warn("memory not locked: {}", why);
+  }
+  msgs::Participant participant({cfg.domain_id, cfg.dds_config});
+  std::vector<std::unique_ptr<daemon::MuscleHost>> hosts;
+  RefreshWorker refresh(&hosts);
+  for (const io::MuscleHostConfig& m : cfg.muscles) {
+    spdlog::info("[{}] building from {} (EMG stream '{}', channel {}, {} Hz, MVC {:.6g})", m.name,
+                 m.run.path, m.emg_stream, m.channel, m.sample_rate_hz, m.mvc);
+    hosts.push_back(std::make_unique<daemon::MuscleHost>(m, cfg, participant, refresh.bell()));
+  }
+
+  char host[128] = "localhost";
+  gethostname(host, sizeof host - 1);
+  const std::string id = std::string(host) + ":" + std::to_string(getpid());
+  const std::string version = "myofem " MYOFEM_VERSION;
+  std::vector<msgs::HostedMuscle> listed;
+  for (auto& h : hosts) listed.push_back(h->description());
+  msgs::MuscleInfo info{};
+  info.daemon = msgs::borrow(id);
+  info.version = msgs::borrow(version);
+  info.start_time_ns = daemon::wall_ns();
+  msgs::borrow(info.muscles, listed.data(), listed.size());
+  msgs::Writer<msgs::MuscleInfo> info_writer(participant, msgs::muscles_topic(),
+                                             msgs::QosProfile::kLatchedMany);
+  if (!info_writer.write(info)) throw msgs::DdsError("publishing rt/myofem/muscles", -1);
+
+  for (auto& h : hosts)
+    for (const std::string& w : h->start(cfg.realtime)) spdlog::warn("{}", w);
+  spdlog::info("{} serving {} muscle(s) on DDS domain {}{}", id, hosts.size(), cfg.domain_id,
+               cfg.dds_config.empty() ? "" : " with " + cfg.dds_config);
+
+  int sig = -1;
+  while (sig < 0) {
+    const timespec second{1, 0};
+    sig = sigtimedwait(&stop_signals, nullptr, &second);
+  }
+  spdlog::info("{}: stopping", sig == SIGINT ? "SIGINT" : "SIGTERM");
+  for (auto& h : hosts) h->stop();
+  spdlog::info("stopped");
+  return 0;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app) {
+  auto opt = std::make_shared<RunOptions>();
+  auto* c = app.add_subcommand("run", "The real-time daemon: muscles driven by EMG over DDS");
+  c->add_option("--config", opt->config, "YAML daemon configuration")->capture_default_str();
+  c->add_option("--domain-id", opt->domain_id, "DDS domain (overrides dds.domain_id)");
+  c->add_option("--dds-config", opt->dds_config, "Cyclone DDS XML (overrides dds.config)");
+  c->add_option("--log-level", opt->log_level, "trace|debug|info|warn|error|off");
+  c->callback([opt] {
+    const int rc = run_daemon(*opt);
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace myofem::cli
