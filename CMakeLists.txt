@@ -52,6 +52,7 @@ set_target_properties(SuiteSparse::CHOLMOD PROPERTIES
 
 add_subdirectory(msgs)
 add_subdirectory(server)
+add_subdirectory(clients)
 
 if(MYOFEM_BUILD_TESTS)
   enable_testing()

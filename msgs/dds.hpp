@@ -100,6 +100,8 @@ class Writer {
     return dds_write_ts(w_.get(), &sample, source_time_ns) >= 0;
   }
   uint32_t matched_readers() const { return detail::matched_readers(w_.get()); }
+  /// Blocks until every matched reliable reader acknowledged all writes, or `timeout_ns`.
+  bool wait_for_acks(int64_t timeout_ns) { return dds_wait_for_acks(w_.get(), timeout_ns) >= 0; }
   const std::string& topic() const { return name_; }
   explicit operator bool() const { return static_cast<bool>(w_); }
 

@@ -58,3 +58,22 @@ gtest_discover_tests(allocation_tests DISCOVERY_TIMEOUT 60)
 
 myofem_test(validation_tests validation/paper_figures_test.cpp)
 target_compile_definitions(validation_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The daemon's parts, driven directly.
+myofem_test(daemon_unit_tests
+  myofemd/emg_frame_check_test.cpp
+  myofemd/spsc_queue_test.cpp
+  io/daemon_config_test.cpp)
+target_link_libraries(daemon_unit_tests PRIVATE myofemd_service)
+target_compile_definitions(daemon_unit_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# myofemd as a process and its peers over loopback DDS. Serial: each runs the paper muscle
+# in real time, and two at once would not fit two cores.
+add_executable(integration_tests integration/daemon_peer.cpp integration/daemon_test.cpp)
+target_link_libraries(integration_tests PRIVATE myofem_msgs GTest::gtest GTest::gtest_main)
+target_include_directories(integration_tests PRIVATE integration)
+target_compile_definitions(integration_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MYOFEM_BIN_PATH="$<TARGET_FILE:myofemd>" MYOFEM_REPLAY_PATH="$<TARGET_FILE:myofem-replay>")
+add_dependencies(integration_tests myofemd myofem-replay)
+gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES RUN_SERIAL TRUE TIMEOUT 180 LABELS integration)

@@ -34,7 +34,7 @@ struct DaemonConfig {
   double stale_timeout_s = 0.5;  ///< no EMG for this long: step on the wall clock, emg-stale
   double max_lag_s = 0.1;        ///< behind real time by more than this: skip ahead
   double max_gap_s = 1.0;        ///< gaps up to this are filled with zeros; longer: restart
-  int max_frame_samples = 8192;  ///< samples per frame (all channels), larger frames rejected
+  int max_frame_samples = 4096;  ///< samples per frame (all channels), larger frames rejected
   int queue_frames = 512;        ///< EMG frames buffered per muscle between DDS and stepping
   bool realtime = true;          ///< SCHED_FIFO step threads and locked memory when permitted
   std::string log_level = "info";

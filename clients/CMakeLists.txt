@@ -1,0 +1,9 @@
+# Programs that talk to myofemd over DDS, through msgs/ only.
+add_library(myofem_client STATIC common/client_options.cpp)
+target_include_directories(myofem_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_link_libraries(myofem_client PUBLIC myofem_msgs CLI11::CLI11)
+target_compile_definitions(myofem_client PRIVATE
+  MYOFEM_DEFAULT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/config/cyclonedds-loopback.xml")
+
+add_executable(myofem-replay replay/replay_main.cpp)
+target_link_libraries(myofem-replay PRIVATE myofem_client myofem_io)

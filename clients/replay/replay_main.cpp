@@ -1,0 +1,175 @@
+// myofem-replay: publishes an EMG recording as EmgFrame_s (and its EmgStreamInfo_) on
+// rt/myofem/emg/<stream>, at the recording's pace, N times faster, or as fast as the readers
+// acknowledge. Frames carry exactly the file's samples (as float32 volts) and its times.
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <vector>
+
+#include "client_options.hpp"
+#include "io/emg_recording.hpp"
+#include "msgs/topics.hpp"
+
+namespace myofem::clients {
+namespace {
+
+struct ReplayOptions {
+  std::string emg;
+  std::string stream = "emg0";
+  int frame_samples = 20;
+  double speed = 1.0;
+  double start_s = 0;
+  double duration_s = 0;
+  bool loop = false;
+  std::vector<std::string> channels;
+  double wait_s = 10;
+  msgs::DomainSettings domain;
+};
+
+std::vector<int> pick_channels(const io::EmgRecording& rec, const std::vector<std::string>& want) {
+  std::vector<int> out;
+  if (want.empty()) {
+    for (size_t c = 0; c < rec.channels.size(); ++c) out.push_back(static_cast<int>(c));
+    return out;
+  }
+  for (const std::string& w : want) {
+    char* end = nullptr;
+    const long i = std::strtol(w.c_str(), &end, 10);
+    if (end != w.c_str() && *end == 0 && i >= 0 && i < static_cast<long>(rec.channels.size()))
+      out.push_back(static_cast<int>(i));
+    else
+      out.push_back(rec.channel(w));  // throws, listing the channels
+  }
+  return out;
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(p * static_cast<double>(v.size())))];
+}
+
+int run(const ReplayOptions& o) {
+  const io::EmgRecording rec = io::read_emg(o.emg);
+  if (!msgs::valid_name(o.stream))
+    throw std::invalid_argument("--stream '" + o.stream + "': accepted 1..64 of A-Z a-z 0-9 _ -");
+  if (o.frame_samples < 1 || o.frame_samples > 4096)
+    throw std::invalid_argument("--frame-samples " + std::to_string(o.frame_samples) +
+                                ": accepted 1..4096");
+  if (!(o.speed >= 0)) throw std::invalid_argument("--speed must be >= 0 (0: as fast as acked)");
+  const std::vector<int> chans = pick_channels(rec, o.channels);
+  const double fs = rec.sample_rate_hz;
+  const long total = static_cast<long>(rec.sample_count());
+  const long first = std::clamp<long>(std::lround(o.start_s * fs), 0, total);
+  const long last =
+      o.duration_s > 0 ? std::min<long>(total, first + std::lround(o.duration_s * fs)) : total;
+  if (first >= last)
+    throw std::invalid_argument(o.emg + ": nothing to replay from " + std::to_string(o.start_s) +
+                                " s (the recording lasts " + std::to_string(total / fs) + " s)");
+
+  msgs::Participant participant(resolve_domain(o.domain));
+  msgs::Writer<msgs::EmgFrame> writer(participant, msgs::emg_topic(o.stream),
+                                      msgs::QosProfile::kEmg);
+  msgs::Writer<msgs::EmgStreamInfo> info_writer(participant, msgs::emg_info_topic(o.stream),
+                                                msgs::QosProfile::kLatched);
+  std::vector<char*> labels;
+  for (int c : chans) labels.push_back(msgs::borrow(rec.channels[c]));
+  msgs::EmgStreamInfo info{};
+  info.stream = msgs::borrow(o.stream);
+  info.sample_rate_hz = fs;
+  info.channel_count = static_cast<uint32_t>(chans.size());
+  msgs::borrow(info.channel_labels, labels.data(), labels.size());
+  info.units = const_cast<char*>("V");
+  info.device = msgs::borrow(rec.source);
+  info_writer.write(info);
+
+  // Frames written before a reader matched would be lost: wait for one.
+  const int64_t wait_until = monotonic_ns() + static_cast<int64_t>(o.wait_s * 1e9);
+  while (writer.matched_readers() == 0 && monotonic_ns() < wait_until)
+    sleep_until_ns(monotonic_ns() + 10'000'000);
+  if (writer.matched_readers() == 0)
+    std::cerr << "myofem-replay: no reader on " << writer.topic() << " after " << o.wait_s
+              << " s; publishing anyway\n";
+
+  const size_t nc = chans.size();
+  std::vector<float> buf(static_cast<size_t>(o.frame_samples) * nc);
+  std::vector<double> lateness_us;
+  uint64_t seq = 0;
+  long frames = 0, failed = 0;
+  const int64_t t_start = monotonic_ns();
+  const double span_s = static_cast<double>(last - first) / fs;
+  for (long pass = 0; pass == 0 || o.loop; ++pass) {
+    for (long i = first; i < last; i += o.frame_samples) {
+      const long n = std::min<long>(o.frame_samples, last - i);
+      // Source time of the frame's first sample: the file's, shifted by whole passes when looping.
+      const double t_file = rec.start_time_s + static_cast<double>(i) / fs;
+      const double t_played =
+          static_cast<double>(pass) * span_s + static_cast<double>(i - first) / fs;
+      if (o.speed > 0) {
+        // The frame is due once its last sample has been "acquired".
+        const int64_t due =
+            t_start + std::llround((t_played + static_cast<double>(n) / fs) / o.speed * 1e9);
+        sleep_until_ns(due);
+        lateness_us.push_back(static_cast<double>(monotonic_ns() - due) * 1e-3);
+      }
+      for (long s = 0; s < n; ++s)
+        for (size_t c = 0; c < nc; ++c)
+          buf[static_cast<size_t>(s) * nc + c] = static_cast<float>(rec.data[chans[c]][i + s]);
+      msgs::EmgFrame f{};
+      f.seq = seq++;
+      f.t0_ns = std::llround((t_file + static_cast<double>(pass) * span_s) * 1e9);
+      f.sample_rate_hz = fs;
+      f.channel_count = static_cast<uint32_t>(nc);
+      msgs::borrow(f.samples, buf.data(), static_cast<size_t>(n) * nc);
+      if (!writer.write(f)) ++failed;
+      ++frames;
+      if (o.speed == 0 && frames % 64 == 0) writer.wait_for_acks(5'000'000'000);
+    }
+  }
+  writer.wait_for_acks(5'000'000'000);
+  const double wall = static_cast<double>(monotonic_ns() - t_start) * 1e-9;
+  std::printf("replayed %ld frames (%ld samples x %zu channels) of %s in %.3f s", frames,
+              last - first, nc, o.emg.c_str(), wall);
+  if (!lateness_us.empty())
+    std::printf("; pacing lateness p50 %.0f us, p99 %.0f us, max %.0f us",
+                percentile(lateness_us, 0.5), percentile(lateness_us, 0.99),
+                percentile(lateness_us, 1.0));
+  std::printf("%s\n", failed ? (", " + std::to_string(failed) + " writes failed").c_str() : "");
+  return failed ? 1 : 0;
+}
+
+}  // namespace
+}  // namespace myofem::clients
+
+int main(int argc, char** argv) {
+  myofem::clients::ReplayOptions o;
+  CLI::App app{"myofem-replay: publish an EMG recording over DDS as myofem EmgFrame_s"};
+  app.add_option("--emg", o.emg, "Recording: .csv (time_s,<channels>), .edf, .bdf, .gdf")
+      ->required();
+  app.add_option("--stream", o.stream, "Stream name: rt/myofem/emg/<stream>")
+      ->capture_default_str();
+  app.add_option("--frame-samples", o.frame_samples, "Samples per channel per frame")
+      ->capture_default_str();
+  app.add_option("--speed", o.speed, "1: real time, N: N times faster, 0: as fast as acked")
+      ->capture_default_str();
+  app.add_option("--start", o.start_s, "Start offset in the recording (s)");
+  app.add_option("--duration", o.duration_s, "Seconds to replay (default: to the end)");
+  app.add_flag("--loop", o.loop, "Start again at the end, times continuing");
+  app.add_option("--channels", o.channels, "Channels by index or label (default: all)")
+      ->delimiter(',');
+  app.add_option("--wait", o.wait_s, "Seconds to wait for a reader before publishing")
+      ->capture_default_str();
+  myofem::clients::add_domain_options(app, &o.domain);
+  try {
+    app.parse(argc, argv);
+    return myofem::clients::run(o);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "myofem-replay: error: " << e.what() << "\n";
+    return 1;
+  }
+}
