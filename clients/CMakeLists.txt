@@ -7,3 +7,6 @@ target_compile_definitions(myofem_client PRIVATE
 
 add_executable(myofem-replay replay/replay_main.cpp)
 target_link_libraries(myofem-replay PRIVATE myofem_client myofem_io)
+
+add_executable(myofem-monitor monitor/monitor_main.cpp)
+target_link_libraries(myofem-monitor PRIVATE myofem_client)

@@ -24,6 +24,10 @@ muscles:
     channel: 0
     channel_count: 1
     sample_rate_hz: 2000
+    # The live step. paper.yaml's 1 ms costs 1.2-1.6 ms per step with the fibers on this
+    # project's 2-core VM (README, "Real time"), more than real time allows; 2 ms keeps up
+    # with a margin. Remove to step as paper.yaml does.
+    step_s: 0.002
     # MVC: the bundled recording's own peak envelope over paper.yaml's emg.mvc_window_s, as
     # `myofemd simulate` calibrates it (a lab would record an MVC trial, or send SET_MVC).
     mvc_calibration: ../data/emg/sample_emg.csv

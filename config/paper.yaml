@@ -27,6 +27,9 @@ fem:
   refresh_iterations: 4     # refactor the CG preconditioner when a solve needs more
   refresh_lag_steps: 50     # ... and swap the new factor in this many steps later (the daemon
                             # factorises it on another core meanwhile; 0: at the next step)
+  cg_tolerance: 1.0e-5      # relative residual of each step's solve: 2.3 CG iterations per step
+                            # on the bundled recording against 3.0 at 1e-6, peak force equal to
+                            # 1e-10 relative (README, "Real time")
 
 fiber:
   max_isometric_force: 1000 # N, F0 (the paper)

@@ -117,7 +117,7 @@ DaemonConfig load_daemon_config(const std::string& path) {
     holder[p] = ms[i];
     const YAML::Node m = r.section(holder, p, p,
                                    {"name", "simulation", "emg_stream", "channel", "channel_count",
-                                    "sample_rate_hz", "mvc", "mvc_calibration"});
+                                    "sample_rate_hz", "mvc", "mvc_calibration", "step_s"});
     if (!m) r.fail(ms[i], "'" + p + "' must be a map");
     MuscleHostConfig h;
     std::string sim = "paper.yaml";
@@ -139,6 +139,12 @@ DaemonConfig load_daemon_config(const std::string& path) {
       r.fail(m["emg_stream"] ? m["emg_stream"] : ms[i],
              "'" + p + ".emg_stream' = '" + h.emg_stream + "': accepted 1..64 of A-Z a-z 0-9 _ -");
     h.run = load_run_config(resolve(path, sim));
+    if (m["step_s"]) {
+      r.number(m, "step_s", p, &h.run.sim.step);
+      if (!(h.run.sim.step > 0 && h.run.sim.step <= 0.05))
+        r.fail(m["step_s"],
+               "'" + p + ".step_s' = " + std::to_string(h.run.sim.step) + ": accepted (0, 0.05] s");
+    }
     h.mvc_calibration = resolve(path, h.mvc_calibration);
     try {
       if (h.channel_count < 1 || h.channel_count > 256)

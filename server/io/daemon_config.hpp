@@ -13,11 +13,12 @@
 namespace myofem::io {
 
 struct MuscleHostConfig {
-  std::string name;              ///< the <muscle> of rt/myofem/<muscle>/...
-  RunConfig run;                 ///< muscles[i].simulation: mesh, materials, fibers, filters
-  std::string emg_stream;        ///< the <stream> of rt/myofem/emg/<stream>
-  int channel = 0;               ///< channel index in the stream's frames
-  int channel_count = 1;         ///< channels the stream's frames must carry
+  std::string name;        ///< the <muscle> of rt/myofem/<muscle>/...
+  RunConfig run;           ///< muscles[i].simulation: mesh, materials, fibers, filters; its step
+                           ///< replaced by muscles[i].step_s when given
+  std::string emg_stream;  ///< the <stream> of rt/myofem/emg/<stream>
+  int channel = 0;         ///< channel index in the stream's frames
+  int channel_count = 1;   ///< channels the stream's frames must carry
   double sample_rate_hz = 2000;  ///< Hz the stream's frames must carry
   /// Envelope at MVC (signal units): muscles[i].mvc, else the simulation config's emg.mvc
   /// when it is a number, else calibrated from `mvc_calibration` (a recording of an MVC trial

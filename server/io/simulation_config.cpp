@@ -65,10 +65,10 @@ RunConfig load_run_config(const std::string& path) {
     read_material(r, mats, "tendon", &sim.materials.tendon);
   }
 
-  const YAML::Node fem =
-      r.section(root, "fem", "fem",
-                {"step_s", "rotation", "mass", "rayleigh_mass", "rayleigh_stiffness", "gravity",
-                 "solver", "newton_iterations", "refresh_iterations", "refresh_lag_steps"});
+  const YAML::Node fem = r.section(
+      root, "fem", "fem",
+      {"step_s", "rotation", "mass", "rayleigh_mass", "rayleigh_stiffness", "gravity", "solver",
+       "newton_iterations", "refresh_iterations", "refresh_lag_steps", "cg_tolerance"});
   r.number(fem, "step_s", "fem", &sim.step);
   if (fem && fem["rotation"]) {
     const std::string rot = r.choice(fem, "rotation", "fem", "qr", {"qr", "polar", "none"});
@@ -99,6 +99,7 @@ RunConfig load_run_config(const std::string& path) {
   r.integer(fem, "newton_iterations", "fem", &sim.stepper.newton_iterations);
   r.integer(fem, "refresh_iterations", "fem", &sim.pcg.refresh_iterations);
   r.integer(fem, "refresh_lag_steps", "fem", &sim.pcg.refresh_lag_solves);
+  r.number(fem, "cg_tolerance", "fem", &sim.pcg.tolerance);
 
   const YAML::Node fiber =
       r.section(root, "fiber", "fiber",
@@ -195,6 +196,8 @@ RunConfig load_run_config(const std::string& path) {
       throw std::invalid_argument("fem.rayleigh_stiffness: must be >= 0 (s)");
     if (sim.stepper.newton_iterations < 0 || sim.stepper.newton_iterations > 50)
       throw std::invalid_argument("fem.newton_iterations: accepted range is 0..50");
+    if (!(sim.pcg.tolerance >= 1e-12 && sim.pcg.tolerance <= 1e-2))
+      throw std::invalid_argument("fem.cg_tolerance: accepted 1e-12..1e-2 (relative residual)");
     if (sim.pcg.refresh_lag_solves < 0 || sim.pcg.refresh_lag_solves > 100000)
       throw std::invalid_argument(
           "fem.refresh_lag_steps = " + std::to_string(sim.pcg.refresh_lag_solves) +

@@ -23,7 +23,8 @@ void PcgSolver::analyze(const BlockSparseMatrix& A) {
   if (kind_ == Preconditioner::kFactor) {
     active().analyze(A);
     if (options_.refresh_lag_solves > 0) {
-      factors_[1 - active_].analyze(A);
+      for (int i = 0; i < 3; ++i)
+        if (i != active_) factors_[i].analyze(A);
       snapshot_ = std::make_unique<BlockSparseMatrix>(A);
     }
   }
@@ -47,10 +48,11 @@ void PcgSolver::prepare(const BlockSparseMatrix& A, SolveReport* report) {
       // The spare's first factorisation allocates its numeric storage: do it here, at start-up,
       // not at the first deferred refresh in the step loop.
       // So do the single-precision copy's arrays, built on its first solve.
-      spare_allocated_ = factors_[1 - active_].factorize(A);
-      if (spare_allocated_) {
-        r_.setZero();
-        factors_[1 - active_].solve_single(r_.data(), z_.data());
+      spare_allocated_ = true;
+      r_.setZero();
+      for (int i = 0; i < 3; ++i) {
+        if (i == active_ || !factors_[i].factorize(A)) continue;
+        factors_[i].solve_single(r_.data(), z_.data());
       }
     }
   }
@@ -137,7 +139,7 @@ bool PcgSolver::factorize_pending() {
   if (!refresh_.compare_exchange_strong(expected, kWorking, std::memory_order_acq_rel))
     return false;
   // active_ changes only in kReady, so the spare is this thread's until it publishes it.
-  const bool ok = factors_[1 - active_].factorize(*snapshot_);
+  const bool ok = factors_[spare()].factorize(*snapshot_);
   refresh_.store(ok ? kReady : kIdle, std::memory_order_release);
   return true;
 }
@@ -149,18 +151,34 @@ void PcgSolver::swap_in_refresh(SolveReport* report) {
     while (refresh_.load(std::memory_order_acquire) == kWorking) __builtin_ia32_pause();
   }
   if (refresh_.load(std::memory_order_acquire) == kReady) {
-    active_ = 1 - active_;
+    active_ = spare();
     ++deferred_swaps_;
     report->refactored = true;
   }
   refresh_.store(kIdle, std::memory_order_release);
 }
 
+int PcgSolver::spare() const {
+  for (int i = 0; i < 3; ++i)
+    if (i != active_ && i != pinned_) return i;
+  return 0;  // unreachable: three factors, two excluded at most
+}
+
+void PcgSolver::pin_preconditioner() {
+  if (kind_ == Preconditioner::kFactor && options_.refresh_lag_solves > 0 && !stale_)
+    pinned_ = active_;
+}
+
 void PcgSolver::reset() {
   while (refresh_.load(std::memory_order_acquire) == kWorking) __builtin_ia32_pause();
   refresh_.store(kIdle, std::memory_order_release);
-  stale_ = true;
   solves_ = swap_at_ = 0;
+  if (pinned_ >= 0) {
+    active_ = pinned_;
+    stale_ = false;
+  } else {
+    stale_ = true;
+  }
 }
 
 }  // namespace myofem

@@ -38,6 +38,10 @@ class PcgSolver final : public LinearSolver {
   /// Factorises the pending snapshot into the spare factor; returns false when none was
   /// pending. A snapshot that is not positive definite is dropped (the old factor stays).
   bool factorize_pending();
+  /// With deferred refresh: the current factor becomes the one reset() returns to (a host
+  /// pins the factor of its rest state, so no run starts with a 20 ms factorisation and every
+  /// run after reset() starts alike). Without it, reset() refactors at the next solve.
+  void pin_preconditioner();
   void reset() override;
   /// Factors swapped in by deferred refreshes, refactorisations done inside solve(), and swaps
   /// that had to wait for the other thread.
@@ -57,9 +61,11 @@ class PcgSolver final : public LinearSolver {
   enum : int { kIdle, kRequested, kWorking, kReady };
   void swap_in_refresh(SolveReport* report);
   CholmodFactor& active() { return factors_[active_]; }
+  int spare() const;
 
-  CholmodFactor factors_[2];  // the active one and, with deferred refresh, the spare
-  int active_ = 0;
+  // The active one and, with deferred refresh, a spare and a pinned one (pin_preconditioner).
+  CholmodFactor factors_[3];
+  int active_ = 0, pinned_ = -1;
   bool stale_ = true;
   bool spare_allocated_ = false;
   std::unique_ptr<BlockSparseMatrix> snapshot_;

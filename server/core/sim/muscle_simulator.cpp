@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "fem/pcg_solver.hpp"
+
 namespace myofem {
 
 std::vector<std::vector<Eigen::Vector3d>> paper_fibers(const FusiformMuscle& m) {
@@ -44,7 +46,14 @@ MuscleSimulator::MuscleSimulator(const SimulatorConfig& config)
       activation_(make_activation(config)),
       state_(FemState::at_rest(*muscle_.model)),
       no_external_(Eigen::Matrix3Xd::Zero(3, muscle_.model->node_count())),
-      rest_volume_(mesh_volume(muscle_.model->mesh(), muscle_.model->mesh().rest)) {}
+      rest_volume_(mesh_volume(muscle_.model->mesh(), muscle_.model->mesh().rest)) {
+  // One step at rest with zero excitation factorises the preconditioner (and sizes every
+  // workspace); pinned, it is where every run, and every run after reset(), starts from: no
+  // 20 ms factorisation on the first step of a live stream, and the same start offline.
+  step(0.0);
+  if (auto* pcg = dynamic_cast<PcgSolver*>(&stepper_->solver())) pcg->pin_preconditioner();
+  reset();
+}
 
 double MuscleSimulator::activate(double u) {
   return std::visit([u](auto& a) { return a.step(u); }, activation_);

@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <thread>
+
+#include "fem/pcg_solver.hpp"
 
 #include "sim/paper_experiments.hpp"
 
@@ -61,6 +65,43 @@ TEST(MuscleSimulator, FiberJacobianKeepsFastFullContractionPhysicalAtLargeSteps)
       }
     }
   }
+}
+
+// The deferred preconditioner refresh is what lets the daemon keep 20 ms factorisations off its
+// step loop. Its swap is fixed in solves, so the trajectory is the same bit for bit whether a
+// second thread factorises (the daemon) or the solver does at the swap (the offline runner),
+// and after reset() a simulator repeats its first steps exactly.
+TEST(MuscleSimulator, DeferredRefreshOnAnotherThreadGivesTheSameTrajectoryBitForBit) {
+  const auto drive = [](MuscleSimulator& sim, int k) {
+    return sim.step(k % 200 < 100 ? 0.9 : 0.05);  // bursts: the CG slows, refreshes follow
+  };
+  MuscleSimulator inline_sim({}), threaded_sim({});
+  auto* threaded_pcg = dynamic_cast<PcgSolver*>(&threaded_sim.linear_solver());
+  ASSERT_NE(threaded_pcg, nullptr);
+  std::atomic<bool> stop{false};
+  std::thread worker([&] {
+    while (!stop) {
+      if (!threaded_pcg->factorize_pending()) std::this_thread::yield();
+    }
+  });
+  std::vector<double> first_forces;
+  for (int k = 0; k < 600; ++k) {
+    const MuscleOutputs a = drive(inline_sim, k);
+    const MuscleOutputs b = drive(threaded_sim, k);
+    ASSERT_TRUE(a.report.ok && b.report.ok);
+    ASSERT_EQ(a.force, b.force) << "step " << k;
+    ASSERT_EQ(a.fibers.strain_mean, b.fibers.strain_mean) << "step " << k;
+    ASSERT_EQ(a.report.solve.iterations, b.report.solve.iterations) << "step " << k;
+    first_forces.push_back(a.force);
+  }
+  stop = true;
+  worker.join();
+  EXPECT_GE(threaded_pcg->deferred_refreshes(), 2);  // refreshes did happen, off the thread
+  auto* inline_pcg = dynamic_cast<PcgSolver*>(&inline_sim.linear_solver());
+  EXPECT_EQ(inline_pcg->deferred_refreshes(), threaded_pcg->deferred_refreshes());
+
+  inline_sim.reset();
+  for (int k = 0; k < 300; ++k) ASSERT_EQ(drive(inline_sim, k).force, first_forces[k]) << k;
 }
 
 }  // namespace
