@@ -24,12 +24,12 @@ fem:
   gravity: [0, -9.81, 0]    # m/s^2, across the muscle's axis (+z)
   solver: pcg-factor        # pcg-factor | cholmod | pcg-jacobi
   newton_iterations: 0
-  refresh_iterations: 4     # refactor the CG preconditioner when a solve needs more
-  refresh_lag_steps: 50     # ... and swap the new factor in this many steps later (the daemon
+  refresh_iterations: 3     # refactor the CG preconditioner when a solve needs more
+  refresh_lag_s: 0.06       # ... and swap the new factor in this much later (the daemon
                             # factorises it on another core meanwhile; 0: at the next step)
-  cg_tolerance: 1.0e-5      # relative residual of each step's solve: 2.3 CG iterations per step
-                            # on the bundled recording against 3.0 at 1e-6, peak force equal to
-                            # 1e-10 relative (README, "Real time")
+  cg_tolerance: 1.0e-4      # relative residual of each step's solve: on the bundled recording
+                            # 1.6 CG iterations per step against 2.5 at 1e-6, the tendon force
+                            # within 0.15 mN (2e-7 of its 861 N peak) of 1e-6's
 
 fiber:
   max_isometric_force: 1000 # N, F0 (the paper)

@@ -6,7 +6,8 @@ set -euo pipefail
 MYOFEM_PACKAGES=(
   build-essential cmake ninja-build ccache pkg-config clang-format
   libeigen3-dev libsuitesparse-dev libopenblas-dev   # FEM: Eigen, CHOLMOD, optimised BLAS
-  libcli11-dev libyaml-cpp-dev                       # command lines, configs
+  libcli11-dev libyaml-cpp-dev libspdlog-dev         # command lines, configs, daemon logging
+  cyclonedds-dev cyclonedds-tools                    # DDS: C API, idlc, ddsperf
   libbiosig-dev                                      # EDF, BDF, GDF recordings
   libgtest-dev libgmock-dev libbenchmark-dev         # tests and benchmarks
   gmsh tetgen                                        # real mesh generators the tests use

@@ -68,7 +68,7 @@ RunConfig load_run_config(const std::string& path) {
   const YAML::Node fem = r.section(
       root, "fem", "fem",
       {"step_s", "rotation", "mass", "rayleigh_mass", "rayleigh_stiffness", "gravity", "solver",
-       "newton_iterations", "refresh_iterations", "refresh_lag_steps", "cg_tolerance"});
+       "newton_iterations", "refresh_iterations", "refresh_lag_s", "cg_tolerance"});
   r.number(fem, "step_s", "fem", &sim.step);
   if (fem && fem["rotation"]) {
     const std::string rot = r.choice(fem, "rotation", "fem", "qr", {"qr", "polar", "none"});
@@ -98,7 +98,7 @@ RunConfig load_run_config(const std::string& path) {
         r.choice(fem, "solver", "fem", "pcg-factor", {"cholmod", "pcg-factor", "pcg-jacobi"}));
   r.integer(fem, "newton_iterations", "fem", &sim.stepper.newton_iterations);
   r.integer(fem, "refresh_iterations", "fem", &sim.pcg.refresh_iterations);
-  r.integer(fem, "refresh_lag_steps", "fem", &sim.pcg.refresh_lag_solves);
+  r.number(fem, "refresh_lag_s", "fem", &sim.refresh_lag_s);
   r.number(fem, "cg_tolerance", "fem", &sim.pcg.tolerance);
 
   const YAML::Node fiber =
@@ -198,10 +198,9 @@ RunConfig load_run_config(const std::string& path) {
       throw std::invalid_argument("fem.newton_iterations: accepted range is 0..50");
     if (!(sim.pcg.tolerance >= 1e-12 && sim.pcg.tolerance <= 1e-2))
       throw std::invalid_argument("fem.cg_tolerance: accepted 1e-12..1e-2 (relative residual)");
-    if (sim.pcg.refresh_lag_solves < 0 || sim.pcg.refresh_lag_solves > 100000)
-      throw std::invalid_argument(
-          "fem.refresh_lag_steps = " + std::to_string(sim.pcg.refresh_lag_solves) +
-          ": accepted 0..100000");
+    if (!(sim.refresh_lag_s >= 0 && sim.refresh_lag_s <= 10))
+      throw std::invalid_argument("fem.refresh_lag_s = " + std::to_string(sim.refresh_lag_s) +
+                                  ": accepted 0..10 s");
     if (sim.pcg.refresh_iterations < 1)
       throw std::invalid_argument("fem.refresh_iterations = " +
                                   std::to_string(sim.pcg.refresh_iterations) + ": must be >= 1");

@@ -95,6 +95,12 @@ void MuscleHost::stop() {
   waitset_->wake();
   for (std::thread* t : {&reception_, &stepper_, &publisher_})
     if (t->joinable()) t->join();
+  if (pcg_ != nullptr)
+    spdlog::info(
+        "[{}] {} steps; preconditioner: {} refreshes off the step loop, {} swaps that "
+        "waited for the factorisation, {} refactorisations in the loop",
+        cfg_.name, counters_.steps.load(), pcg_->deferred_refreshes(), pcg_->swap_waits(),
+        pcg_->inline_refactors());
 }
 
 msgs::HostedMuscle MuscleHost::description() const {

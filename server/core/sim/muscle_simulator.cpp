@@ -1,5 +1,7 @@
 #include "sim/muscle_simulator.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "fem/pcg_solver.hpp"
@@ -23,6 +25,18 @@ std::variant<FirstOrderActivation, NeuralActivation> make_activation(const Simul
   return FirstOrderActivation(c.first_order, 1.0 / c.step);
 }
 
+PcgOptions solver_options(const SimulatorConfig& c) {
+  PcgOptions o = c.pcg;
+  if (!(c.refresh_lag_s >= 0))
+    throw std::invalid_argument("refresh_lag_s = " + std::to_string(c.refresh_lag_s) +
+                                ": must be >= 0 s");
+  o.refresh_lag_solves =
+      c.refresh_lag_s > 0
+          ? std::max(1, static_cast<int>(std::ceil(c.refresh_lag_s / c.step - 1e-9)))
+          : 0;
+  return o;
+}
+
 // The model, with the fibers' couplings in its pattern.
 PaperMuscle build(const SimulatorConfig& c, std::unique_ptr<EmbeddedFibers>* fibers) {
   PaperMuscle p = make_paper_muscle(c.refine, c.fem, c.materials);
@@ -42,7 +56,8 @@ MuscleSimulator::MuscleSimulator(const SimulatorConfig& config)
       fibers_(),
       muscle_(build(config, &fibers_)),
       stepper_(std::make_unique<ImplicitEulerStepper>(
-          *muscle_.model, make_linear_solver(config.solver, config.pcg), config.stepper)),
+          *muscle_.model, make_linear_solver(config.solver, solver_options(config)),
+          config.stepper)),
       activation_(make_activation(config)),
       state_(FemState::at_rest(*muscle_.model)),
       no_external_(Eigen::Matrix3Xd::Zero(3, muscle_.model->node_count())),

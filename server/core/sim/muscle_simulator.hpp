@@ -21,15 +21,17 @@ struct SimulatorConfig {
   FemOptions fem{};    ///< rotation, mass, damping, gravity
   RegionMaterials materials = paper_materials();
   SolverKind solver = SolverKind::kPcgFactor;
-  /// Refresh the factor preconditioner past 4 CG iterations: the fibers' Jacobian (its
+  /// Refresh the factor preconditioner past 3 CG iterations: the fibers' Jacobian (its
   /// force-velocity damping) moves the system far from the rest state as activation changes.
-  /// Measured on the bundled recording (6 s): 4.11 iterations and 4 refactorisations per
-  /// 6000 steps at the solver's default 12, 2.59 and 14 at 4, about 1.04 vs 0.69 ms of solve
-  /// per step.
-  /// The refreshed factor replaces the old one 50 solves after the request (refresh_lag_solves),
-  /// so a real-time host factorises it on another core while the muscle steps on, with the
-  /// same result as the offline runner, which factorises it at the swap.
-  PcgOptions pcg{.refresh_iterations = 4, .refresh_lag_solves = 50};
+  /// pcg.refresh_lag_solves is set from refresh_lag_s.
+  PcgOptions pcg{.refresh_iterations = 3};
+  /// The refreshed factor replaces the old one this long (s of simulation, rounded up to whole
+  /// steps) after the request, so a real-time host factorises it on another core (about 20 ms
+  /// for the paper muscle) while the muscle steps on, with the result the offline runner gets
+  /// by factorising at the swap. 0: refactor at the next step. Measured on 5 s of the bundled
+  /// recording at h = 2 ms: 2.29 CG iterations per step (3 at most 6) with 30 ms and a refresh
+  /// past 3 iterations, against 3.0 (up to 12) with 100 ms past 4.
+  double refresh_lag_s = 0.03;
   StepperOptions stepper{};
   HillParams hill{};
   double optimal_length_ratio = 1.0;  ///< fibers' optimal length / rest length
