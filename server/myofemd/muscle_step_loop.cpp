@@ -100,6 +100,7 @@ void MuscleHost::step_loop() {
   EmgSlot* cur = nullptr;
   size_t pos = 0;
   long fill = 0;
+  bool catching_up = false;
 
   const auto set_mode = [&](RunMode m) {
     mode = m;
@@ -190,9 +191,11 @@ void MuscleHost::step_loop() {
 
     if (ready) {
       const int64_t source = t0 + std::llround(static_cast<double>(k + 1) * h_ * 1e9);
-      if (monotonic_ns() - step_arrival > max_lag_ns_) {
-        // Behind real time by more than max_lag: skip the step (its samples went through the
-        // EMG chain) until the data is fresh again.
+      // Behind real time by more than max_lag: skip steps (their samples still go through the
+      // EMG chain, the clock advances) up to the newest frame, then step on from there.
+      if (!catching_up && monotonic_ns() - step_arrival > max_lag_ns_) catching_up = true;
+      if (catching_up && emg_q_.size() <= 1) catching_up = false;
+      if (catching_up) {
         sim_.skip(1);
         counters_.deadline_misses.fetch_add(1, std::memory_order_relaxed);
       } else {
