@@ -10,7 +10,9 @@ daemon:
   max_gap_s: 1.0            # gaps up to this are filled with zeros; longer: a new timeline
   max_frame_samples: 4096   # per frame, all channels; larger frames are rejected
   queue_frames: 512         # EMG frames buffered per muscle
-  realtime: true            # SCHED_FIFO step threads and mlockall when the system permits
+  realtime: false           # true: SCHED_FIFO step threads and mlockall when permitted. Off
+                            # by default: on the project's shared 2-core VM it did not lower
+                            # the latency tail and locked 530 MB (README, "Real time")
   log_level: info
 
 dds:

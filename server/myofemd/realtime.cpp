@@ -11,7 +11,7 @@
 namespace myofem::daemon {
 
 std::string lock_memory() {
-  if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) return {};
+  if (mlockall(MCL_CURRENT) == 0) return {};
   return std::string("mlockall: ") + std::strerror(errno) +
          " (raise RLIMIT_MEMLOCK or grant CAP_IPC_LOCK)";
 }

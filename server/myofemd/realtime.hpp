@@ -6,7 +6,8 @@
 
 namespace myofem::daemon {
 
-/// Locks the process's current and future pages in memory (no page faults in the step loop).
+/// Locks the process's current pages in memory (no page faults in the step loop, whose memory
+/// is all allocated before this is called).
 /// Returns an empty string, or why it could not (the caller warns).
 std::string lock_memory();
 

@@ -70,10 +70,6 @@ int run_daemon(const RunOptions& o) {
   sigaddset(&stop_signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
 
-  if (cfg.realtime) {
-    const std::string why = daemon::lock_memory();
-    if (!why.empty()) spdlog::warn("memory not locked: {}", why);
-  }
   msgs::Participant participant({cfg.domain_id, cfg.dds_config});
   std::vector<std::unique_ptr<daemon::MuscleHost>> hosts;
   RefreshWorker refresh(&hosts);
@@ -100,6 +96,12 @@ int run_daemon(const RunOptions& o) {
 
   for (auto& h : hosts)
     for (const std::string& w : h->start(cfg.realtime)) spdlog::warn("{}", w);
+  if (cfg.realtime) {
+    // Everything the step loops touch exists now (buffers sized, threads started): lock it.
+    // Not MCL_FUTURE, which would commit every thread's 64 MB malloc arena (550 MB measured).
+    const std::string why = daemon::lock_memory();
+    if (!why.empty()) spdlog::warn("memory not locked: {}", why);
+  }
   spdlog::info("{} serving {} muscle(s) on DDS domain {}{}", id, hosts.size(), cfg.domain_id,
                cfg.dds_config.empty() ? "" : " with " + cfg.dds_config);
 
