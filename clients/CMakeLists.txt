@@ -10,3 +10,14 @@ target_link_libraries(myofem-replay PRIVATE myofem_client myofem_io)
 
 add_executable(myofem-monitor monitor/monitor_main.cpp)
 target_link_libraries(myofem-monitor PRIVATE myofem_client)
+
+# Recordings: SQLite.
+find_package(SQLite3 REQUIRED)
+add_library(myofem_recording STATIC common/sqlite_db.cpp)
+target_include_directories(myofem_recording PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_link_libraries(myofem_recording PUBLIC SQLite::SQLite3)
+
+add_executable(myofem-record record/record_main.cpp)
+target_link_libraries(myofem-record PRIVATE myofem_client myofem_recording)
+add_executable(myofem-export export/export_main.cpp)
+target_link_libraries(myofem-export PRIVATE myofem_recording CLI11::CLI11)

@@ -7,5 +7,7 @@ idlc_generate(TARGET myofem_msg_types
   WARNINGS no-implicit-extensibility)
 
 add_library(myofem_msgs STATIC dds.cpp topics.cpp)
-target_include_directories(myofem_msgs PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(myofem_msgs PUBLIC myofem_msg_types CycloneDDS::ddsc)
+# The generated C sources are the idlc target's interface sources: linked PRIVATE so they compile
+# once, into this library, and not again into every program that uses it.
+target_include_directories(myofem_msgs PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(myofem_msgs PRIVATE myofem_msg_types PUBLIC CycloneDDS::ddsc)

@@ -1,0 +1,61 @@
+#pragma once
+// The schema of a myofem recording (a SQLite file written by myofem-record, read by
+// myofem-export and myofem-replay, and by sqlite3 or Python's sqlite3 without myofem).
+// Scalars are typed columns; arrays are little-endian blobs (float32 or uint32). Times are ns.
+
+namespace myofem::clients {
+
+inline constexpr int kRecordingSchemaVersion = 1;
+
+inline constexpr const char* kRecordingSchema = R"SQL(
+CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
+-- One row per DDS topic recorded.
+CREATE TABLE IF NOT EXISTS topic(
+  id INTEGER PRIMARY KEY, name TEXT NOT NULL UNIQUE, type TEXT NOT NULL);
+-- rt/myofem/emg/<stream>: samples float32 channel-interleaved (V).
+CREATE TABLE IF NOT EXISTS emg_frame(
+  topic_id INTEGER NOT NULL, seq INTEGER NOT NULL, t0_ns INTEGER NOT NULL,
+  receive_ns INTEGER NOT NULL, sample_rate_hz REAL NOT NULL, channel_count INTEGER NOT NULL,
+  sample_count INTEGER NOT NULL, samples BLOB NOT NULL);
+CREATE TABLE IF NOT EXISTS emg_stream_info(
+  topic_id INTEGER NOT NULL, receive_ns INTEGER NOT NULL, stream TEXT, sample_rate_hz REAL,
+  channel_count INTEGER, channel_labels TEXT, units TEXT, device TEXT);
+-- rt/myofem/<muscle>/state: one row per simulation step.
+CREATE TABLE IF NOT EXISTS muscle_state(
+  topic_id INTEGER NOT NULL, seq INTEGER NOT NULL, sim_time_ns INTEGER NOT NULL,
+  source_time_ns INTEGER NOT NULL, receive_ns INTEGER NOT NULL,
+  excitation REAL, activation REAL, force_n REAL, force_x_n REAL, force_y_n REAL,
+  force_z_n REAL, contractile_force_n REAL, ce_strain_mean REAL, ce_strain_min REAL,
+  ce_strain_max REAL, ce_strain_rate_mean REAL, volume_ratio REAL, cg_iterations INTEGER,
+  step_ok INTEGER, step_compute_us REAL, latency_us REAL);
+-- rt/myofem/<muscle>/mesh: positions float32 xyz (m), strain float32 per vertex.
+CREATE TABLE IF NOT EXISTS surface_frame(
+  topic_id INTEGER NOT NULL, mesh_version INTEGER NOT NULL, seq INTEGER NOT NULL,
+  sim_time_ns INTEGER NOT NULL, receive_ns INTEGER NOT NULL, positions BLOB NOT NULL,
+  strain BLOB NOT NULL);
+-- rt/myofem/<muscle>/mesh_topology: rest_positions float32, triangles uint32, regions uint8.
+CREATE TABLE IF NOT EXISTS surface_topology(
+  topic_id INTEGER NOT NULL, mesh_version INTEGER NOT NULL, receive_ns INTEGER NOT NULL,
+  rest_positions BLOB NOT NULL, triangles BLOB NOT NULL, triangle_region BLOB NOT NULL,
+  region_names TEXT NOT NULL);
+-- rt/myofem/<muscle>/status.
+CREATE TABLE IF NOT EXISTS server_status(
+  topic_id INTEGER NOT NULL, seq INTEGER NOT NULL, wall_time_ns INTEGER NOT NULL,
+  receive_ns INTEGER NOT NULL, state TEXT NOT NULL, real_time_factor REAL, steps INTEGER,
+  deadline_misses INTEGER, frames_accepted INTEGER, samples_accepted INTEGER,
+  rejected_non_finite INTEGER, rejected_channel_count INTEGER, rejected_sample_rate INTEGER,
+  rejected_too_large INTEGER, rejected_empty INTEGER, rejected_seq INTEGER,
+  rejected_time INTEGER, rejected_queue_full INTEGER, gaps_filled INTEGER,
+  samples_filled INTEGER, stream_restarts INTEGER, simulation_resets INTEGER,
+  publish_errors INTEGER, step_compute_us_max REAL, mvc REAL, last_error TEXT);
+-- rt/myofem/muscles.
+CREATE TABLE IF NOT EXISTS muscle_info(
+  topic_id INTEGER NOT NULL, receive_ns INTEGER NOT NULL, daemon TEXT, version TEXT,
+  muscles TEXT);
+CREATE INDEX IF NOT EXISTS emg_frame_time ON emg_frame(topic_id, t0_ns);
+CREATE INDEX IF NOT EXISTS muscle_state_time ON muscle_state(topic_id, sim_time_ns);
+CREATE INDEX IF NOT EXISTS surface_frame_time ON surface_frame(topic_id, sim_time_ns);
+CREATE INDEX IF NOT EXISTS server_status_time ON server_status(topic_id, wall_time_ns);
+)SQL";
+
+}  // namespace myofem::clients
