@@ -5,8 +5,6 @@ target_link_libraries(myofem_client PUBLIC myofem_msgs CLI11::CLI11)
 target_compile_definitions(myofem_client PRIVATE
   MYOFEM_DEFAULT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/config/cyclonedds-loopback.xml")
 
-add_executable(myofem-replay replay/replay_main.cpp)
-target_link_libraries(myofem-replay PRIVATE myofem_client myofem_io)
 
 add_executable(myofem-monitor monitor/monitor_main.cpp)
 target_link_libraries(myofem-monitor PRIVATE myofem_client)
@@ -21,3 +19,5 @@ add_executable(myofem-record record/record_main.cpp)
 target_link_libraries(myofem-record PRIVATE myofem_client myofem_recording)
 add_executable(myofem-export export/export_main.cpp)
 target_link_libraries(myofem-export PRIVATE myofem_recording CLI11::CLI11)
+add_executable(myofem-replay replay/replay_main.cpp)
+target_link_libraries(myofem-replay PRIVATE myofem_client myofem_io myofem_recording)

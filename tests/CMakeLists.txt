@@ -69,11 +69,14 @@ target_compile_definitions(daemon_unit_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJEC
 
 # myofemd as a process and its peers over loopback DDS. Serial: each runs the paper muscle
 # in real time, and two at once would not fit two cores.
-add_executable(integration_tests integration/daemon_peer.cpp integration/daemon_test.cpp)
+add_executable(integration_tests integration/daemon_peer.cpp integration/daemon_test.cpp
+  integration/clients_test.cpp)
 target_link_libraries(integration_tests PRIVATE myofem_msgs GTest::gtest GTest::gtest_main)
 target_include_directories(integration_tests PRIVATE integration)
 target_compile_definitions(integration_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  MYOFEM_BIN_PATH="$<TARGET_FILE:myofemd>" MYOFEM_REPLAY_PATH="$<TARGET_FILE:myofem-replay>")
-add_dependencies(integration_tests myofemd myofem-replay)
+  MYOFEM_BIN_PATH="$<TARGET_FILE:myofemd>" MYOFEM_REPLAY_PATH="$<TARGET_FILE:myofem-replay>"
+  MYOFEM_RECORD_PATH="$<TARGET_FILE:myofem-record>" MYOFEM_EXPORT_PATH="$<TARGET_FILE:myofem-export>"
+  MYOFEM_MONITOR_PATH="$<TARGET_FILE:myofem-monitor>")
+add_dependencies(integration_tests myofemd myofem-replay myofem-record myofem-export myofem-monitor)
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 60
   PROPERTIES RUN_SERIAL TRUE TIMEOUT 180 LABELS integration)

@@ -1,6 +1,7 @@
 // myofem-replay: publishes an EMG recording as EmgFrame_s (and its EmgStreamInfo_) on
 // rt/myofem/emg/<stream>, at the recording's pace, N times faster, or as fast as the readers
-// acknowledge. Frames carry exactly the file's samples (as float32 volts) and its times.
+// acknowledge. Frames carry exactly the file's samples (as float32 volts) and its times; a
+// myofem recording (.db) is replayed as the frames it holds, seq, times and samples unchanged.
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -9,9 +10,13 @@
 #include <iostream>
 #include <vector>
 
+#include <cstring>
+#include <filesystem>
+
 #include "client_options.hpp"
 #include "io/emg_recording.hpp"
 #include "msgs/topics.hpp"
+#include "sqlite_db.hpp"
 
 namespace myofem::clients {
 namespace {
@@ -26,6 +31,7 @@ struct ReplayOptions {
   bool loop = false;
   std::vector<std::string> channels;
   double wait_s = 10;
+  std::string from;  // a recording's stream
   msgs::DomainSettings domain;
 };
 
@@ -52,7 +58,99 @@ double percentile(std::vector<double> v, double p) {
   return v[std::min(v.size() - 1, static_cast<size_t>(p * static_cast<double>(v.size())))];
 }
 
+struct RecordedFrame {
+  uint64_t seq;
+  int64_t t0_ns;
+  double fs;
+  uint32_t channels;
+  std::vector<float> samples;
+};
+
+// The EMG frames of one stream of a myofem recording, in time order.
+std::vector<RecordedFrame> read_recorded_frames(const std::string& path, std::string* stream) {
+  Database db(path, false);
+  std::vector<std::string> topics;
+  {
+    Statement q(db, "SELECT name FROM topic WHERE type = 'EmgFrame_' ORDER BY name");
+    while (q.next()) topics.push_back(q.text(0));
+  }
+  std::string want = stream->empty() ? "" : msgs::emg_topic(*stream);
+  if (want.empty()) {
+    if (topics.size() != 1) {
+      std::string list;
+      for (const auto& t : topics) list += " " + t;
+      throw std::invalid_argument(path + ": holds " + std::to_string(topics.size()) +
+                                  " EMG streams (" + list + " ): choose one with --from");
+    }
+    want = topics.front();
+    *stream = want.substr(std::string("rt/myofem/emg/").size());
+  }
+  Statement q(
+      db,
+      "SELECT f.seq, f.t0_ns, f.sample_rate_hz, f.channel_count, f.samples FROM emg_frame f "
+      "JOIN topic t ON t.id = f.topic_id WHERE t.name = ? ORDER BY f.t0_ns, f.seq");
+  q.bind(1, want);
+  std::vector<RecordedFrame> frames;
+  while (q.next()) {
+    RecordedFrame f{static_cast<uint64_t>(q.integer(0)), q.integer(1), q.real(2),
+                    static_cast<uint32_t>(q.integer(3)), std::vector<float>(q.bytes(4) / 4)};
+    std::memcpy(f.samples.data(), q.blob(4), f.samples.size() * 4);
+    frames.push_back(std::move(f));
+  }
+  if (frames.empty()) throw std::invalid_argument(path + ": no frames of " + want);
+  return frames;
+}
+
+// A myofem recording: its frames exactly as recorded (seq, t0, samples), paced by their times.
+int run_recording(const ReplayOptions& o) {
+  if (!o.channels.empty())
+    throw std::invalid_argument(
+        "--channels selects columns of a CSV or EDF file; a recording's "
+        "frames are replayed whole");
+  std::string from = o.from;
+  const std::vector<RecordedFrame> frames = read_recorded_frames(o.emg, &from);
+  msgs::Participant participant(resolve_domain(o.domain));
+  msgs::Writer<msgs::EmgFrame> writer(participant, msgs::emg_topic(o.stream),
+                                      msgs::QosProfile::kEmg);
+  const int64_t wait_until = monotonic_ns() + static_cast<int64_t>(o.wait_s * 1e9);
+  while (writer.matched_readers() == 0 && monotonic_ns() < wait_until)
+    sleep_until_ns(monotonic_ns() + 10'000'000);
+  const int64_t t_first = frames.front().t0_ns;
+  const int64_t start = monotonic_ns();
+  std::vector<double> lateness_us;
+  long sent = 0, failed = 0;
+  for (const RecordedFrame& r : frames) {
+    if (o.speed > 0) {
+      const double end_s = static_cast<double>(r.t0_ns - t_first) * 1e-9 +
+                           static_cast<double>(r.samples.size() / r.channels) / r.fs;
+      const int64_t due = start + std::llround(end_s / o.speed * 1e9);
+      sleep_until_ns(due);
+      lateness_us.push_back(static_cast<double>(monotonic_ns() - due) * 1e-3);
+    }
+    msgs::EmgFrame f{};
+    f.seq = r.seq;
+    f.t0_ns = r.t0_ns;
+    f.sample_rate_hz = r.fs;
+    f.channel_count = r.channels;
+    msgs::borrow(f.samples, const_cast<float*>(r.samples.data()), r.samples.size());
+    if (!writer.write(f)) ++failed;
+    ++sent;
+    if (o.speed == 0 && sent % 64 == 0) writer.wait_for_acks(5'000'000'000);
+  }
+  writer.wait_for_acks(5'000'000'000);
+  std::printf(
+      "replayed %ld recorded frames of rt/myofem/emg/%s from %s as rt/myofem/emg/%s in %.3f s",
+      sent, from.c_str(), o.emg.c_str(), o.stream.c_str(),
+      static_cast<double>(monotonic_ns() - start) * 1e-9);
+  if (!lateness_us.empty())
+    std::printf("; pacing lateness p50 %.0f us, p99 %.0f us", percentile(lateness_us, 0.5),
+                percentile(lateness_us, 0.99));
+  std::printf("\n");
+  return failed ? 1 : 0;
+}
+
 int run(const ReplayOptions& o) {
+  if (std::filesystem::path(o.emg).extension() == ".db") return run_recording(o);
   const io::EmgRecording rec = io::read_emg(o.emg);
   if (!msgs::valid_name(o.stream))
     throw std::invalid_argument("--stream '" + o.stream + "': accepted 1..64 of A-Z a-z 0-9 _ -");
@@ -147,7 +245,8 @@ int run(const ReplayOptions& o) {
 int main(int argc, char** argv) {
   myofem::clients::ReplayOptions o;
   CLI::App app{"myofem-replay: publish an EMG recording over DDS as myofem EmgFrame_s"};
-  app.add_option("--emg", o.emg, "Recording: .csv (time_s,<channels>), .edf, .bdf, .gdf")
+  app.add_option("--emg", o.emg,
+                 "Recording: .csv (time_s,<channels>), .edf, .bdf, .gdf, or .db (myofem-record)")
       ->required();
   app.add_option("--stream", o.stream, "Stream name: rt/myofem/emg/<stream>")
       ->capture_default_str();
@@ -160,6 +259,7 @@ int main(int argc, char** argv) {
   app.add_flag("--loop", o.loop, "Start again at the end, times continuing");
   app.add_option("--channels", o.channels, "Channels by index or label (default: all)")
       ->delimiter(',');
+  app.add_option("--from", o.from, "A recording's EMG stream to replay (default: its only one)");
   app.add_option("--wait", o.wait_s, "Seconds to wait for a reader before publishing")
       ->capture_default_str();
   myofem::clients::add_domain_options(app, &o.domain);

@@ -55,6 +55,9 @@ std::string write_daemon_config(const std::string& dir, int domain,
 std::string program(const char* name) {
   if (std::string(name) == "MYOFEM_BIN") return MYOFEM_BIN_PATH;
   if (std::string(name) == "MYOFEM_REPLAY") return MYOFEM_REPLAY_PATH;
+  if (std::string(name) == "MYOFEM_RECORD") return MYOFEM_RECORD_PATH;
+  if (std::string(name) == "MYOFEM_EXPORT") return MYOFEM_EXPORT_PATH;
+  if (std::string(name) == "MYOFEM_MONITOR") return MYOFEM_MONITOR_PATH;
   throw std::runtime_error(std::string("no program ") + name);
 }
 

@@ -51,7 +51,8 @@ class Process {
   int status_ = -1;
 };
 
-/// Path of a built program: MYOFEM_BIN (myofemd) or MYOFEM_REPLAY (myofem-replay).
+/// Path of a built program: MYOFEM_BIN (myofemd), MYOFEM_REPLAY, MYOFEM_RECORD, MYOFEM_EXPORT,
+/// MYOFEM_MONITOR (the clients).
 std::string program(const char* env_name);
 
 /// Polls `done` every millisecond until true or `timeout`; returns whether it became true.

@@ -1,0 +1,255 @@
+// The clients as a lab runs them, against real peers: a running myofemd, the recorder's SQLite
+// file read by the real sqlite3, and each other (record -> export, record -> replay -> record).
+
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "daemon_peer.hpp"
+
+namespace myofem::test {
+namespace {
+
+using namespace std::chrono_literals;
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// Runs a program to completion; returns its exit status and fills *out with stdout + stderr.
+int run_program(const std::vector<std::string>& argv, const std::string& dir, std::string* out,
+                std::chrono::seconds timeout = 30s) {
+  static int n = 0;
+  const std::string log = dir + "/run" + std::to_string(n++) + ".log";
+  Process p(argv, log);
+  const int rc = p.wait(timeout);
+  *out = slurp(log);
+  return rc;
+}
+
+std::string sqlite(const std::string& db, const std::string& sql, const std::string& dir) {
+  std::string out;
+  EXPECT_EQ(run_program({"/usr/bin/sqlite3", db, sql}, dir, &out), 0) << out;
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out;
+}
+
+std::vector<std::string> domain_args(int domain) {
+  return {"--domain-id", std::to_string(domain), "--dds-config", loopback_config()};
+}
+
+std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+// Frame k of a known test stream: 2 channels, 20 samples, values that float32 holds exactly.
+std::vector<float> test_frame(int k) {
+  std::vector<float> v(40);
+  for (int i = 0; i < 40; ++i) v[i] = static_cast<float>((k * 40 + i) % 997 - 498) / 1024.0f;
+  return v;
+}
+
+TEST(Clients, MonitorOnceListsARunningDaemonsMuscleAndFailsWithoutOne) {
+  const std::string dir = make_temp_dir("monitor");
+  const std::string cfg = write_daemon_config(dir, 21, {{"biceps", "s1", ""}});
+  Process daemon({program("MYOFEM_BIN"), "run", "--config", cfg}, dir + "/myofemd.log");
+  std::string out;
+  const int rc = run_program(
+      with({program("MYOFEM_MONITOR"), "--once", "--ascii", "--wait", "20"}, domain_args(21)), dir,
+      &out);
+  EXPECT_EQ(rc, 0) << out;
+  EXPECT_NE(out.find("biceps"), std::string::npos) << out;
+  EXPECT_NE(out.find("emg-stale"), std::string::npos) << out;  // no EMG yet
+  EXPECT_NE(out.find("7128 tets"), std::string::npos) << out;
+  const int none = run_program(
+      with({program("MYOFEM_MONITOR"), "--once", "--wait", "1"}, domain_args(22)), dir, &out);
+  EXPECT_EQ(none, 1);
+  EXPECT_NE(out.find("no muscle on DDS domain 22"), std::string::npos) << out;
+}
+
+TEST(Clients, RecordThenExportGivesBackExactlyWhatWasPublished) {
+  const std::string dir = make_temp_dir("record_export");
+  const std::string db = dir + "/rec.db";
+  Process rec(with({program("MYOFEM_RECORD"), "--out", db, "--emg", "s1"}, domain_args(23)),
+              dir + "/record.log");
+  auto p = msgs::Participant({23, loopback_config()});
+  EmgSource emg(p, "s1", 2000, 2);
+  ASSERT_TRUE(eventually([&] { return emg.writer.matched_readers() > 0; }, 10s))
+      << slurp(dir + "/record.log");
+  for (int k = 0; k < 50; ++k) emg.send(k, int64_t(k) * 10'000'000, test_frame(k));
+  ASSERT_TRUE(emg.writer.wait_for_acks(5'000'000'000));
+  std::this_thread::sleep_for(600ms);  // two commit periods
+  ASSERT_EQ(rec.signal_and_wait(SIGTERM, 5s), 0) << slurp(dir + "/record.log");
+  EXPECT_NE(slurp(dir + "/record.log").find("50 samples, 0 lost"), std::string::npos)
+      << slurp(dir + "/record.log");
+
+  // The real sqlite3 reads it without myofem.
+  EXPECT_EQ(
+      sqlite(db, "SELECT COUNT(*), MIN(seq), MAX(seq), SUM(sample_count) FROM emg_frame;", dir),
+      "50|0|49|2000");
+  EXPECT_EQ(sqlite(db, "PRAGMA journal_mode;", dir), "wal");
+
+  std::string out;
+  ASSERT_EQ(run_program({program("MYOFEM_EXPORT"), db, "--out", dir + "/export"}, dir, &out), 0)
+      << out;
+  std::ifstream csv(dir + "/export/emg_s1.csv");
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "time_s,ch0,ch1");
+  for (int k = 0; k < 50; ++k) {
+    const std::vector<float> want = test_frame(k);
+    for (int i = 0; i < 20; ++i) {
+      ASSERT_TRUE(std::getline(csv, line)) << "frame " << k << " sample " << i;
+      std::stringstream s(line);
+      std::string t, a, b;
+      std::getline(s, t, ',');
+      std::getline(s, a, ',');
+      std::getline(s, b, ',');
+      EXPECT_NEAR(std::stod(t), k * 0.01 + i / 2000.0, 1e-12);
+      ASSERT_EQ(std::stof(a), want[2 * i]) << line;
+      ASSERT_EQ(std::stof(b), want[2 * i + 1]) << line;
+    }
+  }
+  EXPECT_FALSE(std::getline(csv, line));
+}
+
+TEST(Clients, RecordingOfADaemonRunExportsStateAndOpenSimStorage) {
+  const std::string dir = make_temp_dir("record_daemon");
+  const std::string cfg = write_daemon_config(dir, 24, {{"paper", "emg0", ""}});
+  Process daemon({program("MYOFEM_BIN"), "run", "--config", cfg}, dir + "/myofemd.log");
+  const std::string db = dir + "/run.db";
+  Process rec(with({program("MYOFEM_RECORD"), "--out", db, "--all"}, domain_args(24)),
+              dir + "/record.log");
+  std::this_thread::sleep_for(2s);  // the recorder discovers the muscle
+  std::string out;
+  ASSERT_EQ(run_program(with({program("MYOFEM_REPLAY"), "--emg",
+                              std::string(MYOFEM_SOURCE_DIR) + "/data/emg/sample_emg.csv",
+                              "--duration", "1"},
+                             domain_args(24)),
+                        dir, &out),
+            0)
+      << out;
+  std::this_thread::sleep_for(3s);  // paper.yaml's 1 ms steps run behind real time here
+  ASSERT_EQ(rec.signal_and_wait(SIGTERM, 5s), 0) << slurp(dir + "/record.log");
+  const std::string log = slurp(dir + "/record.log");
+  EXPECT_NE(log.find("rt/myofem/paper/state"), std::string::npos) << log;
+  EXPECT_NE(log.find("rt/myofem/emg/emg0"), std::string::npos) << log;
+  // 1 s of EMG is 1000 steps of 1 ms; the recorder kept every one.
+  EXPECT_EQ(
+      sqlite(db, "SELECT COUNT(*) FROM muscle_state WHERE source_time_ns <= 1000000000;", dir),
+      "1000");
+  EXPECT_EQ(sqlite(db, "SELECT COUNT(*) FROM surface_topology;", dir), "1");
+  ASSERT_EQ(run_program({program("MYOFEM_EXPORT"), db, "--out", dir + "/export"}, dir, &out), 0)
+      << out;
+  const std::string sto = slurp(dir + "/export/paper.sto");
+  EXPECT_EQ(sto.rfind("paper activation and tendon force (myofem)\nversion=1\nnRows=", 0), 0u)
+      << sto.substr(0, 200);
+  EXPECT_NE(sto.find("endheader\ntime\tpaper_activation\tpaper_force\n0.001\t"), std::string::npos)
+      << sto.substr(0, 300);
+  EXPECT_NE(slurp(dir + "/export/paper_state.csv").find("seq,sim_time_ns,source_time_ns"),
+            std::string::npos);
+}
+
+TEST(Clients, ReplayOfARecordingReproducesItsFrames) {
+  const std::string dir = make_temp_dir("replay_recording");
+  const std::string first = dir + "/first.db", second = dir + "/second.db";
+  {
+    Process rec(with({program("MYOFEM_RECORD"), "--out", first, "--emg", "a"}, domain_args(25)),
+                dir + "/record1.log");
+    auto p = msgs::Participant({25, loopback_config()});
+    EmgSource emg(p, "a", 2000, 2);
+    ASSERT_TRUE(eventually([&] { return emg.writer.matched_readers() > 0; }, 10s));
+    // With a gap in seq and time, as a lossy link would leave it.
+    for (int k = 0; k < 30; ++k)
+      if (k != 12) emg.send(1000 + k, 5'000'000'000 + int64_t(k) * 10'000'000, test_frame(k));
+    ASSERT_TRUE(emg.writer.wait_for_acks(5'000'000'000));
+    std::this_thread::sleep_for(600ms);
+    ASSERT_EQ(rec.signal_and_wait(SIGTERM, 5s), 0);
+  }
+  Process rec2(with({program("MYOFEM_RECORD"), "--out", second, "--emg", "b"}, domain_args(25)),
+               dir + "/record2.log");
+  std::string out;
+  ASSERT_EQ(
+      run_program(with({program("MYOFEM_REPLAY"), "--emg", first, "--stream", "b", "--speed", "4"},
+                       domain_args(25)),
+                  dir, &out),
+      0)
+      << out;
+  std::this_thread::sleep_for(600ms);
+  ASSERT_EQ(rec2.signal_and_wait(SIGTERM, 5s), 0);
+  const std::string q =
+      "SELECT seq, t0_ns, sample_rate_hz, channel_count, hex(samples) FROM emg_frame ORDER BY seq;";
+  const std::string a = sqlite(first, q, dir), b = sqlite(second, q, dir);
+  EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 28);  // 29 frames
+  EXPECT_EQ(a, b);
+}
+
+TEST(Clients, RecordingSurvivesKillNineWithAllButTheLastCommit) {
+  const std::string dir = make_temp_dir("kill9");
+  const std::string db = dir + "/rec.db";
+  Process rec(with({program("MYOFEM_RECORD"), "--out", db, "--emg", "s1", "--commit", "0.25"},
+                   domain_args(26)),
+              dir + "/record.log");
+  auto p = msgs::Participant({26, loopback_config()});
+  EmgSource emg(p, "s1", 2000, 2);
+  ASSERT_TRUE(eventually([&] { return emg.writer.matched_readers() > 0; }, 10s));
+  // 2 s of frames at real time; kill -9 after 1.5 s.
+  int sent_before_kill = 0;
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 0; k < 200; ++k) {
+    std::this_thread::sleep_until(start + k * 10ms);
+    if (k == 150) {
+      rec.signal_and_wait(SIGKILL, 2s);
+      sent_before_kill = k;
+    }
+    emg.send(k, int64_t(k) * 10'000'000, test_frame(k));
+  }
+  EXPECT_EQ(sqlite(db, "PRAGMA integrity_check;", dir), "ok");
+  const int kept = std::stoi(sqlite(db, "SELECT COUNT(*) FROM emg_frame;", dir));
+  // Everything up to the last commit (at most 0.25 s, 25 frames, before the kill) is there,
+  // in order and without holes.
+  EXPECT_GE(kept, sent_before_kill - 35);
+  EXPECT_LE(kept, sent_before_kill + 1);
+  EXPECT_EQ(sqlite(db, "SELECT MAX(seq) - MIN(seq) + 1 = COUNT(*) FROM emg_frame;", dir), "1");
+}
+
+TEST(Clients, BadRecordingsAreRefusedNamingFileAndLine) {
+  const std::string dir = make_temp_dir("bad_files");
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir + "/" + name) << text;
+    return dir + "/" + name;
+  };
+  const std::string cell = write("cell.csv", "time_s,emg\n0,0.1\n0.0005,abc\n0.001,0.2\n");
+  const std::string header = write("header.csv", "0,0.1\n0.0005,0.2\n");
+  const std::string empty = write("empty.csv", "");
+  // A real EDF cut short inside its data records.
+  const std::string edf_src = std::string(MYOFEM_SOURCE_DIR) + "/data/emg/real/biosppy_emg_1.edf";
+  std::string edf_bytes = slurp(edf_src);
+  ASSERT_GT(edf_bytes.size(), 4000u);
+  const std::string truncated =
+      write("truncated.edf", edf_bytes.substr(0, edf_bytes.size() / 2 + 7));
+  struct Case {
+    std::string file, expect;
+  };
+  for (const Case& c : {Case{cell, cell + ":3:"}, Case{header, header + ":1:"}, Case{empty, empty},
+                        Case{truncated, truncated}}) {
+    std::string out;
+    const int rc = run_program(
+        with({program("MYOFEM_REPLAY"), "--emg", c.file, "--wait", "0"}, domain_args(27)), dir,
+        &out);
+    EXPECT_NE(rc, 0) << c.file << ": " << out;
+    EXPECT_NE(out.find("myofem-replay: error: " + c.expect), std::string::npos) << out;
+  }
+}
+
+}  // namespace
+}  // namespace myofem::test
