@@ -4,6 +4,7 @@ add_library(myofem_io
   tetgen_mesh.cpp
   vtk_writer.cpp
   emg_recording.cpp
+  edf_writer.cpp
   synthetic_emg.cpp
   simulation_config.cpp
   daemon_config.cpp)

@@ -123,8 +123,13 @@ EmgRecording read_emg_biosig(const std::string& path) {
   const size_t rows = hdr->data.size[0], cols = hdr->data.size[1];
   if (cols != static_cast<size_t>(ns) || rows == 0)
     throw std::runtime_error(path + ": channels of different sample rates are not supported");
+  const uint16_t volt = PhysDimCode("V");
   for (long c = 0; c < ns; ++c) {
-    const char* label = biosig_channel_get_label(biosig_get_channel(hdr, static_cast<int>(c)));
+    CHANNEL_TYPE* channel = biosig_get_channel(hdr, static_cast<int>(c));
+    const char* label = biosig_channel_get_label(channel);
+    // Voltages (V with any prefix: uV, mV) come out in V; other units (ADC counts) unchanged.
+    const uint16_t code = biosig_channel_get_physdimcode(channel);
+    const double scale = (code & 0xFFE0) == volt ? PhysDimScale(code) : 1.0;
     rec.channels.emplace_back(label && *label ? label : "ch" + std::to_string(c + 1));
     std::vector<double> ch(rows);
     for (size_t i = 0; i < rows; ++i) {
@@ -133,7 +138,7 @@ EmgRecording read_emg_biosig(const std::string& path) {
         ++rec.nan_samples;
         ch[i] = 0.0;
       } else {
-        ch[i] = v;
+        ch[i] = v * scale;
       }
     }
     rec.data.push_back(std::move(ch));

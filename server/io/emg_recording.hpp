@@ -28,7 +28,8 @@ struct EmgRecording {
 /// non-numeric cell, a wrong cell count, non-monotonic, duplicate or uneven times, or no data.
 EmgRecording read_emg_csv(const std::string& path);
 
-/// Reads EDF, BDF or GDF through libbiosig (all channels at the file's sample rate).
+/// Reads EDF, BDF or GDF through libbiosig (all channels at the file's sample rate). Channels
+/// in a voltage unit (uV, mV, V) are returned in V; other units (e.g. ADC counts) as they are.
 /// @throws std::runtime_error naming the file for unreadable or inconsistent files.
 EmgRecording read_emg_biosig(const std::string& path);
 
@@ -37,5 +38,11 @@ EmgRecording read_emg(const std::string& path);
 
 /// Writes a CSV recording (the format read_emg_csv reads). @throws std::runtime_error.
 void write_emg_csv(const std::string& path, const EmgRecording& rec);
+
+/// Writes EDF (European Data Format, 16-bit): 1 s data records (the last one padded with
+/// zeros), each channel in uV scaled to its own peak, so the quantisation step is the peak /
+/// 32767. @throws std::runtime_error for a sample rate that is not a whole number of Hz, an
+/// empty recording, or a write failure.
+void write_emg_edf(const std::string& path, const EmgRecording& rec);
 
 }  // namespace myofem::io
