@@ -253,3 +253,57 @@ TEST(Clients, BadRecordingsAreRefusedNamingFileAndLine) {
 
 }  // namespace
 }  // namespace myofem::test
+
+namespace myofem::test {
+namespace {
+
+// The acquisition examples (docs/acquisition.md) drive a real daemon: two channels, the
+// muscle on the second.
+TEST(Clients, AcquisitionExamplesInCAndCppDriveTheDaemon) {
+  setenv("CYCLONEDDS_URI", ("file://" + loopback_config()).c_str(), 1);
+  for (const std::string& example :
+       {std::string(MYOFEM_EXAMPLE_C), std::string(MYOFEM_EXAMPLE_CPP)}) {
+    const std::string dir = make_temp_dir("acquisition");
+    const std::string cfg = write_daemon_config(
+        dir, 28, {{"arm", "lab", "channel: 1\n    channel_count: 2\n    mvc: 0.0005"}});
+    Process daemon({program("MYOFEM_BIN"), "run", "--config", cfg}, dir + "/myofemd.log");
+    auto p = msgs::Participant({28, loopback_config()});
+    MusclePeer peer(p, "arm");
+    ASSERT_TRUE(eventually(
+        [&] {
+          peer.poll();
+          return peer.have_status;
+        },
+        20s))
+        << slurp(dir + "/myofemd.log");
+    std::this_thread::sleep_for(500ms);
+    Process publisher({example, "lab", "2", "28"}, dir + "/publisher.log");
+    ASSERT_TRUE(eventually(
+        [&] {
+          peer.poll();
+          return !publisher.running();
+        },
+        15s));
+    EXPECT_EQ(publisher.wait(1s), 0) << slurp(dir + "/publisher.log");
+    ASSERT_TRUE(eventually(
+        [&] {
+          peer.poll();
+          return peer.status.frames_accepted == 200;
+        },
+        10s))
+        << example << ": " << peer.status.frames_accepted << " frames accepted\n"
+        << slurp(dir + "/myofemd.log");
+    const msgs::RejectCounts& r = peer.status.rejected;
+    EXPECT_EQ(r.non_finite + r.channel_count + r.sample_rate + r.seq_not_increasing +
+                  r.time_not_increasing + r.queue_full,
+              0u);
+    EXPECT_EQ(peer.status.gaps_filled, 0u);
+    ASSERT_FALSE(peer.states.empty());
+    double peak = 0;
+    for (const auto& s : peer.states) peak = std::max(peak, s.activation);
+    EXPECT_GT(peak, 0.2) << example;  // the example's slow contraction reaches the muscle
+  }
+}
+
+}  // namespace
+}  // namespace myofem::test
