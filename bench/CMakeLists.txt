@@ -10,3 +10,10 @@ target_link_libraries(rt_latency PRIVATE myofem_client myofem_io)
 target_compile_definitions(rt_latency PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MYOFEMD_PATH="$<TARGET_FILE:myofemd>")
 add_dependencies(rt_latency myofemd)
+
+# myofem-record under a lab's load: loss counted by sequence numbers.
+add_executable(record_load record_load.cpp)
+target_link_libraries(record_load PRIVATE myofem_client myofem_recording)
+target_compile_definitions(record_load PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MYOFEM_RECORD_PATH="$<TARGET_FILE:myofem-record>")
+add_dependencies(record_load myofem-record)
