@@ -37,9 +37,8 @@ int main(int argc, char** argv) {
   const pid_t rec = fork();
   if (rec == 0) {
     freopen((dir + "/record.log").c_str(), "w", stdout);
-    execl(MYOFEM_RECORD_PATH, MYOFEM_RECORD_PATH, "--out", db.c_str(), "--emg", "load",
-          "--muscle", "load", "--domain-id", "43", "--dds-config", cfg.c_str(),
-          static_cast<char*>(nullptr));
+    execl(MYOFEM_RECORD_PATH, MYOFEM_RECORD_PATH, "--out", db.c_str(), "--emg", "load", "--muscle",
+          "load", "--domain-id", "43", "--dds-config", cfg.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
   msgs::Participant p({static_cast<uint32_t>(domain), cfg});
@@ -60,7 +59,9 @@ int main(int argc, char** argv) {
     sleep_until_ns(start + (t + 1) * 1'000'000);
     // EMG: 4 samples per channel per ms; a 20-sample frame every 5 ms.
     if (t % 5 == 4) {
-      for (size_t i = 0; i < samples.size(); ++i) samples[i] = static_cast<float>(std::sin(0.001 * static_cast<double>(emg_seq * samples.size() + i)));
+      for (size_t i = 0; i < samples.size(); ++i)
+        samples[i] =
+            static_cast<float>(std::sin(0.001 * static_cast<double>(emg_seq * samples.size() + i)));
       msgs::EmgFrame f{};
       f.seq = emg_seq;
       f.t0_ns = static_cast<int64_t>(emg_seq) * 5'000'000;
@@ -106,18 +107,28 @@ int main(int argc, char** argv) {
     q.next();
     return q.integer(0);
   };
-  const long e = count("SELECT COUNT(*) FROM emg_frame"), s = count("SELECT COUNT(*) FROM muscle_state"),
+  const long e = count("SELECT COUNT(*) FROM emg_frame"),
+             s = count("SELECT COUNT(*) FROM muscle_state"),
              m = count("SELECT COUNT(*) FROM surface_frame");
   const long e_span = count("SELECT MAX(seq) - MIN(seq) + 1 FROM emg_frame");
   const long s_span = count("SELECT MAX(seq) - MIN(seq) + 1 FROM muscle_state");
-  std::printf("record_load: %.0f s (%.1f s wall): 16 ch x 4 kHz EMG in %llu frames, %llu states, %llu mesh frames; %ld writes failed\n",
-              seconds, wall, static_cast<unsigned long long>(emg_seq), static_cast<unsigned long long>(state_seq),
-              static_cast<unsigned long long>(mesh_seq), failed);
-  std::printf("  recorded: %ld EMG frames (%ld missing by seq), %ld states (%ld missing), %ld mesh frames (best-effort: %ld not kept)\n",
-              e, static_cast<long>(emg_seq) - e, s, static_cast<long>(state_seq) - s, m, static_cast<long>(mesh_seq) - m);
-  std::printf("  seq spans: EMG %ld, state %ld; recorder exit %d, peak RSS%s; file %.1f MB\n", e_span, s_span,
-              WIFEXITED(status) ? WEXITSTATUS(status) : -1, hwm.c_str(),
-              static_cast<double>(std::ifstream(db, std::ios::ate | std::ios::binary).tellg()) / 1e6);
-  std::printf("%s", std::string(std::istreambuf_iterator<char>(*new std::ifstream(dir + "/record.log")), {}).c_str());
+  std::printf(
+      "record_load: %.0f s (%.1f s wall): 16 ch x 4 kHz EMG in %llu frames, %llu states, %llu mesh "
+      "frames; %ld writes failed\n",
+      seconds, wall, static_cast<unsigned long long>(emg_seq),
+      static_cast<unsigned long long>(state_seq), static_cast<unsigned long long>(mesh_seq),
+      failed);
+  std::printf(
+      "  recorded: %ld EMG frames (%ld missing by seq), %ld states (%ld missing), %ld mesh frames "
+      "(best-effort: %ld not kept)\n",
+      e, static_cast<long>(emg_seq) - e, s, static_cast<long>(state_seq) - s, m,
+      static_cast<long>(mesh_seq) - m);
+  std::printf(
+      "  seq spans: EMG %ld, state %ld; recorder exit %d, peak RSS%s; file %.1f MB\n", e_span,
+      s_span, WIFEXITED(status) ? WEXITSTATUS(status) : -1, hwm.c_str(),
+      static_cast<double>(std::ifstream(db, std::ios::ate | std::ios::binary).tellg()) / 1e6);
+  std::printf(
+      "%s", std::string(std::istreambuf_iterator<char>(*new std::ifstream(dir + "/record.log")), {})
+                .c_str());
   return 0;
 }

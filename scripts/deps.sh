@@ -8,6 +8,7 @@ MYOFEM_PACKAGES=(
   libeigen3-dev libsuitesparse-dev libopenblas-dev   # FEM: Eigen, CHOLMOD, optimised BLAS
   libcli11-dev libyaml-cpp-dev libspdlog-dev         # command lines, configs, daemon logging
   cyclonedds-dev cyclonedds-tools                    # DDS: C API, idlc, ddsperf
+  libsqlite3-dev sqlite3                             # recordings; sqlite3 reads them in tests
   libbiosig-dev                                      # EDF, BDF, GDF recordings
   libgtest-dev libgmock-dev libbenchmark-dev         # tests and benchmarks
   gmsh tetgen                                        # real mesh generators the tests use

@@ -72,6 +72,13 @@ int main(int argc, char** argv) {
   info.device = "example C acquisition loop";
   dds_write(info_writer, &info);
 
+  /* Frames written before a reader has matched are gone (volatile): wait up to 5 s for one. */
+  for (int i = 0; i < 500; ++i) {
+    dds_publication_matched_status_t st;
+    if (dds_get_publication_matched_status(frames, &st) >= 0 && st.current_count > 0) break;
+    dds_sleepfor(DDS_MSECS(10));
+  }
+
   float samples[kBlock * kChannels];
   myofem_msg_dds__EmgFrame_ frame = {0};
   frame.sample_rate_hz = kRateHz;

@@ -53,6 +53,10 @@ int main(int argc, char** argv) {
     info.device = const_cast<char*>("example C++ acquisition loop");
     info_writer.write(info);
 
+    // Frames written before a reader has matched are gone (volatile): wait up to 5 s for one.
+    for (int i = 0; i < 500 && frames.matched_readers() == 0; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+
     std::array<float, kBlock * kChannels> samples{};
     msgs::EmgFrame frame{};
     frame.sample_rate_hz = kRateHz;
