@@ -54,28 +54,12 @@ double calibrate_from(const MuscleHostConfig& m, const std::string& file) {
 
 }  // namespace
 
-void DaemonConfig::fail(const std::exception& e) const {
-  const std::string msg = e.what();
-  std::string best;
-  for (const auto& [key, line] : lines)
-    if (key.size() > best.size() && msg.find(key) != std::string::npos) best = key;
-  const int line = best.empty() ? 1 : lines.at(best);
-  throw std::runtime_error(path + ":" + std::to_string(line) + ": " + msg);
-}
+void DaemonConfig::fail(const std::exception& e) const { fail_at_key(path, lines, e); }
 
 DaemonConfig load_daemon_config(const std::string& path) {
   DaemonConfig cfg;
   cfg.path = path;
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::runtime_error(path + ": cannot open for reading");
-  } catch (const YAML::ParserException& e) {
-    throw std::runtime_error(path + ":" + std::to_string(e.mark.line + 1) +
-                             ": YAML syntax: " + e.msg);
-  }
-  if (!root.IsMap()) throw std::runtime_error(path + ":1: the config must be a map of sections");
+  const YAML::Node root = load_yaml_map(path);
   YamlReader r(path, &cfg.lines);
   const std::set<std::string> sections = {"daemon", "dds", "muscles"};
   for (const auto& kv : root)

@@ -20,29 +20,12 @@ void read_material(YamlReader& r, const YAML::Node& mats, const std::string& nam
 
 }  // namespace
 
-void RunConfig::fail(const std::exception& e) const {
-  // The longest key path the message names gives the line.
-  const std::string msg = e.what();
-  std::string best;
-  for (const auto& [key, line] : lines)
-    if (key.size() > best.size() && msg.find(key) != std::string::npos) best = key;
-  const int line = best.empty() ? 1 : lines.at(best);
-  throw std::runtime_error(path + ":" + std::to_string(line) + ": " + msg);
-}
+void RunConfig::fail(const std::exception& e) const { fail_at_key(path, lines, e); }
 
 RunConfig load_run_config(const std::string& path) {
   RunConfig cfg;
   cfg.path = path;
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::runtime_error(path + ": cannot open for reading");
-  } catch (const YAML::ParserException& e) {
-    throw std::runtime_error(path + ":" + std::to_string(e.mark.line + 1) +
-                             ": YAML syntax: " + e.msg);
-  }
-  if (!root.IsMap()) throw std::runtime_error(path + ":1: the config must be a map of sections");
+  const YAML::Node root = load_yaml_map(path);
   YamlReader r(cfg.path, &cfg.lines);
   const std::set<std::string> sections = {"mesh", "materials",  "fem",   "fiber",
                                           "emg",  "activation", "output"};

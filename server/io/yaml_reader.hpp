@@ -79,4 +79,33 @@ class YamlReader {
   std::map<std::string, int>* lines_;
 };
 
+/// Loads `path` as a YAML map. @throws std::runtime_error "FILE: cannot open", "FILE:LINE:
+/// YAML syntax: ...", or "FILE:1: the config must be a map of sections".
+inline YAML::Node load_yaml_map(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw std::runtime_error(path + ": cannot open for reading");
+  } catch (const YAML::ParserException& e) {
+    throw std::runtime_error(path + ":" + std::to_string(e.mark.line + 1) +
+                             ": YAML syntax: " + e.msg);
+  }
+  if (!root.IsMap()) throw std::runtime_error(path + ":1: the config must be a map of sections");
+  return root;
+}
+
+/// Rethrows a validator's message as "FILE:LINE: message", the line that of the longest key
+/// path in `lines` that the message names (1 when it names none).
+[[noreturn]] inline void fail_at_key(const std::string& path,
+                                     const std::map<std::string, int>& lines,
+                                     const std::exception& e) {
+  const std::string msg = e.what();
+  std::string best;
+  for (const auto& [key, line] : lines)
+    if (key.size() > best.size() && msg.find(key) != std::string::npos) best = key;
+  const int line = best.empty() ? 1 : lines.at(best);
+  throw std::runtime_error(path + ":" + std::to_string(line) + ": " + msg);
+}
+
 }  // namespace myofem::io
