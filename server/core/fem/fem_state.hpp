@@ -15,6 +15,11 @@ struct FemState {
   static FemState at_rest(const FemModel& model) {
     return {model.mesh().rest, Eigen::Matrix3Xd::Zero(3, model.node_count())};
   }
+  /// Back to the rest configuration in place. Does not allocate (sizes unchanged).
+  void set_rest(const FemModel& model) {
+    x = model.mesh().rest;
+    v.setZero();
+  }
 };
 
 }  // namespace myofem

@@ -97,7 +97,7 @@ const MuscleOutputs& MuscleSimulator::step(double excitation) {
   if (!out_.report.ok) {
     // Diverged: back to rest, reported; the caller counts it.
     ++failures_;
-    state_ = FemState::at_rest(*muscle_.model);
+    state_.set_rest(*muscle_.model);
   }
   out_.force_vector = stepper_->reaction_sum(muscle_.distal_end);
   out_.force = out_.force_vector.z();
@@ -109,7 +109,7 @@ const MuscleOutputs& MuscleSimulator::step(double excitation) {
 }
 
 void MuscleSimulator::reset() {
-  state_ = FemState::at_rest(*muscle_.model);
+  state_.set_rest(*muscle_.model);
   std::visit([](auto& a) { a.reset(); }, activation_);
   stepper_->reset();
   time_ = 0;

@@ -59,5 +59,16 @@ TEST(StepAllocation, MuscleSimulatorStepWithFibersAllocatesNothing) {
   EXPECT_EQ(counter.count(), 0);
 }
 
+// The daemon's RESET command runs in its step loop: the reset and the steps after it (which
+// start from the pinned rest preconditioner) must not allocate either.
+TEST(StepAllocation, MuscleSimulatorResetAndTheStepsAfterItAllocateNothing) {
+  MuscleSimulator sim({});
+  for (int k = 0; k < 100; ++k) sim.step(k % 50 < 25 ? 1.0 : 0.0);
+  test::MallocCounter counter;
+  sim.reset();
+  for (int k = 0; k < 100; ++k) sim.step(k % 50 < 25 ? 1.0 : 0.0);
+  EXPECT_EQ(counter.count(), 0);
+}
+
 }  // namespace
 }  // namespace myofem
