@@ -80,9 +80,11 @@ size_t export_scalars(Database& db, const std::string& table, const std::string&
 size_t export_emg(Database& db, int topic_id, const fs::path& out) {
   std::string labels;
   {
+    // The labels come from the stream's info topic, <emg topic>/info.
     Statement q(db,
-                "SELECT channel_labels FROM emg_stream_info WHERE topic_id = ? ORDER BY receive_ns "
-                "DESC LIMIT 1");
+                "SELECT i.channel_labels FROM emg_stream_info i JOIN topic t ON t.id = i.topic_id "
+                "WHERE t.name = (SELECT name FROM topic WHERE id = ?) || '/info' "
+                "ORDER BY i.receive_ns DESC LIMIT 1");
     q.bind(1, int64_t{topic_id});
     if (q.next()) labels = q.text(0);
   }

@@ -307,3 +307,60 @@ TEST(Clients, AcquisitionExamplesInCAndCppDriveTheDaemon) {
 
 }  // namespace
 }  // namespace myofem::test
+
+namespace myofem::test {
+namespace {
+
+// The round trip: myofem-synth publishes, myofem-record keeps, myofem-export gives back
+// the samples myofem-synth writes to a file with the same options (as float32, the wire's).
+TEST(Clients, SynthPublishedThenRecordedThenExportedEqualsSynthWritten) {
+  const std::string dir = make_temp_dir("synth_roundtrip");
+  const std::string db = dir + "/synth.db";
+  Process rec(with({program("MYOFEM_RECORD"), "--out", db, "--emg", "syn"}, domain_args(29)),
+              dir + "/record.log");
+  const std::vector<std::string> opts = {"--profile",  "sine", "--channels",          "3",
+                                         "--duration", "1",    "--artifacts-per-min", "30",
+                                         "--seed",     "5"};
+  std::string out;
+  ASSERT_EQ(
+      run_program(with(with({program("MYOFEM_SYNTH"), "--publish", "syn"}, opts), domain_args(29)),
+                  dir, &out),
+      0)
+      << out;
+  std::this_thread::sleep_for(600ms);
+  ASSERT_EQ(rec.signal_and_wait(SIGTERM, 5s), 0) << slurp(dir + "/record.log");
+  ASSERT_EQ(
+      run_program(with({program("MYOFEM_SYNTH"), "--out", dir + "/ref.csv"}, opts), dir, &out), 0)
+      << out;
+  ASSERT_EQ(run_program({program("MYOFEM_EXPORT"), db, "--out", dir + "/export"}, dir, &out), 0)
+      << out;
+
+  std::ifstream ref(dir + "/ref.csv"), got(dir + "/export/emg_syn.csv");
+  std::string a, b;
+  std::getline(ref, a);
+  std::getline(got, b);
+  EXPECT_EQ(a, b);  // time_s,emg1,emg2,emg3: the labels came through the stream info
+  size_t rows = 0;
+  while (std::getline(ref, a)) {
+    ASSERT_TRUE(std::getline(got, b)) << "row " << rows;
+    std::stringstream sa(a), sb(b);
+    std::string ca, cb;
+    std::getline(sa, ca, ',');
+    std::getline(sb, cb, ',');
+    ASSERT_NEAR(std::stod(ca), std::stod(cb), 1e-9) << "row " << rows;
+    while (std::getline(sa, ca, ',')) {
+      ASSERT_TRUE(std::getline(sb, cb, ','));
+      // The file holds 6 significant digits (the bundled recording's format), the wire float32
+      // of the same double: they agree to the file's precision.
+      const double want = std::stod(ca), have = std::stod(cb);
+      ASSERT_LE(std::abs(want - have), 5.1e-6 * std::abs(want) + 1e-12)
+          << "row " << rows << ": " << ca << " vs " << cb;
+    }
+    ++rows;
+  }
+  EXPECT_EQ(rows, 2000u);
+  EXPECT_FALSE(std::getline(got, b));
+}
+
+}  // namespace
+}  // namespace myofem::test
