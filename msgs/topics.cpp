@@ -2,17 +2,6 @@
 
 namespace myofem::msgs {
 
-bool valid_name(std::string_view name) {
-  if (name.empty() || name.size() > 64) return false;
-  for (const char c : name) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '_' || c == '-';
-    if (!ok) return false;
-  }
-  // "emg" and "muscles" are the contract's own path elements under rt/myofem/.
-  return name != "emg" && name != "muscles";
-}
-
 std::string emg_topic(std::string_view s) { return "rt/myofem/emg/" + std::string(s); }
 std::string emg_info_topic(std::string_view s) { return emg_topic(s) + "/info"; }
 std::string state_topic(std::string_view m) { return "rt/myofem/" + std::string(m) + "/state"; }

@@ -13,6 +13,7 @@
 #include "SurfaceFrame.h"
 #include "SurfaceTopology.h"
 #include "msgs/dds.hpp"
+#include "msgs/names.hpp"
 
 namespace myofem::msgs {
 
@@ -43,9 +44,6 @@ MYOFEM_TOPIC_TRAITS(ServerStatus_)
 MYOFEM_TOPIC_TRAITS(Command_)
 MYOFEM_TOPIC_TRAITS(CommandReply_)
 #undef MYOFEM_TOPIC_TRAITS
-
-/// True for a name usable as a <muscle> or <stream> path element: 1..64 of [A-Za-z0-9_-].
-bool valid_name(std::string_view name);
 
 std::string emg_topic(std::string_view stream);       ///< rt/myofem/emg/<stream>
 std::string emg_info_topic(std::string_view stream);  ///< rt/myofem/emg/<stream>/info

@@ -15,5 +15,6 @@ target_link_libraries(myofem_io PUBLIC myofem_mesh)
 find_path(BIOSIG_INCLUDE_DIR biosig.h REQUIRED)
 find_library(BIOSIG_LIBRARY biosig REQUIRED)
 find_package(yaml-cpp REQUIRED)
-target_include_directories(myofem_io PRIVATE ${BIOSIG_INCLUDE_DIR})
+# msgs/names.hpp: the topic-name rule, header-only (no DDS link).
+target_include_directories(myofem_io PRIVATE ${BIOSIG_INCLUDE_DIR} ${PROJECT_SOURCE_DIR})
 target_link_libraries(myofem_io PUBLIC myofem_core PRIVATE ${BIOSIG_LIBRARY} yaml-cpp)

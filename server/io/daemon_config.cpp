@@ -1,6 +1,5 @@
 #include "io/daemon_config.hpp"
 
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -8,6 +7,7 @@
 #include "emg/emg_excitation.hpp"
 #include "io/emg_recording.hpp"
 #include "io/yaml_reader.hpp"
+#include "msgs/names.hpp"
 
 namespace myofem::io {
 namespace {
@@ -19,13 +19,6 @@ std::string resolve(const std::string& base_file, const std::string& name) {
   const fs::path p(name);
   return p.is_absolute() ? name
                          : (fs::path(base_file).parent_path() / p).lexically_normal().string();
-}
-
-bool valid_name(const std::string& s) {
-  if (s.empty() || s.size() > 64 || s == "emg" || s == "muscles") return false;
-  for (const char c : s)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') return false;
-  return true;
 }
 
 // Peak envelope of `channel` over the config's MVC window of a recorded MVC trial.
@@ -113,13 +106,13 @@ DaemonConfig load_daemon_config(const std::string& path) {
     r.number(m, "sample_rate_hz", p, &h.sample_rate_hz);
     r.number(m, "mvc", p, &h.mvc);
     r.get(m, "mvc_calibration", p, &h.mvc_calibration, "a file name");
-    if (!valid_name(h.name))
+    if (!msgs::valid_name(h.name))
       r.fail(m["name"] ? m["name"] : ms[i],
              "'" + p + ".name' = '" + h.name +
                  "': accepted 1..64 of A-Z a-z 0-9 _ - (not 'emg' or 'muscles')");
     if (!names.insert(h.name).second)
       r.fail(m["name"], "'" + p + ".name' = '" + h.name + "' is hosted twice");
-    if (!valid_name(h.emg_stream))
+    if (!msgs::valid_name(h.emg_stream))
       r.fail(m["emg_stream"] ? m["emg_stream"] : ms[i],
              "'" + p + ".emg_stream' = '" + h.emg_stream + "': accepted 1..64 of A-Z a-z 0-9 _ -");
     h.run = load_run_config(resolve(path, sim));

@@ -50,16 +50,12 @@ FrameVerdict EmgFrameCheck::check(const FrameView& f, int64_t arrival_ns) const 
     v.restart = true;
     return v;
   }
-  if (f.seq <= last_seq_) {
-    v.accept = false;
-    return reject(RejectReason::kSeqNotIncreasing);
-  }
+  v.accept = false;
+  if (f.seq <= last_seq_) return reject(RejectReason::kSeqNotIncreasing);
   const double period_ns = 1e9 / limits_.sample_rate_hz;
   const double late_ns = static_cast<double>(f.t0_ns) - next_t_ns_;
-  if (late_ns < -0.5 * period_ns) {
-    v.accept = false;
-    return reject(RejectReason::kTimeNotIncreasing);
-  }
+  if (late_ns < -0.5 * period_ns) return reject(RejectReason::kTimeNotIncreasing);
+  v.accept = true;
   const double missing = std::floor(late_ns / period_ns + 0.5);
   if (missing >= 1) {
     if (missing > limits_.max_gap_s * limits_.sample_rate_hz)

@@ -54,7 +54,6 @@ MuscleHost::MuscleHost(const io::MuscleHostConfig& muscle, const io::DaemonConfi
                 return m;
               }),
       reply_q_(32),
-      participant_(participant),
       emg_reader_(participant, msgs::emg_topic(muscle.emg_stream), msgs::QosProfile::kEmg),
       info_reader_(participant, msgs::emg_info_topic(muscle.emg_stream),
                    msgs::QosProfile::kLatched),

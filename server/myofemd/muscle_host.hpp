@@ -141,7 +141,6 @@ class MuscleHost {
   long steps_since_mesh_ = 0;
 
   // DDS (used by the reception and publisher threads only).
-  const msgs::Participant& participant_;
   msgs::Reader<msgs::EmgFrame> emg_reader_;
   msgs::Reader<msgs::EmgStreamInfo> info_reader_;
   msgs::Reader<msgs::Command> cmd_reader_;

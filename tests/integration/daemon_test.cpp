@@ -257,7 +257,7 @@ TEST(Daemon, BadFramesAreCountedByReasonAndNeverStopTheMuscle) {
   size_t stream_states = 0;
   for (const msgs::MuscleState& s : peer.states) {
     ASSERT_TRUE(std::isfinite(s.force_n) && std::isfinite(s.activation));
-    stream_states += s.source_time_ns <= 3'100'000'000 / 10;  // the stream lasted 310 ms
+    stream_states += s.source_time_ns <= 310'000'000;  // the stream lasted 310 ms
   }
   EXPECT_EQ(stream_states, 310u);
   EXPECT_TRUE(d.process.running());
