@@ -23,3 +23,15 @@ add_executable(myofem-replay replay/replay_main.cpp)
 target_link_libraries(myofem-replay PRIVATE myofem_client myofem_io myofem_recording)
 add_executable(myofem-synth synth/synth_main.cpp)
 target_link_libraries(myofem-synth PRIVATE myofem_client myofem_io)
+
+# The biofeedback dashboard: a libwebsockets bridge serving dashboard/web.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LWS REQUIRED IMPORTED_TARGET libwebsockets)
+add_library(myofem_dashboard STATIC dashboard/hub.cpp dashboard/json_text.cpp
+                                    dashboard/dds_feed.cpp dashboard/ws_server.cpp)
+target_include_directories(myofem_dashboard PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dashboard)
+target_link_libraries(myofem_dashboard PUBLIC myofem_client PRIVATE PkgConfig::LWS)
+add_executable(myofem-dashboard dashboard/dashboard_main.cpp)
+target_link_libraries(myofem-dashboard PRIVATE myofem_dashboard)
+target_compile_definitions(myofem-dashboard PRIVATE
+  MYOFEM_DASHBOARD_WEB="${CMAKE_CURRENT_SOURCE_DIR}/dashboard/web")

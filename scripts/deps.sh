@@ -13,7 +13,13 @@ MYOFEM_PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev         # tests and benchmarks
   gmsh tetgen                                        # real mesh generators the tests use
   gnuplot-nox                                        # figures
+  libwebsockets-dev                                  # the dashboard bridge
+  chromium                                           # the dashboard's browser test
 )
+# Node.js and npm serve the page's packages (three.js, uPlot) and run the browser test; a
+# machine that has them (any Node 18+) keeps its own, else Debian's.
+command -v node >/dev/null || MYOFEM_PACKAGES+=(nodejs)
+command -v npm >/dev/null || MYOFEM_PACKAGES+=(npm)
 
 myofem_install_deps() {
   local missing=()
@@ -26,6 +32,18 @@ myofem_install_deps() {
   [ "$(id -u)" -eq 0 ] || sudo="sudo"
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+# Installs the dashboard page's npm packages (clients/dashboard/web/node_modules) from the
+# committed lockfile, when missing or older than the lockfile.
+myofem_install_web() {
+  local web
+  web="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/clients/dashboard/web"
+  if [ ! -f "$web/node_modules/.package-lock.json" ] ||
+    [ "$web/package-lock.json" -nt "$web/node_modules/.package-lock.json" ]; then
+    echo "installing the dashboard's npm packages (npm ci in $web)"
+    (cd "$web" && npm ci --no-audit --no-fund --loglevel=error)
+  fi
 }
 
 # Configures build/ (Release, warnings as errors unless MYOFEM_WERROR=OFF: the demo and the

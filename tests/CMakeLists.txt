@@ -85,3 +85,21 @@ add_dependencies(integration_tests myofemd myofem-replay myofem-record myofem-ex
   myofem_emg_publisher_c myofem_emg_publisher_cpp)
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 60
   PROPERTIES RUN_SERIAL TRUE TIMEOUT 180 LABELS integration)
+
+# The dashboard bridge's parts, and the page in a real browser (Debian's chromium through
+# playwright-core) against a daemon fed by replay.
+add_executable(dashboard_tests dashboard/hub_test.cpp)
+target_link_libraries(dashboard_tests PRIVATE myofem_dashboard GTest::gtest GTest::gtest_main)
+gtest_discover_tests(dashboard_tests DISCOVERY_TIMEOUT 60)
+find_program(NODE node)
+if(NODE)
+  add_test(NAME dashboard_browser
+    COMMAND ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/dashboard_test.mjs
+            ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/test-artifacts)
+  set_tests_properties(dashboard_browser PROPERTIES RUN_SERIAL TRUE TIMEOUT 300
+    LABELS "integration;browser"
+    ENVIRONMENT "MYOFEM_DAEMON=$<TARGET_FILE:myofemd>;MYOFEM_REPLAY=$<TARGET_FILE:myofem-replay>;MYOFEM_DASHBOARD=$<TARGET_FILE:myofem-dashboard>")
+  add_dependencies(dashboard_tests myofemd myofem-replay myofem-dashboard)
+else()
+  message(WARNING "node not found: the dashboard's browser test is not registered")
+endif()

@@ -1,0 +1,333 @@
+// The dashboard in a real browser (Debian's chromium through playwright-core, headless),
+// against real peers: myofemd serving the paper's muscle, fed by myofem-replay of the bundled
+// recording, and myofem-dashboard bridging them to the page.
+//
+// Checks: the force plot and the mesh update (values and pixels change); the stale state shows
+// when the replay stops and clears when it resumes; the target band colours the trace (green
+// inside, red outside); the page reconnects by itself when the bridge restarts; off loopback a
+// token is required and checked. Measures the page's frame rate and the delay from a
+// MuscleState's publication to the frame that draws it; saves a screenshot.
+//
+//   node tests/browser/dashboard_test.mjs <build dir> <artifact dir>
+// Environment: MYOFEM_CHROMIUM (default /usr/bin/chromium), MYOFEM_TEST_DOMAIN (default 61).
+
+import { spawn } from 'node:child_process';
+import crypto from 'node:crypto';
+import net from 'node:net';
+import { createRequire } from 'node:module';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const root = path.resolve(here, '../..');
+const build = path.resolve(process.argv[2] ?? path.join(root, 'build'));
+const artifacts = path.resolve(process.argv[3] ?? path.join(build, 'test-artifacts'));
+const webDir = path.join(root, 'clients/dashboard/web');
+const { chromium } = createRequire(path.join(webDir, 'package.json'))('playwright-core');
+const chromiumPath = process.env.MYOFEM_CHROMIUM ?? '/usr/bin/chromium';
+const domain = Number(process.env.MYOFEM_TEST_DOMAIN ?? 61);
+const port = 20000 + (process.pid % 20000);
+
+const bin = {
+  myofemd: process.env.MYOFEM_DAEMON ?? path.join(build, 'server/myofemd/myofemd'),
+  replay: process.env.MYOFEM_REPLAY ?? path.join(build, 'clients/myofem-replay'),
+  dashboard: process.env.MYOFEM_DASHBOARD ?? path.join(build, 'clients/myofem-dashboard'),
+};
+
+let failures = 0;
+function check(ok, what) {
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
+  if (!ok) failures += 1;
+  return ok;
+}
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+async function eventually(what, fn, timeoutMs = 10000) {
+  const end = Date.now() + timeoutMs;
+  let last;
+  while (Date.now() < end) {
+    try { last = await fn(); if (last) return check(true, what); } catch (e) { last = e.message; }
+    await sleep(100);
+  }
+  return check(false, `${what} (last: ${JSON.stringify(last)})`);
+}
+
+const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'myofem-dashboard-test-'));
+const children = new Set();
+function start(name, file, args) {
+  const log = fs.openSync(path.join(tmp, `${name}.log`), 'a');
+  const p = spawn(file, args, { stdio: ['ignore', 'pipe', log] });
+  p.output = '';
+  p.stdout.on('data', (d) => { p.output += d; fs.appendFileSync(path.join(tmp, `${name}.log`), d); });
+  p.exited = new Promise((r) => p.on('exit', (code, sig) => { children.delete(p); r(code ?? sig); }));
+  children.add(p);
+  return p;
+}
+async function stop(p) {
+  if (!children.has(p)) return p.exited;
+  p.kill('SIGTERM');
+  return p.exited;
+}
+
+function daemonConfig() {
+  const cfg = fs.readFileSync(path.join(root, 'config/myofemd.yaml'), 'utf8')
+    .replace(/domain_id: 0/, `domain_id: ${domain}`)
+    .replace(/config: cyclonedds-loopback.xml/, `config: ${root}/config/cyclonedds-loopback.xml`)
+    .replace(/simulation: paper.yaml/, `simulation: ${root}/config/paper.yaml`)
+    .replace(/\.\.\/data\//g, `${root}/data/`);
+  const file = path.join(tmp, 'myofemd.yaml');
+  fs.writeFileSync(file, cfg);
+  return file;
+}
+
+const replayArgs = ['--emg', path.join(root, 'data/emg/sample_emg.csv'), '--stream', 'emg0',
+  '--frame-samples', '20', '--domain-id', String(domain), '--loop'];
+const dashboardArgs = (extra = []) => ['--domain-id', String(domain), '--port', String(port), ...extra];
+
+// Pixels of a canvas in the page, read back through a 2D canvas (WebGL's too: the page keeps
+// its drawing buffer). Returns counts of trace-green and trace-red pixels and a coarse
+// luminance grid for comparing two moments.
+async function canvasPixels(page, selector) {
+  return page.evaluate((sel) => {
+    const src = document.querySelector(sel);
+    const c = document.createElement('canvas');
+    c.width = src.width; c.height = src.height;
+    const g = c.getContext('2d');
+    g.drawImage(src, 0, 0);
+    const d = g.getImageData(0, 0, c.width, c.height).data;
+    // Opaque pixels only: the band's translucent fill has the trace-green's colour too.
+    const near = (i, r, gg, b) => d[i + 3] > 200 &&
+      Math.abs(d[i] - r) + Math.abs(d[i + 1] - gg) + Math.abs(d[i + 2] - b) < 60;
+    let green = 0, red = 0, lit = 0;
+    const grid = new Array(32 * 16).fill(0);
+    for (let y = 0; y < c.height; ++y) for (let x = 0; x < c.width; ++x) {
+      const i = 4 * (y * c.width + x);
+      if (near(i, 46, 204, 113)) green += 1;
+      if (near(i, 255, 90, 78)) red += 1;
+      const l = d[i] + d[i + 1] + d[i + 2];
+      if (l > 120) lit += 1;
+      grid[Math.floor((16 * y) / c.height) * 32 + Math.floor((32 * x) / c.width)] += l;
+    }
+    return { green, red, lit, total: c.width * c.height, grid };
+  }, selector);
+}
+const gridChange = (a, b) => a.grid.reduce((s, v, i) => s + Math.abs(v - b.grid[i]), 0) /
+  Math.max(1, a.grid.reduce((s, v) => s + v, 0));
+
+// A WebSocket client on a raw socket, so the test can stop reading (a browser too slow to
+// keep up) and look at exactly what arrives: the kinds and seqs of the mesh messages.
+function rawWebSocket(p) {
+  return new Promise((resolve, reject) => {
+    const sock = net.connect(p, '127.0.0.1');
+    const key = crypto.randomBytes(16).toString('base64');
+    sock.once('connect', () => sock.write(`GET /ws HTTP/1.1\r\nHost: 127.0.0.1:${p}\r\n` +
+      `Upgrade: websocket\r\nConnection: Upgrade\r\nSec-WebSocket-Key: ${key}\r\n` +
+      'Sec-WebSocket-Version: 13\r\nSec-WebSocket-Protocol: myofem-dashboard.v1\r\n\r\n'));
+    const client = { sock, buf: Buffer.alloc(0), meshSeqs: [], bytes: 0, upgraded: false };
+    sock.on('error', reject);
+    sock.on('data', (d) => {
+      client.bytes += d.length;
+      client.buf = Buffer.concat([client.buf, d]);
+      if (!client.upgraded) {
+        const i = client.buf.indexOf('\r\n\r\n');
+        if (i < 0) return;
+        const head = client.buf.subarray(0, i).toString();
+        if (!head.startsWith('HTTP/1.1 101')) return reject(new Error(head));
+        client.upgraded = true;
+        client.buf = client.buf.subarray(i + 4);
+        resolve(client);
+      }
+      for (;;) {  // server frames: unmasked; lengths of 7, 16 or 64 bits
+        const b = client.buf;
+        if (b.length < 2) break;
+        let len = b[1] & 0x7f, at = 2;
+        if (len === 126) { if (b.length < 4) break; len = b.readUInt16BE(2); at = 4; }
+        else if (len === 127) { if (b.length < 10) break; len = Number(b.readBigUInt64BE(2)); at = 10; }
+        if (b.length < at + len) break;
+        if ((b[0] & 0x0f) === 2 && len >= 32 && b.readUInt32LE(at) === 2)
+          client.meshSeqs.push(Number(b.readBigUInt64LE(at + 16)));
+        client.buf = b.subarray(at + len);
+      }
+    });
+  });
+}
+
+function rssKb(pid) {
+  const m = /VmRSS:\s+(\d+)/.exec(fs.readFileSync(`/proc/${pid}/status`, 'utf8'));
+  return m ? Number(m[1]) : NaN;
+}
+
+function percentile(a, q) {
+  const s = [...a].sort((x, y) => x - y);
+  return s[Math.min(s.length - 1, Math.floor(q * s.length))];
+}
+
+let browser;
+async function main() {
+  fs.mkdirSync(artifacts, { recursive: true });
+  if (!check(fs.existsSync(chromiumPath), `chromium at ${chromiumPath} (apt-get install chromium)`)) return;
+  for (const [k, f] of Object.entries(bin))
+    if (!check(fs.existsSync(f), `${k} built at ${f}`)) return;
+
+  const daemon = start('myofemd', bin.myofemd, ['run', '--config', daemonConfig()]);
+  let bridge = start('dashboard', bin.dashboard, dashboardArgs());
+  await eventually('the bridge prints its address', () => bridge.output.includes(`http://127.0.0.1:${port}/`));
+  let replay = start('replay', bin.replay, replayArgs);
+
+  browser = await chromium.launch({
+    executablePath: chromiumPath, headless: true,
+    args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update',
+      // WebGL on SwiftShader (no GPU here); forcing --use-angle=swiftshader measured 4 frames/s
+      // against 45 with chromium's own choice.
+      '--no-first-run', '--enable-unsafe-swiftshader'],
+  });
+  const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+  const consoleErrors = [];
+  page.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
+  page.on('pageerror', (e) => consoleErrors.push(e.message));
+  await page.goto(`http://127.0.0.1:${port}/`);
+
+  const panel = '[data-muscle="paper"]';
+  const stat = () => page.evaluate(() => JSON.parse(JSON.stringify(window.myofem)));
+  await eventually('a panel for the paper muscle', async () => (await page.$(panel)) != null);
+  await eventually('the badge says running', async () => (await page.textContent(`${panel} .badge.state`)) === 'running', 20000);
+  await eventually('force values arrive', async () => (await stat()).panels.paper.lastTime > 0.5, 20000);
+
+  // Values and pixels change over time.
+  const s1 = await stat();
+  const mesh1 = await canvasPixels(page, `${panel} .mesh canvas`);
+  const plot1 = await canvasPixels(page, `${panel} .plots canvas`);
+  await sleep(2500);
+  const s2 = await stat();
+  const mesh2 = await canvasPixels(page, `${panel} .mesh canvas`);
+  const plot2 = await canvasPixels(page, `${panel} .plots canvas`);
+  check(s2.panels.paper.lastTime > s1.panels.paper.lastTime + 1.5,
+    `simulated time on the page advances (${s1.panels.paper.lastTime.toFixed(2)} -> ${s2.panels.paper.lastTime.toFixed(2)} s)`);
+  check(s2.panels.paper.lastForce !== s1.panels.paper.lastForce,
+    `force value changes (${s1.panels.paper.lastForce.toFixed(2)} -> ${s2.panels.paper.lastForce.toFixed(2)} N)`);
+  check(s2.panels.paper.meshFrames > s1.panels.paper.meshFrames + 30,
+    `mesh frames arrive (${s2.panels.paper.meshFrames - s1.panels.paper.meshFrames} in 2.5 s)`);
+  check(mesh1.lit > 0.01 * mesh1.total, `the muscle is drawn (${(100 * mesh1.lit / mesh1.total).toFixed(1)}% of the view lit)`);
+  const meshChange = gridChange(mesh1, mesh2), plotChange = gridChange(plot1, plot2);
+  check(meshChange > 0.002, `mesh pixels change (${(100 * meshChange).toFixed(2)}%)`);
+  check(plotChange > 0.002, `force plot pixels change (${(100 * plotChange).toFixed(2)}%)`);
+  check(plot2.green === 0 && plot2.red === 0, `no band: the trace is neither green nor red (${plot2.green}/${plot2.red})`);
+
+  // A band around the middle of what the last seconds showed: some of the trace in, some out.
+  const f2 = s2.panels.paper.lastForce;
+  const low = Math.max(1, f2 * 0.5), high = Math.max(low + 5, f2 * 1.5);
+  await page.fill(`${panel} .band-low`, String(low.toFixed(1)));
+  await page.fill(`${panel} .band-high`, String(high.toFixed(1)));
+  await page.click(`${panel} .band-set`);
+  await page.click(`${panel} .exercise`);
+  await sleep(3000);
+  const plot3 = await canvasPixels(page, `${panel} .plots canvas`);
+  check(plot3.green > 50, `band set: trace pixels inside it are green (${plot3.green})`);
+  check(plot3.red > 50, `band set: trace pixels outside it are red (${plot3.red})`);
+  const share = await page.textContent(`${panel} .share`);
+  check(/^\d+%/.test(share), `the in-band share is shown ("${share}")`);
+  const forceClass = await page.getAttribute(`${panel} .force`, 'class');
+  check(/force (in|out)/.test(forceClass), `the force readout is coloured by the band (${forceClass})`);
+
+  // Figures: frame rate and publication -> page delay over 5 s of steady streaming.
+  // MYOFEM_MEASURE_S (bench/dashboard_figures) makes the window longer.
+  const measureS = Number(process.env.MYOFEM_MEASURE_S ?? 5);
+  const a = await stat();
+  const t0 = Date.now();
+  await sleep(1000 * measureS);
+  const b = await stat();
+  const fps = (1000 * (b.framesDrawn - a.framesDrawn)) / (Date.now() - t0);
+  // The delays recorded inside the window (the page keeps the last 20 000 of each).
+  const drawnD = b.delaysMs.slice(-(b.delaysTotal - a.delaysTotal));
+  const recvD = b.receiveDelaysMs.slice(-(b.receiveTotal - a.receiveTotal));
+  const figures = {
+    seconds: measureS, frames_per_s: fps,
+    drawn_ms: { p50: percentile(drawnD, 0.5), p99: percentile(drawnD, 0.99), max: Math.max(...drawnD), n: drawnD.length },
+    received_ms: { p50: percentile(recvD, 0.5), p99: percentile(recvD, 0.99), max: Math.max(...recvD), n: recvD.length },
+  };
+  const fmt = (d) => `p50 ${d.p50.toFixed(1)} ms, p99 ${d.p99.toFixed(1)} ms, max ${d.max.toFixed(1)} ms (${d.n})`;
+  console.log(`dashboard figures over ${measureS} s: ${fps.toFixed(1)} frames/s; MuscleState published -> on the page: ${fmt(figures.received_ms)}; -> drawn: ${fmt(figures.drawn_ms)}`);
+  fs.writeFileSync(path.join(artifacts, 'dashboard_figures.json'), JSON.stringify(figures, null, 2));
+  check(b.framesDrawn > a.framesDrawn + 10, `the page keeps drawing (${b.framesDrawn - a.framesDrawn} frames in 5 s)`);
+  await page.screenshot({ path: path.join(artifacts, 'dashboard.png') });
+  console.log(`screenshot: ${path.join(artifacts, 'dashboard.png')}`);
+
+  // A client that stops reading for 10 s: the bridge keeps no backlog for it (its memory stays
+  // flat) and, once it reads again, it is sent the newest mesh frame, skipping the rest.
+  const slow = await rawWebSocket(port);
+  await sleep(1500);
+  const seqsBefore = slow.meshSeqs.length;
+  const rssBefore = rssKb(bridge.pid);
+  slow.sock.pause();
+  await sleep(10000);
+  const rssPaused = rssKb(bridge.pid);
+  slow.sock.resume();
+  await sleep(3000);
+  const seqs = slow.meshSeqs;
+  let maxJump = 0;
+  for (let i = 1; i < seqs.length; ++i) maxJump = Math.max(maxJump, seqs[i] - seqs[i - 1]);
+  check(seqsBefore > 30, `a raw WebSocket client gets mesh frames (${seqsBefore} in 1.5 s)`);
+  // Kernel buffers (the bridge sets 256 KiB to send) hold ~100 frames; the rest is skipped.
+  check(maxJump > 300, `after 10 s without reading it skips to newer frames (largest seq jump ${maxJump}, 600 published meanwhile)`);
+  check(rssPaused - rssBefore < 8192, `the bridge holds no backlog for it (RSS ${rssBefore} -> ${rssPaused} kB)`);
+  slow.sock.destroy();
+
+  // Stale when the replay stops; running again when a replay resumes.
+  await stop(replay);
+  await eventually('the badge says emg-stale once the replay stops', async () => (await page.textContent(`${panel} .badge.state`)) === 'emg-stale', 10000);
+  replay = start('replay2', bin.replay, replayArgs);
+  await eventually('the badge says running again when a replay resumes', async () => (await page.textContent(`${panel} .badge.state`)) === 'running', 15000);
+
+  check(consoleErrors.length === 0, `no errors in the page's console (${consoleErrors.slice(0, 3).join(' | ')})`);
+
+  // The bridge restarts: the page shows it and reconnects by itself.
+  const before = await stat();
+  await stop(bridge);
+  await eventually('the page shows the lost connection', async () => (await page.textContent('#connection')).startsWith('reconnecting'), 5000);
+  bridge = start('dashboard2', bin.dashboard, dashboardArgs());
+  await eventually('the page reconnects to the restarted bridge', async () => {
+    const s = await stat();
+    return s.connected && s.connects > before.connects;
+  }, 15000);
+  const t1 = (await stat()).panels.paper.lastTime;
+  await eventually('and data flows again', async () => (await stat()).panels.paper.lastTime > t1 + 0.5, 10000);
+  await stop(bridge);
+
+  // Off loopback a token is required; the page must present it.
+  const refused = start('dashboard-open', bin.dashboard, dashboardArgs(['--bind', '0.0.0.0']));
+  const code = await refused.exited;
+  const log = fs.readFileSync(path.join(tmp, 'dashboard-open.log'), 'utf8');
+  check(code === 1 && log.includes('--token'), `--bind 0.0.0.0 without a token exits 1 naming --token (${code})`);
+  const token = 'correct-horse-battery-staple';
+  bridge = start('dashboard-token', bin.dashboard, dashboardArgs(['--bind', '0.0.0.0', '--token', token]));
+  await eventually('the token bridge prints its address with the token', () => bridge.output.includes(`?token=${token}`));
+  const wsOpens = async (query) => page.evaluate(([p, q]) => new Promise((resolve) => {
+    const ws = new WebSocket(`ws://127.0.0.1:${p}/ws${q}`, 'myofem-dashboard.v1');
+    ws.onopen = () => { ws.close(); resolve(true); };
+    ws.onerror = () => resolve(false);
+  }), [port, query]);
+  const page2 = await browser.newPage();
+  await page2.goto(`http://127.0.0.1:${port}/?token=${token}`);
+  check(!(await wsOpens('')), 'a WebSocket without the token is refused');
+  check(!(await wsOpens('?token=wrong-token-wrong-token')), 'a WebSocket with a wrong token is refused');
+  check(await wsOpens(`?token=${token}`), 'a WebSocket with the token is admitted');
+  await eventually('the page opened with ?token= shows the muscle', async () => (await page2.textContent('[data-muscle="paper"] .badge.state')) === 'running', 15000);
+
+  await stop(replay);
+  await stop(bridge);
+  check((await stop(daemon)) === 0, 'myofemd exits 0 on SIGTERM');
+}
+
+try {
+  await main();
+} catch (e) {
+  check(false, `unexpected: ${e.stack}`);
+} finally {
+  if (browser) await browser.close();
+  for (const p of children) p.kill('SIGKILL');
+  if (failures) console.log(`logs kept in ${tmp}`);
+  else fs.rmSync(tmp, { recursive: true, force: true });
+}
+console.log(failures ? `${failures} check(s) failed` : 'all checks passed');
+process.exit(failures ? 1 : 0);
