@@ -241,13 +241,15 @@ async function main() {
   // The delays recorded inside the window (the page keeps the last 20 000 of each).
   const drawnD = b.delaysMs.slice(-(b.delaysTotal - a.delaysTotal));
   const recvD = b.receiveDelaysMs.slice(-(b.receiveTotal - a.receiveTotal));
+  const bridgeD = b.bridgeDelaysMs.slice(-(b.receiveTotal - a.receiveTotal));
   const figures = {
     seconds: measureS, frames_per_s: fps,
     drawn_ms: { p50: percentile(drawnD, 0.5), p99: percentile(drawnD, 0.99), max: Math.max(...drawnD), n: drawnD.length },
     received_ms: { p50: percentile(recvD, 0.5), p99: percentile(recvD, 0.99), max: Math.max(...recvD), n: recvD.length },
+    bridge_sent_ms: { p50: percentile(bridgeD, 0.5), p99: percentile(bridgeD, 0.99), max: Math.max(...bridgeD), n: bridgeD.length },
   };
   const fmt = (d) => `p50 ${d.p50.toFixed(1)} ms, p99 ${d.p99.toFixed(1)} ms, max ${d.max.toFixed(1)} ms (${d.n})`;
-  console.log(`dashboard figures over ${measureS} s: ${fps.toFixed(1)} frames/s; MuscleState published -> on the page: ${fmt(figures.received_ms)}; -> drawn: ${fmt(figures.drawn_ms)}`);
+  console.log(`dashboard figures over ${measureS} s: ${fps.toFixed(1)} frames/s; MuscleState published -> sent by the bridge: ${fmt(figures.bridge_sent_ms)}; -> on the page: ${fmt(figures.received_ms)}; -> drawn: ${fmt(figures.drawn_ms)}`);
   fs.writeFileSync(path.join(artifacts, 'dashboard_figures.json'), JSON.stringify(figures, null, 2));
   check(b.framesDrawn > a.framesDrawn + 10, `the page keeps drawing (${b.framesDrawn - a.framesDrawn} frames in 5 s)`);
   await page.screenshot({ path: path.join(artifacts, 'dashboard.png') });
@@ -283,7 +285,7 @@ async function main() {
 
   // The bridge restarts: the page shows it and reconnects by itself.
   const before = await stat();
-  await stop(bridge);
+  check((await stop(bridge)) === 0, 'myofem-dashboard exits 0 on SIGTERM');
   await eventually('the page shows the lost connection', async () => (await page.textContent('#connection')).startsWith('reconnecting'), 5000);
   bridge = start('dashboard2', bin.dashboard, dashboardArgs());
   await eventually('the page reconnects to the restarted bridge', async () => {
@@ -315,7 +317,7 @@ async function main() {
   await eventually('the page opened with ?token= shows the muscle', async () => (await page2.textContent('[data-muscle="paper"] .badge.state')) === 'running', 15000);
 
   await stop(replay);
-  await stop(bridge);
+  check((await stop(bridge)) === 0, 'the token bridge exits 0 on SIGTERM');
   check((await stop(daemon)) === 0, 'myofemd exits 0 on SIGTERM');
 }
 

@@ -13,6 +13,7 @@ const stats = {
   connected: false, connects: 0, framesDrawn: 0, fps: 0,
   delaysMs: [],         // published -> drawn, one per "states" message drawn
   receiveDelaysMs: [],  // published -> received by the page
+  bridgeDelaysMs: [],   // published -> sent by the bridge
   delaysTotal: 0, receiveTotal: 0,
   panels: {},
 };
@@ -40,6 +41,8 @@ function onMessage(m) {
   else if (m.type === 'status') p.onStatus(m);
   else if (m.type === 'states') {
     stats.receiveTotal += 1;
+    stats.bridgeDelaysMs.push(m.sent_ms - m.published_ms);
+    if (stats.bridgeDelaysMs.length > DELAYS_KEPT) stats.bridgeDelaysMs.shift();
     stats.receiveDelaysMs.push(performance.timeOrigin + performance.now() - m.published_ms);
     if (stats.receiveDelaysMs.length > DELAYS_KEPT) stats.receiveDelaysMs.shift();
     p.onStates(m);
