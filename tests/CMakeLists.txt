@@ -88,8 +88,9 @@ gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 60
 
 # The dashboard bridge's parts, and the page in a real browser (Debian's chromium through
 # playwright-core) against a daemon fed by replay.
-add_executable(dashboard_tests dashboard/hub_test.cpp)
+add_executable(dashboard_tests dashboard/hub_test.cpp dashboard/dds_feed_test.cpp)
 target_link_libraries(dashboard_tests PRIVATE myofem_dashboard GTest::gtest GTest::gtest_main)
+target_compile_definitions(dashboard_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(dashboard_tests DISCOVERY_TIMEOUT 60)
 find_program(NODE node)
 if(NODE)
@@ -99,7 +100,6 @@ if(NODE)
   set_tests_properties(dashboard_browser PROPERTIES RUN_SERIAL TRUE TIMEOUT 300
     LABELS "integration;browser"
     ENVIRONMENT "MYOFEM_DAEMON=$<TARGET_FILE:myofemd>;MYOFEM_REPLAY=$<TARGET_FILE:myofem-replay>;MYOFEM_DASHBOARD=$<TARGET_FILE:myofem-dashboard>")
-  add_dependencies(dashboard_tests myofemd myofem-replay myofem-dashboard)
 else()
   message(WARNING "node not found: the dashboard's browser test is not registered")
 endif()

@@ -6,6 +6,7 @@
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <cctype>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -46,6 +47,12 @@ void require_file(const fs::path& p, const std::string& web_root) {
 
 int run(const msgs::DomainSettings& domain, WsServerOptions o, bool open_browser) {
   if (o.token == "auto") o.token = random_token();
+  // URL-safe characters only: the token goes into the page's address as it is.
+  for (const char ch : o.token)
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' || ch == '.' ||
+          ch == '~'))
+      throw std::runtime_error(std::string("--token: '") + ch +
+                               "' is not accepted; use letters, digits and - _ . ~");
   if (needs_token(o.bind) && o.token.size() < 16)
     throw std::runtime_error("--bind " + o.bind +
                              " is not a loopback address: give --token (16 characters or "

@@ -138,20 +138,18 @@ bool Hub::next_for(uint32_t id, Cursor& c, Message& out) {
   const Feed& f = feeds_[id];
   Cursor::PerMuscle& m = c.muscles[id];
   if (f.topology_version != m.topology_version) {
-    // Two messages, JSON then positions: the positions go on the next call, marked by a
-    // topology cursor of "JSON sent" (the version with the top bit set).
-    const uint64_t json_sent = f.topology_version | (1ull << 63);
-    if (m.topology_version != json_sent) {
-      out.binary = false;
-      out.text = f.topology_json;
-      m.topology_version = json_sent;
-      m.mesh_count = f.mesh_count;  // frames of an older topology are not sent
-      if (!f.mesh.empty()) m.mesh_count = f.mesh_count - 1;
-      return true;
-    }
+    out.binary = false;
+    out.text = f.topology_json;
+    m.topology_version = f.topology_version;
+    m.rest_pending = true;
+    // Frames of an older topology are not sent; the newest one of this, if any, is.
+    m.mesh_count = f.mesh.empty() ? f.mesh_count : f.mesh_count - 1;
+    return true;
+  }
+  if (m.rest_pending) {  // the positions follow their topology's JSON
     out.binary = true;
     out.bytes = f.rest;
-    m.topology_version = f.topology_version;
+    m.rest_pending = false;
     return true;
   }
   if (f.status_version != m.status_version && !f.status_json.empty()) {
@@ -164,7 +162,7 @@ bool Hub::next_for(uint32_t id, Cursor& c, Message& out) {
     uint64_t from = m.state_count;
     const uint64_t oldest = f.state_count > capacity_ ? f.state_count - capacity_ : 0;
     if (from < oldest || from > f.state_count) {  // fell behind the ring (or a new hub)
-      if (from < oldest) c.states_skipped += oldest - from;
+      if (from < oldest && from > 0) c.states_skipped += oldest - from;  // 0: a new client
       from = oldest;
     }
     out.binary = false;
@@ -172,7 +170,7 @@ bool Hub::next_for(uint32_t id, Cursor& c, Message& out) {
     m.state_count = f.state_count;
     return true;
   }
-  if (f.mesh_count != m.mesh_count && !f.mesh.empty() && m.topology_version != 0) {
+  if (f.mesh_count != m.mesh_count && !f.mesh.empty()) {
     if (f.mesh_count > m.mesh_count + 1) c.mesh_frames_skipped += f.mesh_count - m.mesh_count - 1;
     out.binary = true;
     out.bytes = f.mesh;

@@ -64,6 +64,7 @@ class Hub {
     uint64_t muscles_version = 0;
     struct PerMuscle {
       uint64_t topology_version = 0, mesh_count = 0, state_count = 0, status_version = 0;
+      bool rest_pending = false;  // the topology's JSON went, its rest positions not yet
     };
     std::vector<PerMuscle> muscles;
     size_t rotate = 0;            // fairness across muscles

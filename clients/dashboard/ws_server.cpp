@@ -63,7 +63,6 @@ struct WsServer::Impl {
   Hub& hub;
   std::string token;
   std::atomic<int>* connections;
-  const std::atomic<bool>* stop = nullptr;
   // libwebsockets keeps pointers into these: they live as long as the context.
   std::string three_dir, uplot_dir, web_root;
   lws_http_mount mounts[3]{};
@@ -214,7 +213,6 @@ WsServer::~WsServer() {
 }
 
 void WsServer::run(const std::atomic<bool>& stop) {
-  impl_->stop = &stop;
   while (!stop.load())
     if (lws_service(context_, 0) < 0) break;
 }

@@ -76,8 +76,13 @@ function daemonConfig() {
     .replace(/config: cyclonedds-loopback.xml/, `config: ${root}/config/cyclonedds-loopback.xml`)
     .replace(/simulation: paper.yaml/, `simulation: ${root}/config/paper.yaml`)
     .replace(/\.\.\/data\//g, `${root}/data/`);
+  // A second muscle on the same stream, stepping every 8 ms (cheap on two cores): one panel
+  // per muscle on the domain.
+  const second = cfg.slice(cfg.indexOf('  - name: paper')).replace('name: paper', 'name: second')
+    .replace(/step_s: [0-9.]+/, 'step_s: 0.008');
   const file = path.join(tmp, 'myofemd.yaml');
-  fs.writeFileSync(file, cfg);
+  // MYOFEM_ONE_MUSCLE=1 (bench/dashboard_figures): the demo's set-up, the paper muscle alone.
+  fs.writeFileSync(file, process.env.MYOFEM_ONE_MUSCLE ? cfg : `${cfg.trimEnd()}\n${second}`);
   return file;
 }
 
@@ -193,6 +198,10 @@ async function main() {
   await eventually('a panel for the paper muscle', async () => (await page.$(panel)) != null);
   await eventually('the badge says running', async () => (await page.textContent(`${panel} .badge.state`)) === 'running', 20000);
   await eventually('force values arrive', async () => (await stat()).panels.paper.lastTime > 0.5, 20000);
+  const two = !process.env.MYOFEM_ONE_MUSCLE;
+  if (two) await eventually('a second panel for the second muscle, running', async () =>
+    (await page.textContent('[data-muscle="second"] .badge.state')) === 'running' &&
+    (await stat()).panels.second.lastTime > 0.5, 20000);
 
   // Values and pixels change over time.
   const s1 = await stat();
@@ -206,6 +215,8 @@ async function main() {
     `simulated time on the page advances (${s1.panels.paper.lastTime.toFixed(2)} -> ${s2.panels.paper.lastTime.toFixed(2)} s)`);
   check(s2.panels.paper.lastForce !== s1.panels.paper.lastForce,
     `force value changes (${s1.panels.paper.lastForce.toFixed(2)} -> ${s2.panels.paper.lastForce.toFixed(2)} N)`);
+  if (two) check(s2.panels.second.lastTime > s1.panels.second.lastTime + 1.5 && s2.panels.second.meshFrames > s1.panels.second.meshFrames,
+    `the second muscle's panel updates too (${s1.panels.second.lastTime.toFixed(2)} -> ${s2.panels.second.lastTime.toFixed(2)} s)`);
   check(s2.panels.paper.meshFrames > s1.panels.paper.meshFrames + 30,
     `mesh frames arrive (${s2.panels.paper.meshFrames - s1.panels.paper.meshFrames} in 2.5 s)`);
   check(mesh1.lit > 0.01 * mesh1.total, `the muscle is drawn (${(100 * mesh1.lit / mesh1.total).toFixed(1)}% of the view lit)`);
@@ -272,7 +283,9 @@ async function main() {
   check(seqsBefore > 30, `a raw WebSocket client gets mesh frames (${seqsBefore} in 1.5 s)`);
   // Kernel buffers (the bridge sets 256 KiB to send) hold ~100 frames; the rest is skipped.
   check(maxJump > 300, `after 10 s without reading it skips to newer frames (largest seq jump ${maxJump}, 600 published meanwhile)`);
-  check(rssPaused - rssBefore < 8192, `the bridge holds no backlog for it (RSS ${rssBefore} -> ${rssPaused} kB)`);
+  // Not under AddressSanitizer (MYOFEM_SANITIZED): its quarantine keeps freed memory resident.
+  if (!process.env.MYOFEM_SANITIZED)
+    check(rssPaused - rssBefore < 8192, `the bridge holds no backlog for it (RSS ${rssBefore} -> ${rssPaused} kB)`);
   slow.sock.destroy();
 
   // Stale when the replay stops; running again when a replay resumes.

@@ -9,6 +9,7 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 export const STRAIN_RANGE = 0.04;
 
 const kShort = new THREE.Color(0x3b6fd8), kZero = new THREE.Color(0xf2f2f2), kLong = new THREE.Color(0xd8453b);
+const kTendon = new THREE.Color(0xd9cfb8);  // passive tissue: no contractile strain to show
 const scratch = new THREE.Color();
 
 export function strainColor(eps, out) {
@@ -16,11 +17,24 @@ export function strainColor(eps, out) {
   return t < 0 ? out.copy(kZero).lerp(kShort, -t) : out.copy(kZero).lerp(kLong, t);
 }
 
+let software = null;
+function isSoftwareRenderer() {
+  if (software === null) {
+    const gl = document.createElement('canvas').getContext('webgl2');
+    const info = gl && gl.getExtension('WEBGL_debug_renderer_info');
+    software = !!info && /swiftshader|llvmpipe|software/i.test(gl.getParameter(info.UNMASKED_RENDERER_WEBGL));
+    gl?.getExtension('WEBGL_lose_context')?.loseContext();
+  }
+  return software;
+}
+
 export class MeshView {
   constructor(container) {
     this.container = container;
-    // preserveDrawingBuffer: the browser test reads the canvas' pixels back.
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    // preserveDrawingBuffer: the browser test reads the canvas' pixels back. Multisampling
+    // only on a GPU: on a software renderer (SwiftShader, no GPU) it cost 15% of the frame
+    // rate and 6 ms of delay (1400x900 page, 2 cores).
+    this.renderer = new THREE.WebGLRenderer({ antialias: !isSoftwareRenderer(), preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(Math.min(2, window.devicePixelRatio || 1));
     container.prepend(this.renderer.domElement);
     this.scene = new THREE.Scene();
@@ -48,6 +62,15 @@ export class MeshView {
     const colors = new Float32Array(3 * n).fill(0.95);
     g.setAttribute('color', new THREE.BufferAttribute(colors, 3));
     g.setIndex(msg.triangles);
+    // Vertices only on tendon triangles keep the tendon's colour: the strain the daemon sends
+    // there is the nearest fibers', which the tendon does not have.
+    const tendon = new Set(msg.region_names.flatMap((r, i) => (/tendon/i.test(r) ? [i] : [])));
+    const onMuscle = new Uint8Array(n);
+    msg.triangle_region.forEach((r, t) => {
+      if (tendon.has(r)) return;
+      for (let k = 0; k < 3; ++k) onMuscle[msg.triangles[3 * t + k]] = 1;
+    });
+    this.passive = tendon.size ? onMuscle.map((m) => 1 - m) : new Uint8Array(n);
     this.mesh = new THREE.Mesh(g, this.material);
     this.scene.add(this.mesh);
     this.version = msg.mesh_version;
@@ -64,7 +87,8 @@ export class MeshView {
     if (strain) {
       const c = g.attributes.color.array;
       for (let i = 0; i < strain.length; ++i) {
-        strainColor(strain[i], scratch);
+        if (this.passive[i]) scratch.copy(kTendon);
+        else strainColor(strain[i], scratch);
         c[3 * i] = scratch.r; c[3 * i + 1] = scratch.g; c[3 * i + 2] = scratch.b;
       }
       g.attributes.color.needsUpdate = true;

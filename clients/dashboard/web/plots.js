@@ -82,6 +82,7 @@ export class Plots {
       series: [{ label: 't (s)' },
                { label: 'excitation u', stroke: '#f5a623', width: 1.5, points: { show: false } },
                { label: 'activation a', stroke: '#4aa3ff', width: 2.5, points: { show: false } }],
+      legend: { live: false },
     }, [[], [], []], container);
   }
 
