@@ -38,11 +38,8 @@ std::string random_token() {
   return s;
 }
 
-void require_file(const fs::path& p, const std::string& web_root) {
-  if (fs::is_regular_file(p)) return;
-  throw std::runtime_error("missing " + p.string() +
-                           ": the page's packages are not installed; run `npm ci --prefix " +
-                           web_root + "` (./scripts/demo does)");
+void require_file(const fs::path& p, const std::string& what) {
+  if (!fs::is_regular_file(p)) throw std::runtime_error("missing " + p.string() + ": " + what);
 }
 
 int run(const msgs::DomainSettings& domain, WsServerOptions o, bool open_browser) {
@@ -60,9 +57,12 @@ int run(const msgs::DomainSettings& domain, WsServerOptions o, bool open_browser
   if (o.three_dir.empty()) o.three_dir = (fs::path(o.web_root) / "node_modules/three").string();
   if (o.uplot_dir.empty())
     o.uplot_dir = (fs::path(o.web_root) / "node_modules/uplot/dist").string();
-  require_file(fs::path(o.web_root) / "index.html", o.web_root);
-  require_file(fs::path(o.three_dir) / "build/three.module.js", o.web_root);
-  require_file(fs::path(o.uplot_dir) / "uPlot.esm.js", o.web_root);
+  require_file(fs::path(o.web_root) / "index.html",
+               "--web-root is the page's folder, clients/dashboard/web");
+  const std::string install = "the page's packages are not installed; run `npm ci --prefix " +
+                              o.web_root + "` (./scripts/demo does)";
+  require_file(fs::path(o.three_dir) / "build/three.module.js", install);
+  require_file(fs::path(o.uplot_dir) / "uPlot.esm.js", install);
 
   // Signals go to the main thread's sigwait only (blocked before any thread exists).
   sigset_t stop_signals;

@@ -2,10 +2,13 @@
 
 #include <libwebsockets.h>
 
+#include <netdb.h>
 #include <sys/socket.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cstring>
 #include <stdexcept>
 #include <vector>
@@ -50,6 +53,31 @@ std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
+}
+
+// Binds a socket to the address once, so a wrong address or a port in use is an error now:
+// libwebsockets would log it and retry every 30 s, waiting for the interface to appear.
+void check_bindable(const std::string& bind, int port, bool any) {
+  addrinfo hints{};
+  hints.ai_socktype = SOCK_STREAM;
+  hints.ai_flags = AI_PASSIVE;
+  addrinfo* found = nullptr;
+  const std::string where = bind + ":" + std::to_string(port);
+  const std::string service = std::to_string(port);
+  if (const int rc = getaddrinfo(any ? nullptr : bind.c_str(), service.c_str(), &hints, &found))
+    throw std::runtime_error("cannot listen on " + where + ": " + gai_strerror(rc));
+  int err = 0;
+  for (addrinfo* a = found; a != nullptr; a = a->ai_next) {
+    const int fd = socket(a->ai_family, a->ai_socktype, a->ai_protocol);
+    if (fd < 0) continue;
+    const int one = 1;
+    setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+    err = ::bind(fd, a->ai_addr, a->ai_addrlen) == 0 ? 0 : errno;
+    close(fd);
+    if (err == 0) break;
+  }
+  freeaddrinfo(found);
+  if (err != 0) throw std::runtime_error("cannot listen on " + where + ": " + std::strerror(err));
 }
 
 }  // namespace
@@ -190,6 +218,7 @@ WsServer::WsServer(const WsServerOptions& o, Hub& hub)
   std::memset(&info, 0, sizeof info);
   info.port = o.port;
   const bool any = o.bind == "0.0.0.0" || o.bind == "::" || o.bind == "*";
+  if (o.port != 0) check_bindable(o.bind, o.port, any);
   info.iface = any ? nullptr : o.bind.c_str();
   if (o.bind.find(':') == std::string::npos && !any) info.options |= LWS_SERVER_OPTION_DISABLE_IPV6;
   info.protocols = im.protocols;

@@ -314,6 +314,15 @@ async function main() {
   const code = await refused.exited;
   const log = fs.readFileSync(path.join(tmp, 'dashboard-open.log'), 'utf8');
   check(code === 1 && log.includes('--token'), `--bind 0.0.0.0 without a token exits 1 naming --token (${code})`);
+  const exitsWith = async (name, extra, text) => {
+    const p = start(name, bin.dashboard, dashboardArgs(extra));
+    const c = await p.exited;
+    const out = fs.readFileSync(path.join(tmp, `${name}.log`), 'utf8');
+    return check(c === 1 && out.includes(text), `${extra.join(' ')}: exits 1 saying "${text}" (${c})`);
+  };
+  await exitsWith('dashboard-badtoken', ['--bind', '0.0.0.0', '--token', "it's-a-long-token"], 'is not accepted');
+  await exitsWith('dashboard-noaddr', ['--bind', '192.0.2.1', '--token', 'auto'], 'Cannot assign requested address');
+  await exitsWith('dashboard-noroot', ['--web-root', tmp], "--web-root is the page's folder");
   const token = 'correct-horse-battery-staple';
   bridge = start('dashboard-token', bin.dashboard, dashboardArgs(['--bind', '0.0.0.0', '--token', token]));
   await eventually('the token bridge prints its address with the token', () => bridge.output.includes(`?token=${token}`));
@@ -327,6 +336,7 @@ async function main() {
   check(!(await wsOpens('')), 'a WebSocket without the token is refused');
   check(!(await wsOpens('?token=wrong-token-wrong-token')), 'a WebSocket with a wrong token is refused');
   check(await wsOpens(`?token=${token}`), 'a WebSocket with the token is admitted');
+  await exitsWith('dashboard-inuse', [], 'Address already in use');
   await eventually('the page opened with ?token= shows the muscle', async () => (await page2.textContent('[data-muscle="paper"] .badge.state')) === 'running', 15000);
 
   await stop(replay);
