@@ -203,31 +203,36 @@ async function main() {
     (await page.textContent('[data-muscle="second"] .badge.state')) === 'running' &&
     (await stat()).panels.second.lastTime > 0.5, 20000);
 
-  // Values and pixels change over time.
+  // Values and pixels change over time: the muscle seen relaxed, then contracted (the
+  // recording's bursts), must not look the same.
+  const activation = async () => (await stat()).panels.paper.lastActivation;
+  await eventually('the muscle relaxes between bursts', async () => (await activation()) < 0.05, 20000);
   const s1 = await stat();
   const mesh1 = await canvasPixels(page, `${panel} .mesh canvas`);
   const plot1 = await canvasPixels(page, `${panel} .plots canvas`);
-  await sleep(2500);
+  await sleep(1000);
+  await eventually('the muscle contracts in a burst', async () => (await activation()) > 0.3, 20000);
   const s2 = await stat();
   const mesh2 = await canvasPixels(page, `${panel} .mesh canvas`);
   const plot2 = await canvasPixels(page, `${panel} .plots canvas`);
-  check(s2.panels.paper.lastTime > s1.panels.paper.lastTime + 1.5,
+  check(s2.panels.paper.lastTime > s1.panels.paper.lastTime + 0.5,
     `simulated time on the page advances (${s1.panels.paper.lastTime.toFixed(2)} -> ${s2.panels.paper.lastTime.toFixed(2)} s)`);
   check(s2.panels.paper.lastForce !== s1.panels.paper.lastForce,
     `force value changes (${s1.panels.paper.lastForce.toFixed(2)} -> ${s2.panels.paper.lastForce.toFixed(2)} N)`);
-  if (two) check(s2.panels.second.lastTime > s1.panels.second.lastTime + 1.5 && s2.panels.second.meshFrames > s1.panels.second.meshFrames,
+  if (two) check(s2.panels.second.lastTime > s1.panels.second.lastTime + 0.5 && s2.panels.second.meshFrames > s1.panels.second.meshFrames,
     `the second muscle's panel updates too (${s1.panels.second.lastTime.toFixed(2)} -> ${s2.panels.second.lastTime.toFixed(2)} s)`);
   check(s2.panels.paper.meshFrames > s1.panels.paper.meshFrames + 30,
-    `mesh frames arrive (${s2.panels.paper.meshFrames - s1.panels.paper.meshFrames} in 2.5 s)`);
+    `mesh frames arrive (${s2.panels.paper.meshFrames - s1.panels.paper.meshFrames} in ${(s2.panels.paper.lastTime - s1.panels.paper.lastTime).toFixed(1)} s)`);
   check(mesh1.lit > 0.01 * mesh1.total, `the muscle is drawn (${(100 * mesh1.lit / mesh1.total).toFixed(1)}% of the view lit)`);
   const meshChange = gridChange(mesh1, mesh2), plotChange = gridChange(plot1, plot2);
   check(meshChange > 0.002, `mesh pixels change (${(100 * meshChange).toFixed(2)}%)`);
   check(plotChange > 0.002, `force plot pixels change (${(100 * plotChange).toFixed(2)}%)`);
   check(plot2.green === 0 && plot2.red === 0, `no band: the trace is neither green nor red (${plot2.green}/${plot2.red})`);
 
-  // A band around the middle of what the last seconds showed: some of the trace in, some out.
-  const f2 = s2.panels.paper.lastForce;
-  const low = Math.max(1, f2 * 0.5), high = Math.max(low + 5, f2 * 1.5);
+  // A band across the middle of what the plot shows: the trace crosses it, some in, some out.
+  await eventually('the plot shows a contraction', async () => (await stat()).panels.paper.recentPeakForce > 100, 20000);
+  const peak = (await stat()).panels.paper.recentPeakForce;
+  const low = 0.3 * peak, high = 0.7 * peak;
   await page.fill(`${panel} .band-low`, String(low.toFixed(1)));
   await page.fill(`${panel} .band-high`, String(high.toFixed(1)));
   await page.click(`${panel} .band-set`);

@@ -124,15 +124,27 @@ export class Panel {
       this.plots.update(this.history);
       const h = this.history;
       if (h.f.length) {
-        const f = h.f[h.f.length - 1];
-        this.stats.lastForce = f;
+        this.stats.lastForce = h.f[h.f.length - 1];
         this.stats.lastTime = h.t[h.t.length - 1];
-        this.forceText.innerHTML = `${f.toFixed(1)}<small> N</small>`;
-        this.forceText.className = this.band.low == null ? 'force' : this.band.inBand(f) ? 'force in' : 'force out';
+        this.stats.lastActivation = h.a[h.a.length - 1];
+        let peak = 0;
+        for (const f of h.f) peak = Math.max(peak, f);
+        this.stats.recentPeakForce = peak;
       }
+    }
+    // The readouts change at most 10 times a second: readable, and each change re-lays out
+    // text, which costs frames on a software renderer.
+    if (now - (this.readoutAt ?? 0) >= 100 && this.stats.lastForce != null) {
+      this.readoutAt = now;
+      const f = this.stats.lastForce;
+      const text = `${f.toFixed(1)}<small> N</small>`;
+      if (this.forceText.innerHTML !== text) this.forceText.innerHTML = text;
+      const cls = this.band.low == null ? 'force' : this.band.inBand(f) ? 'force in' : 'force out';
+      if (this.forceText.className !== cls) this.forceText.className = cls;
       const share = this.band.share();
-      this.shareText.innerHTML = share == null ? ''
+      const shareHtml = share == null ? ''
         : `${Math.round(100 * share)}%<small> in band over ${this.band.total_s.toFixed(1)} s</small>`;
+      if (this.shareText.innerHTML !== shareHtml) this.shareText.innerHTML = shareHtml;
     }
     const t1 = performance.now();
     const meshDrew = this.view.render();
