@@ -175,7 +175,7 @@ async function main() {
   for (const [k, f] of Object.entries(bin))
     if (!check(fs.existsSync(f), `${k} built at ${f}`)) return;
 
-  const daemon = start('myofemd', bin.myofemd, ['run', '--config', daemonConfig()]);
+  let daemon = start('myofemd', bin.myofemd, ['run', '--config', daemonConfig()]);
   let bridge = start('dashboard', bin.dashboard, dashboardArgs());
   await eventually('the bridge prints its address', () => bridge.output.includes(`http://127.0.0.1:${port}/`));
   let replay = start('replay', bin.replay, replayArgs);
@@ -298,6 +298,20 @@ async function main() {
   await eventually('the badge says emg-stale once the replay stops', async () => (await page.textContent(`${panel} .badge.state`)) === 'emg-stale', 10000);
   replay = start('replay2', bin.replay, replayArgs);
   await eventually('the badge says running again when a replay resumes', async () => (await page.textContent(`${panel} .badge.state`)) === 'running', 15000);
+
+  // The daemon restarts: the panel shows it silent, then running again from the new daemon's
+  // first step (its time starts over, and the plot with it).
+  const tOld = (await stat()).panels.paper.lastTime;
+  check((await stop(daemon)) === 0, 'myofemd exits 0 on SIGTERM');
+  await eventually('the badge says silent while no daemon answers', async () => (await page.textContent(`${panel} .badge.state`)) === 'silent', 10000);
+  daemon = start('myofemd2', bin.myofemd, ['run', '--config', daemonConfig()]);
+  await eventually('the badge says running with the restarted daemon', async () => (await page.textContent(`${panel} .badge.state`)) === 'running', 30000);
+  let tNew = null;
+  await eventually(`its states are plotted from its own start (the old run ended at ${tOld.toFixed(1)} s)`, async () => {
+    tNew = (await stat()).panels.paper.lastTime;
+    return tNew < tOld - 5;
+  }, 15000);
+  await eventually('and advance', async () => (await stat()).panels.paper.lastTime > tNew + 0.5, 10000);
 
   check(consoleErrors.length === 0, `no errors in the page's console (${consoleErrors.slice(0, 3).join(' | ')})`);
 
