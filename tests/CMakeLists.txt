@@ -97,6 +97,7 @@ if(NODE)
   add_test(NAME dashboard_browser
     COMMAND ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/dashboard_test.mjs
             ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/test-artifacts)
+  add_test(NAME dashboard_band COMMAND ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/band_test.mjs)
   set_tests_properties(dashboard_browser PROPERTIES RUN_SERIAL TRUE TIMEOUT 300
     LABELS "integration;browser"
     ENVIRONMENT "MYOFEM_DAEMON=$<TARGET_FILE:myofemd>;MYOFEM_REPLAY=$<TARGET_FILE:myofem-replay>;MYOFEM_DASHBOARD=$<TARGET_FILE:myofem-dashboard>")

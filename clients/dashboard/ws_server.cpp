@@ -2,6 +2,7 @@
 
 #include <libwebsockets.h>
 
+#include <arpa/inet.h>
 #include <netdb.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -82,8 +83,23 @@ void check_bindable(const std::string& bind, int port, bool any) {
 
 }  // namespace
 
+bool host_is_loopback(const std::string& host_header) {
+  std::string h = host_header;
+  if (!h.empty() && h[0] == '[') {
+    h = h.substr(1, h.find(']') == std::string::npos ? std::string::npos : h.find(']') - 1);
+  } else if (const size_t colon = h.find(':'); colon != std::string::npos) {
+    h = h.substr(0, colon);
+  }
+  return !h.empty() && !needs_token(h);
+}
+
 bool needs_token(const std::string& bind) {
-  return !(bind == "localhost" || bind == "::1" || bind.rfind("127.", 0) == 0);
+  // Literal addresses only ("127.0.0.1.evil.example" starts like one and is not).
+  in_addr v4{};
+  if (inet_pton(AF_INET, bind.c_str(), &v4) == 1) return (ntohl(v4.s_addr) >> 24) != 127;
+  in6_addr v6{};
+  if (inet_pton(AF_INET6, bind.c_str(), &v6) == 1) return !IN6_IS_ADDR_LOOPBACK(&v6);
+  return bind != "localhost";
 }
 
 struct WsServer::Impl {
@@ -111,7 +127,15 @@ struct WsServer::Impl {
         return false;
       }
     }
-    if (token.empty()) return true;
+    if (token.empty()) {
+      // No token (a loopback bind): the Host must name this machine too, or a page of a
+      // DNS-rebinding site (evil.example resolving to 127.0.0.1) would pass the Origin check.
+      if (!host_is_loopback(lower(header(wsi, WSI_TOKEN_HOST)))) {
+        lwsl_warn("myofem-dashboard: refused a WebSocket for a host that is not this machine\n");
+        return false;
+      }
+      return true;
+    }
     char buf[256];
     const char* got = lws_get_urlarg_by_name(wsi, "token=", buf, sizeof buf);
     if (got == nullptr || !equal_constant_time(got, token)) {

@@ -3,8 +3,9 @@
 // files over HTTP and the Hub's messages over WebSocket (subprotocol "myofem-dashboard.v1").
 //
 // Access: a connection is admitted when its Origin (if the browser sent one) names the host it
-// connected to, so a page of another site cannot read the muscles, and, when a token is set,
-// when its URL carries ?token=<token>. Off loopback a token is required (see needs_token).
+// connected to, so a page of another site cannot read the muscles; then, when a token is set,
+// when its URL carries ?token=<token>, and without one, when its Host is a loopback address
+// (against DNS rebinding). Off loopback a token is required (see needs_token).
 
 #include <atomic>
 #include <cstdint>
@@ -29,6 +30,9 @@ struct WsServerOptions {
 
 /// True unless `bind` is a loopback address (127.0.0.0/8, ::1, "localhost").
 bool needs_token(const std::string& bind);
+/// Whether an HTTP Host header ("127.0.0.1:8080", "[::1]:8080", "localhost") names a loopback
+/// address: without a token, only those are admitted.
+bool host_is_loopback(const std::string& host_header);
 
 class WsServer {
  public:

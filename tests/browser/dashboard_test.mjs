@@ -122,15 +122,17 @@ const gridChange = (a, b) => a.grid.reduce((s, v, i) => s + Math.abs(v - b.grid[
 
 // A WebSocket client on a raw socket, so the test can stop reading (a browser too slow to
 // keep up) and look at exactly what arrives: the kinds and seqs of the mesh messages.
-function rawWebSocket(p) {
+function rawWebSocket(p, { host = `127.0.0.1:${p}`, origin = null } = {}) {
   return new Promise((resolve, reject) => {
     const sock = net.connect(p, '127.0.0.1');
     const key = crypto.randomBytes(16).toString('base64');
-    sock.once('connect', () => sock.write(`GET /ws HTTP/1.1\r\nHost: 127.0.0.1:${p}\r\n` +
+    sock.once('connect', () => sock.write(`GET /ws HTTP/1.1\r\nHost: ${host}\r\n` +
+      (origin ? `Origin: ${origin}\r\n` : '') +
       `Upgrade: websocket\r\nConnection: Upgrade\r\nSec-WebSocket-Key: ${key}\r\n` +
       'Sec-WebSocket-Version: 13\r\nSec-WebSocket-Protocol: myofem-dashboard.v1\r\n\r\n'));
     const client = { sock, buf: Buffer.alloc(0), meshSeqs: [], bytes: 0, upgraded: false };
     sock.on('error', reject);
+    sock.on('close', () => { if (!client.upgraded) reject(new Error('closed before the upgrade')); });
     sock.on('data', (d) => {
       client.bytes += d.length;
       client.buf = Buffer.concat([client.buf, d]);
@@ -246,6 +248,13 @@ async function main() {
   const forceClass = await page.getAttribute(`${panel} .force`, 'class');
   check(/force (in|out)/.test(forceClass), `the force readout is coloured by the band (${forceClass})`);
 
+  // The band survives a reload of the page (kept in the browser per muscle).
+  await page.reload();
+  await eventually('after a reload the band is still set', async () =>
+    Number(await page.inputValue(`${panel} .band-high`)) === Number(high.toFixed(1)) &&
+    (await canvasPixels(page, `${panel} .plots canvas`)).green > 50, 20000);
+  await page.click(`${panel} .exercise`);
+
   // Figures: frame rate and publication -> page delay over 5 s of steady streaming.
   // MYOFEM_MEASURE_S (bench/dashboard_figures) makes the window longer.
   const measureS = Number(process.env.MYOFEM_MEASURE_S ?? 5);
@@ -293,6 +302,16 @@ async function main() {
     check(rssPaused - rssBefore < 8192, `the bridge holds no backlog for it (RSS ${rssBefore} -> ${rssPaused} kB)`);
   slow.sock.destroy();
 
+  // Without a token (loopback), a WebSocket from another site's page, or for a host name that
+  // is not this machine's (a DNS-rebinding page), is refused.
+  const refused = async (headers) => {
+    try { (await rawWebSocket(port, headers)).sock.destroy(); return false; } catch { return true; }
+  };
+  check(!(await refused({ origin: `http://127.0.0.1:${port}` })), 'a WebSocket from the page\'s own origin is admitted');
+  check(await refused({ origin: 'http://evil.example' }), 'a WebSocket from another site\'s page is refused');
+  check(await refused({ host: `evil.example:${port}`, origin: `http://evil.example:${port}` }),
+    'a WebSocket for a rebound host name (Host and Origin evil.example) is refused');
+
   // Stale when the replay stops; running again when a replay resumes.
   await stop(replay);
   await eventually('the badge says emg-stale once the replay stops', async () => (await page.textContent(`${panel} .badge.state`)) === 'emg-stale', 10000);
@@ -329,8 +348,8 @@ async function main() {
   await stop(bridge);
 
   // Off loopback a token is required; the page must present it.
-  const refused = start('dashboard-open', bin.dashboard, dashboardArgs(['--bind', '0.0.0.0']));
-  const code = await refused.exited;
+  const open = start('dashboard-open', bin.dashboard, dashboardArgs(['--bind', '0.0.0.0']));
+  const code = await open.exited;
   const log = fs.readFileSync(path.join(tmp, 'dashboard-open.log'), 'utf8');
   check(code === 1 && log.includes('--token'), `--bind 0.0.0.0 without a token exits 1 naming --token (${code})`);
   const exitsWith = async (name, extra, text) => {

@@ -185,5 +185,17 @@ TEST(WsServer, TokenIsNeededOffLoopbackOnly) {
   EXPECT_TRUE(needs_token("::"));
 }
 
+TEST(WsServer, LoopbackHostsAreTheOnesWithoutAToken) {
+  EXPECT_TRUE(host_is_loopback("127.0.0.1:8080"));
+  EXPECT_TRUE(host_is_loopback("localhost:8080"));
+  EXPECT_TRUE(host_is_loopback("localhost"));
+  EXPECT_TRUE(host_is_loopback("[::1]:8080"));
+  EXPECT_FALSE(host_is_loopback("evil.example:8080"));  // DNS rebinding to 127.0.0.1
+  EXPECT_FALSE(host_is_loopback("127.0.0.1.evil.example:8080"));
+  EXPECT_FALSE(host_is_loopback("192.168.1.10:8080"));
+  EXPECT_FALSE(host_is_loopback(""));
+  EXPECT_FALSE(host_is_loopback("[::]:8080"));
+}
+
 }  // namespace
 }  // namespace myofem::dashboard

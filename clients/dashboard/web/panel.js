@@ -62,13 +62,27 @@ export class Panel {
     this.pending = [];  // "states" messages not drawn yet
     this.stats = { states: 0, meshFrames: 0, lastForce: null, lastTime: null };
 
-    this.setButton.onclick = () => {
+    // The band is kept per muscle in this browser, so a reload (or a restart) keeps the
+    // exercise's target.
+    const key = `myofem.band.${name}`;
+    const setBand = (low, high) => {
       try {
-        this.band.set(parseFloat(this.lowInput.value), parseFloat(this.highInput.value));
+        this.band.set(low, high);
         this.bandError.textContent = '';
         this.plotsDirty = true;
+        try { localStorage.setItem(key, JSON.stringify([low, high])); } catch { /* private mode */ }
       } catch (e) { this.bandError.textContent = e.message; }
     };
+    this.setButton.onclick = () => setBand(parseFloat(this.lowInput.value), parseFloat(this.highInput.value));
+    for (const input of [this.lowInput, this.highInput])
+      input.addEventListener('keydown', (ev) => { if (ev.key === 'Enter') this.setButton.click(); });
+    try {
+      const saved = JSON.parse(localStorage.getItem(key) ?? 'null');
+      if (Array.isArray(saved) && saved.length === 2) {
+        [this.lowInput.value, this.highInput.value] = saved.map(String);
+        setBand(saved[0], saved[1]);
+      }
+    } catch { /* nothing saved, or not ours */ }
     this.exerciseButton.onclick = () => {
       if (this.band.running) { this.band.stop(); this.exerciseButton.textContent = 'Start exercise'; }
       else if (this.band.low == null) { this.bandError.textContent = 'set a band first'; }
