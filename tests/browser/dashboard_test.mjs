@@ -223,7 +223,8 @@ async function main() {
     `force value changes (${s1.panels.paper.lastForce.toFixed(2)} -> ${s2.panels.paper.lastForce.toFixed(2)} N)`);
   if (two) check(s2.panels.second.lastTime > s1.panels.second.lastTime + 0.5 && s2.panels.second.meshFrames > s1.panels.second.meshFrames,
     `the second muscle's panel updates too (${s1.panels.second.lastTime.toFixed(2)} -> ${s2.panels.second.lastTime.toFixed(2)} s)`);
-  check(s2.panels.paper.meshFrames > s1.panels.paper.meshFrames + 30,
+  // Some, not all: a page too busy to take every frame is sent the newest (by design).
+  check(s2.panels.paper.meshFrames > s1.panels.paper.meshFrames + 5,
     `mesh frames arrive (${s2.panels.paper.meshFrames - s1.panels.paper.meshFrames} in ${(s2.panels.paper.lastTime - s1.panels.paper.lastTime).toFixed(1)} s)`);
   check(mesh1.lit > 0.01 * mesh1.total, `the muscle is drawn (${(100 * mesh1.lit / mesh1.total).toFixed(1)}% of the view lit)`);
   const meshChange = gridChange(mesh1, mesh2), plotChange = gridChange(plot1, plot2);
@@ -296,7 +297,9 @@ async function main() {
   for (let i = 1; i < seqs.length; ++i) maxJump = Math.max(maxJump, seqs[i] - seqs[i - 1]);
   check(seqsBefore > 30, `a raw WebSocket client gets mesh frames (${seqsBefore} in 1.5 s)`);
   // Kernel buffers (the bridge sets 256 KiB to send) hold ~100 frames; the rest is skipped.
-  check(maxJump > 300, `after 10 s without reading it skips to newer frames (largest seq jump ${maxJump}, 600 published meanwhile)`);
+  const published = seqs[seqs.length - 1] - seqs[seqsBefore - 1];
+  check(published > 100 && maxJump > 0.5 * published,
+    `after 10 s without reading it skips to newer frames (largest seq jump ${maxJump} of ${published} published meanwhile)`);
   // Not under AddressSanitizer (MYOFEM_SANITIZED): its quarantine keeps freed memory resident.
   if (!process.env.MYOFEM_SANITIZED)
     check(rssPaused - rssBefore < 8192, `the bridge holds no backlog for it (RSS ${rssBefore} -> ${rssPaused} kB)`);
