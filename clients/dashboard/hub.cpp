@@ -161,8 +161,8 @@ bool Hub::next_for(uint32_t id, Cursor& c, Message& out) {
   if (f.state_count != m.state_count) {
     uint64_t from = m.state_count;
     const uint64_t oldest = f.state_count > capacity_ ? f.state_count - capacity_ : 0;
-    if (from < oldest || from > f.state_count) {  // fell behind the ring (or a new hub)
-      if (from < oldest && from > 0) c.states_skipped += oldest - from;  // 0: a new client
+    if (from < oldest) {                                // fell behind the ring
+      if (from > 0) c.states_skipped += oldest - from;  // 0: a new client, nothing missed
       from = oldest;
     }
     out.binary = false;

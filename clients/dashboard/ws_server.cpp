@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <vector>
@@ -187,6 +188,14 @@ int callback(lws* wsi, lws_callback_reasons reason, void* user, void* in, size_t
       return 0;  // the page sends nothing the bridge needs
     case LWS_CALLBACK_CLOSED:
       if (session->c) {
+        // What this browser was too slow to take: the figure to look at when a page lags.
+        const Hub::Cursor& c = session->c->cursor;
+        if (c.mesh_frames_skipped || c.states_skipped)
+          std::fprintf(stderr,
+                       "myofem-dashboard: a browser left; %llu mesh frames and %llu states were "
+                       "newer than it could take and skipped\n",
+                       static_cast<unsigned long long>(c.mesh_frames_skipped),
+                       static_cast<unsigned long long>(c.states_skipped));
         delete session->c;
         session->c = nullptr;
         impl->connections->fetch_sub(1);

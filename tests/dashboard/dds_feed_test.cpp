@@ -15,7 +15,10 @@ namespace {
 
 using namespace std::chrono_literals;
 
-const msgs::DomainSettings kDomain{71, MYOFEM_SOURCE_DIR "/config/cyclonedds-loopback.xml"};
+// One DDS domain per fixture: ctest runs tests in parallel, each in its own process.
+msgs::DomainSettings test_domain(uint32_t id) {
+  return {id, MYOFEM_SOURCE_DIR "/config/cyclonedds-loopback.xml"};
+}
 
 template <typename F>
 bool eventually(F done, std::chrono::milliseconds timeout = 5000ms) {
@@ -29,10 +32,10 @@ bool eventually(F done, std::chrono::milliseconds timeout = 5000ms) {
 
 class DdsFeedTest : public ::testing::Test {
  protected:
-  DdsFeedTest()
+  explicit DdsFeedTest(uint32_t domain = 71)
       : feed(
-            kDomain, hub, [this] { ++notified; }, 1'000'000),
-        p(kDomain),
+            test_domain(domain), hub, [this] { ++notified; }, 1'000'000),
+        p(test_domain(domain)),
         info(p, msgs::muscles_topic(), msgs::QosProfile::kLatchedMany),
         topology(p, msgs::topology_topic("alpha"), msgs::QosProfile::kLatched),
         mesh(p, msgs::mesh_topic("alpha"), msgs::QosProfile::kMesh),
@@ -201,6 +204,29 @@ TEST_F(DdsFeedTest, ForwardsAGoodMuscleAndDropsInconsistentSamples) {
   EXPECT_TRUE(has_text(got, R"("last_error":"said \"no\"")"));
   EXPECT_EQ(feed.dropped(), 4u);
   EXPECT_GT(notified.load(), 0);
+}
+
+class DdsFeedTwoDaemonsTest : public DdsFeedTest {
+ protected:
+  DdsFeedTwoDaemonsTest() : DdsFeedTest(72) {}
+};
+
+TEST_F(DdsFeedTwoDaemonsTest, MusclesOfASecondDaemonAppearToo) {
+  announce();
+  ASSERT_TRUE(eventually([&] { return hub.muscle_count() == 1; }));
+  msgs::HostedMuscle listed[1]{};
+  listed[0].name = const_cast<char*>("beta");
+  listed[0].emg_stream = const_cast<char*>("emg1");
+  msgs::MuscleInfo m{};
+  m.daemon = const_cast<char*>("test:2");
+  m.version = const_cast<char*>("test");
+  msgs::borrow(m.muscles, listed, 1);
+  ASSERT_TRUE(info.write(m));
+  ASSERT_TRUE(eventually([&] { return hub.muscle_count() == 2; }));
+  std::vector<Message> got = drain();
+  ASSERT_FALSE(got.empty());
+  EXPECT_NE(got.front().text.find(R"("name":"alpha")"), std::string::npos);
+  EXPECT_NE(got.front().text.find(R"("name":"beta","daemon":"test:2")"), std::string::npos);
 }
 
 }  // namespace
