@@ -208,9 +208,11 @@ void DdsFeed::run(const std::atomic<bool>& stop) {
     if (stop.load()) break;
     if (!take_all()) continue;
     // Coalesce: a state every 2 ms need not wake the WebSocket loop every 2 ms.
-    const int64_t now = clients::monotonic_ns();
-    if (now - last_notify < coalesce_ns_) clients::sleep_until_ns(last_notify + coalesce_ns_);
-    take_all();
+    // After a wait, take what arrived meanwhile so the browser gets it in the same wake-up.
+    if (clients::monotonic_ns() - last_notify < coalesce_ns_) {
+      clients::sleep_until_ns(last_notify + coalesce_ns_);
+      take_all();
+    }
     notify_();
     last_notify = clients::monotonic_ns();
   }

@@ -57,17 +57,20 @@ class DdsFeedTest : public ::testing::Test {
     return out;
   }
 
-  void announce() {
-    msgs::HostedMuscle listed[2]{};
-    listed[0].name = const_cast<char*>("alpha");
-    listed[0].emg_stream = const_cast<char*>("emg0");
-    listed[0].surface_vertices = 4;
-    listed[1].name = const_cast<char*>("not a/topic");  // not a valid name: not followed
-    listed[1].emg_stream = const_cast<char*>("emg0");
+  // Publishes a MuscleInfo_ of `daemon` listing `names` (each on stream emg0, 4 vertices); the
+  // default lists one name that is not a valid topic name, which must not be followed.
+  void announce(const char* daemon = "test:1",
+                std::vector<const char*> names = {"alpha", "not a/topic"}) {
+    std::vector<msgs::HostedMuscle> listed(names.size());
+    for (size_t i = 0; i < names.size(); ++i) {
+      listed[i].name = const_cast<char*>(names[i]);
+      listed[i].emg_stream = const_cast<char*>("emg0");
+      listed[i].surface_vertices = 4;
+    }
     msgs::MuscleInfo m{};
-    m.daemon = const_cast<char*>("test:1");
+    m.daemon = const_cast<char*>(daemon);
     m.version = const_cast<char*>("test");
-    msgs::borrow(m.muscles, listed, 2);
+    msgs::borrow(m.muscles, listed.data(), listed.size());
     ASSERT_TRUE(info.write(m));
   }
 
@@ -214,14 +217,7 @@ class DdsFeedTwoDaemonsTest : public DdsFeedTest {
 TEST_F(DdsFeedTwoDaemonsTest, MusclesOfASecondDaemonAppearToo) {
   announce();
   ASSERT_TRUE(eventually([&] { return hub.muscle_count() == 1; }));
-  msgs::HostedMuscle listed[1]{};
-  listed[0].name = const_cast<char*>("beta");
-  listed[0].emg_stream = const_cast<char*>("emg1");
-  msgs::MuscleInfo m{};
-  m.daemon = const_cast<char*>("test:2");
-  m.version = const_cast<char*>("test");
-  msgs::borrow(m.muscles, listed, 1);
-  ASSERT_TRUE(info.write(m));
+  announce("test:2", {"beta"});
   ASSERT_TRUE(eventually([&] { return hub.muscle_count() == 2; }));
   std::vector<Message> got = drain();
   ASSERT_FALSE(got.empty());
