@@ -3,9 +3,16 @@
 # state carry their source.
 
 mesh:
+  generate: fusiform        # the paper's spindle (or file: your.msh, with scale)
   refine: 1                 # 1: the paper's 7128 tets; 2 and 4: about 8x and 64x
 
-materials:
+# Attachments by name, here the generator's surface groups (its end sections); a mesh file's
+# physical surface groups, or a plane / box / sphere, name them the same way. Both fixed.
+attachments:
+  origin: {surface: origin}
+  insertion: {surface: insertion}   # the tendon force is its reaction along the line of action
+
+materials:                  # by volume group (region) name
   muscle:
     youngs_modulus: 1.0e6   # Pa; passive muscle, within the 0.1-1 MPa of in-vivo elastography
     poisson_ratio: 0.45     # quasi-incompressible (the paper's wording)
@@ -32,6 +39,8 @@ fem:
                             # within 0.15 mN (2e-7 of its 861 N peak) of 1e-6's
 
 fiber:
+  source: generator         # the paper's 61 fibers through the section points (or laplace,
+                            # file, constant: computed or read on any mesh)
   max_isometric_force: 1000 # N, F0 (the paper)
   fl_width: 0.67            # b: sqrt(0.45), Thelen 2003's force-length width
   shortening_shape: 0.25    # Vsh: Hill 1938's a/F0

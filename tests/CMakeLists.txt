@@ -15,7 +15,8 @@ endfunction()
 
 myofem_test(mesh_tests
   core/mesh/fusiform_muscle_test.cpp
-  core/mesh/tet_mesh_test.cpp)
+  core/mesh/tet_mesh_test.cpp
+  core/mesh/mesh_quality_test.cpp)
 myofem_test(emg_tests
   core/emg/filter_design_test.cpp
   core/emg/emg_excitation_test.cpp
@@ -24,6 +25,7 @@ myofem_test(fiber_tests
   core/fiber/hill_curves_test.cpp
   core/fiber/embedded_fibers_test.cpp
   core/fiber/hill_muscle_tendon_test.cpp
+  core/fiber/fiber_field_test.cpp
   core/sim/muscle_simulator_test.cpp)
 myofem_test(fem_tests
   core/fem/material_test.cpp
@@ -38,6 +40,7 @@ myofem_test(io_tests
   io/tetgen_mesh_test.cpp
   io/emg_recording_test.cpp
   io/simulation_config_test.cpp
+  io/muscle_loader_test.cpp
   io/myofemd_cli_test.cpp)
 target_compile_definitions(io_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(io_tests myofemd)

@@ -4,7 +4,11 @@
 add_library(myofem_mesh
   mesh/tet_mesh.cpp
   mesh/surface_extraction.cpp
-  mesh/fusiform_muscle.cpp)
+  mesh/fusiform_muscle.cpp
+  mesh/labelled_mesh.cpp
+  mesh/mesh_quality.cpp
+  mesh/node_selection.cpp
+  mesh/tet_locator.cpp)
 target_include_directories(myofem_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(myofem_mesh PUBLIC Eigen3::Eigen)
 
@@ -47,8 +51,11 @@ target_link_libraries(myofem_core INTERFACE myofem_emg myofem_activation)
 add_library(myofem_fiber
   fiber/hill_curves.cpp
   fiber/embedded_fibers.cpp
-  fiber/hill_muscle_tendon.cpp)
-target_link_libraries(myofem_fiber PUBLIC myofem_fem)
+  fiber/hill_muscle_tendon.cpp
+  fiber/fiber_field.cpp
+  fiber/cross_section_seeds.cpp
+  fiber/fiber_tracer.cpp)
+target_link_libraries(myofem_fiber PUBLIC myofem_fem PRIVATE SuiteSparse::CHOLMOD)
 target_link_libraries(myofem_core INTERFACE myofem_fiber)
 
 add_library(myofem_outputs outputs/surface_strain.cpp)
@@ -56,6 +63,7 @@ target_link_libraries(myofem_outputs PUBLIC myofem_fiber)
 target_link_libraries(myofem_core INTERFACE myofem_outputs)
 
 add_library(myofem_sim
+  sim/muscle_definition.cpp
   sim/paper_muscle.cpp
   sim/muscle_simulator.cpp
   sim/paper_experiments.cpp)

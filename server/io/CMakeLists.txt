@@ -7,6 +7,10 @@ add_library(myofem_io
   edf_writer.cpp
   synthetic_emg.cpp
   simulation_config.cpp
+  muscle_spec.cpp
+  muscle_loader.cpp
+  fiber_file.cpp
+  fiber_vtk_writer.cpp
   daemon_config.cpp)
 target_include_directories(myofem_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(myofem_io PUBLIC myofem_mesh)

@@ -1,5 +1,8 @@
 #include "io/gmsh_mesh.hpp"
 
+#include "mesh/surface_extraction.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -89,9 +92,17 @@ bool is_lower_dimensional(int type) {
 }
 constexpr int kTet4 = 4;
 
+constexpr int kTriangle3 = 2;
+
 struct RawTet {
   std::array<long, 4> node_tags;
   int physical;
+  int line;
+};
+
+struct RawTriangle {
+  std::array<long, 3> node_tags;
+  std::vector<int> physicals;
   int line;
 };
 
@@ -99,7 +110,9 @@ struct Parsed {
   std::unordered_map<long, int> node_index;  // tag -> index into coords
   std::vector<Eigen::Vector3d> coords;
   std::vector<RawTet> tets;
+  std::vector<RawTriangle> triangles;         // those in a physical surface group
   std::map<int, std::string> physical_names;  // 3D groups: tag -> name
+  std::map<int, std::string> surface_names;   // 2D groups: tag -> name
 };
 
 void add_node(Parsed& p, LineReader& r, long tag, const Eigen::Vector3d& x) {
@@ -121,6 +134,7 @@ void read_physical_names(LineReader& r, Parsed& p) {
     const auto a = name.find('"'), b = name.rfind('"');
     name = (a != std::string::npos && b > a) ? name.substr(a + 1, b - a - 1) : name;
     if (dim == 3) p.physical_names[tag] = name;
+    if (dim == 2) p.surface_names[tag] = name;
   }
   skip_section(r, "$PhysicalNames");
 }
@@ -154,6 +168,12 @@ void read_v2(LineReader& r, Parsed& p) {
           const int t = read_field<int>(l, r, "a tag");
           if (k == 0) physical = t;
         }
+        if (type == kTriangle3 && physical != 0) {
+          RawTriangle tri{{}, {physical}, r.line()};
+          for (int k = 0; k < 3; ++k) tri.node_tags[k] = read_field<long>(l, r, "a node tag");
+          p.triangles.push_back(tri);
+          continue;
+        }
         if (is_lower_dimensional(type)) continue;
         if (type != kTet4)
           r.fail("element " + std::to_string(tag) + " has type " + std::to_string(type) +
@@ -171,7 +191,8 @@ void read_v2(LineReader& r, Parsed& p) {
 }
 
 void read_v4(LineReader& r, Parsed& p) {
-  std::unordered_map<int, int> volume_physical;  // volume entity tag -> physical tag
+  std::unordered_map<int, int> volume_physical;                 // volume entity tag -> physical tag
+  std::unordered_map<int, std::vector<int>> surface_physicals;  // surface entity -> groups
   while (r.next()) {
     const std::string head = r.text().substr(0, r.text().find_first_of(" \t"));
     if (head == "$PhysicalNames") {
@@ -188,11 +209,14 @@ void read_v4(LineReader& r, Parsed& p) {
           for (int k = 0; k < nbox; ++k) read_field<double>(l, r, "a bounding-box coordinate");
           const int nphys = read_field<int>(l, r, "a physical tag count");
           int physical = 0;
+          std::vector<int> all;
           for (int k = 0; k < nphys; ++k) {
             const int t = read_field<int>(l, r, "a physical tag");
             if (k == 0) physical = t;
+            all.push_back(t);
           }
           if (dim == 3) volume_physical[tag] = physical;
+          if (dim == 2 && !all.empty()) surface_physicals[tag] = all;
         }
       }
       skip_section(r, "$Entities");
@@ -235,8 +259,18 @@ void read_v4(LineReader& r, Parsed& p) {
                  "triangles ignored");
         const auto vp = volume_physical.find(entity);
         const int physical = (dim == 3 && vp != volume_physical.end()) ? vp->second : 0;
+        const auto sp = surface_physicals.find(entity);
+        const bool grouped_triangles =
+            type == kTriangle3 && dim == 2 && sp != surface_physicals.end();
         for (long i = 0; i < n; ++i) {
           auto e = r.expect("an element");
+          if (grouped_triangles) {
+            read_field<long>(e, r, "an element tag");
+            RawTriangle tri{{}, sp->second, r.line()};
+            for (int k = 0; k < 3; ++k) tri.node_tags[k] = read_field<long>(e, r, "a node tag");
+            p.triangles.push_back(tri);
+            continue;
+          }
           if (skip) continue;
           read_field<long>(e, r, "an element tag");
           RawTet t{{}, physical, r.line()};
@@ -264,9 +298,7 @@ Region region_of(const Parsed& p, int physical, const std::string& path, int lin
                            " is not a region: accepted are 1 or \"muscle\", 2 or \"tendon\"");
 }
 
-}  // namespace
-
-TetMesh read_gmsh(const std::string& path) {
+Parsed parse_gmsh(const std::string& path) {
   LineReader r(path);
   if (!r.next() || r.text().rfind("$MeshFormat", 0) != 0)
     r.fail("not a Gmsh mesh: the file must start with $MeshFormat");
@@ -283,10 +315,17 @@ TetMesh read_gmsh(const std::string& path) {
   } else {
     r.fail("format version " + version + " is not supported: accepted are 2.2 and 4.1");
   }
+  return p;
+}
 
-  // Keep only nodes used by tets, numbered in file order.
+// The tets of `p` with the nodes they use, numbered in file order (`used`: file node index ->
+// mesh node, or -1); regions set by `region_of_tet`.
+template <typename RegionOf>
+TetMesh build_mesh(const std::string& path, const Parsed& p, std::vector<int>* used_out,
+                   RegionOf region_of_tet) {
   TetMesh mesh;
-  std::vector<int> used(p.coords.size(), -1);
+  std::vector<int>& used = *used_out;
+  used.assign(p.coords.size(), -1);
   std::vector<std::array<int, 4>> raw(p.tets.size());
   for (size_t e = 0; e < p.tets.size(); ++e) {
     for (int k = 0; k < 4; ++k) {
@@ -306,7 +345,7 @@ TetMesh read_gmsh(const std::string& path) {
     if (used[i] >= 0) mesh.rest.col(used[i]) = p.coords[i];
   for (size_t e = 0; e < p.tets.size(); ++e) {
     mesh.tets.push_back({used[raw[e][0]], used[raw[e][1]], used[raw[e][2]], used[raw[e][3]]});
-    mesh.region.push_back(region_of(p, p.tets[e].physical, path, p.tets[e].line));
+    mesh.region.push_back(region_of_tet(p.tets[e]));
   }
   try {
     validate_mesh(mesh, path);
@@ -322,6 +361,117 @@ TetMesh read_gmsh(const std::string& path) {
     throw std::runtime_error(msg);
   }
   return mesh;
+}
+
+}  // namespace
+
+TetMesh read_gmsh(const std::string& path) {
+  const Parsed p = parse_gmsh(path);
+  std::vector<int> used;
+  return build_mesh(path, p, &used,
+                    [&](const RawTet& t) { return region_of(p, t.physical, path, t.line); });
+}
+
+LabelledMesh read_gmsh_labelled(const std::string& path) {
+  const Parsed p = parse_gmsh(path);
+  LabelledMesh l;
+  // Volume groups in order of their tags; a tag without a name is named by its number.
+  std::map<int, int> group_of_tag;
+  for (const RawTet& t : p.tets)
+    if (t.physical != 0) group_of_tag.emplace(t.physical, 0);
+  for (auto& [tag, group] : group_of_tag) {
+    group = static_cast<int>(l.volume_groups.size());
+    const auto named = p.physical_names.find(tag);
+    l.volume_groups.push_back(named != p.physical_names.end() ? named->second
+                                                              : std::to_string(tag));
+  }
+  std::vector<int> used;
+  l.mesh = build_mesh(path, p, &used, [&](const RawTet& t) {
+    if (t.physical == 0) return Region::kMuscle;
+    return l.volume_groups[group_of_tag.at(t.physical)] == "tendon" ? Region::kTendon
+                                                                    : Region::kMuscle;
+  });
+  for (const RawTet& t : p.tets)
+    l.group_of_tet.push_back(t.physical == 0 ? -1 : group_of_tag.at(t.physical));
+  for (const RawTriangle& tri : p.triangles) {
+    for (int tag : tri.physicals) {
+      const auto named = p.surface_names.find(tag);
+      const std::string name = named != p.surface_names.end() ? named->second : std::to_string(tag);
+      std::vector<int>& nodes = l.surface_groups[name];
+      for (long node_tag : tri.node_tags) {
+        const auto it = p.node_index.find(node_tag);
+        if (it == p.node_index.end() || used[it->second] < 0)
+          throw std::runtime_error(path + ":" + std::to_string(tri.line) +
+                                   ": a triangle of "
+                                   "surface group '" +
+                                   name + "' uses node " + std::to_string(node_tag) +
+                                   ", which no tetrahedron has");
+        nodes.push_back(used[it->second]);
+      }
+    }
+  }
+  for (auto& [name, nodes] : l.surface_groups) {
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  }
+  return l;
+}
+
+namespace {
+
+// Surface triangles (mesh nodes, outward) whose three nodes are all in `nodes`.
+std::vector<std::array<int, 3>> triangles_within(const Surface& s, const std::vector<int>& nodes,
+                                                 int node_count) {
+  std::vector<char> in(node_count, 0);
+  for (int n : nodes) in[n] = 1;
+  std::vector<std::array<int, 3>> out;
+  for (const auto& t : s.triangles) {
+    const std::array<int, 3> m = {s.node_of_vertex[t[0]], s.node_of_vertex[t[1]],
+                                  s.node_of_vertex[t[2]]};
+    if (in[m[0]] && in[m[1]] && in[m[2]]) out.push_back(m);
+  }
+  return out;
+}
+
+}  // namespace
+
+void write_gmsh_labelled(const std::string& path, const LabelledMesh& l,
+                         const Eigen::Matrix3Xd& x) {
+  const TetMesh& mesh = l.mesh;
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot open for writing");
+  out.precision(17);
+  const int volumes = static_cast<int>(l.volume_groups.size());
+  out << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n";
+  out << "$PhysicalNames\n" << volumes + l.surface_groups.size() << "\n";
+  for (int g = 0; g < volumes; ++g) out << "3 " << g + 1 << " \"" << l.volume_groups[g] << "\"\n";
+  int tag = volumes;
+  for (const auto& [name, nodes] : l.surface_groups)
+    out << "2 " << ++tag << " \"" << name << "\"\n";
+  out << "$EndPhysicalNames\n$Nodes\n" << mesh.node_count() << "\n";
+  for (int i = 0; i < mesh.node_count(); ++i)
+    out << i + 1 << ' ' << x(0, i) << ' ' << x(1, i) << ' ' << x(2, i) << '\n';
+  const Surface surface = extract_surface(mesh);
+  std::vector<std::pair<int, std::array<int, 3>>> tris;  // physical tag, nodes
+  tag = volumes;
+  for (const auto& [name, nodes] : l.surface_groups) {
+    ++tag;
+    for (const auto& t : triangles_within(surface, nodes, mesh.node_count()))
+      tris.push_back({tag, t});
+  }
+  out << "$EndNodes\n$Elements\n" << tris.size() + mesh.tets.size() << "\n";
+  long id = 0;
+  for (const auto& [phys, t] : tris)
+    out << ++id << " 2 2 " << phys << ' ' << phys << ' ' << t[0] + 1 << ' ' << t[1] + 1 << ' '
+        << t[2] + 1 << '\n';
+  for (int e = 0; e < mesh.tet_count(); ++e) {
+    const int phys = l.group_of_tet[e] + 1;  // 0: no group
+    const Tet& t = mesh.tets[e];
+    out << ++id << " 4 2 " << phys << ' ' << phys << ' ' << t[0] + 1 << ' ' << t[1] + 1 << ' '
+        << t[2] + 1 << ' ' << t[3] + 1 << '\n';
+  }
+  out << "$EndElements\n";
+  if (!out) throw std::runtime_error(path + ": write failed");
 }
 
 void write_gmsh(const std::string& path, const TetMesh& mesh, const Eigen::Matrix3Xd& x) {

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "mesh/labelled_mesh.hpp"
 #include "mesh/tet_mesh.hpp"
 
 namespace myofem::io {
@@ -17,6 +18,18 @@ namespace myofem::io {
 /// types or physical tags, unknown node references, non-finite coordinates, and (through
 /// validate_mesh) inverted or degenerate tets or a mesh without tets.
 TetMesh read_gmsh(const std::string& path);
+
+/// Reads the same tets with their names: volume groups (physical volumes, by name or, unnamed,
+/// by tag number; tets in none get -1) and surface groups (the nodes of the triangles of each
+/// physical surface). A tet's tissue is tendon when its group is named "tendon".
+/// @throws std::runtime_error as read_gmsh, and for a grouped triangle on a node no tet uses.
+LabelledMesh read_gmsh_labelled(const std::string& path);
+
+/// Writes a labelled mesh at positions `x` as Gmsh ASCII 2.2: its volume groups as physical
+/// volumes 1, 2, ... and its surface groups as physical surfaces after them (the boundary
+/// triangles whose three nodes a group holds). @throws std::runtime_error if it cannot write.
+void write_gmsh_labelled(const std::string& path, const LabelledMesh& mesh,
+                         const Eigen::Matrix3Xd& x);
 
 /// Writes `mesh` at positions `x` (3 x nodes, m) as Gmsh ASCII 2.2 with physical groups
 /// 1 = "muscle" and 2 = "tendon". @throws std::runtime_error if the file cannot be written.

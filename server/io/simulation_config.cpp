@@ -2,23 +2,13 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
 #include <set>
 #include <vector>
 
 #include "io/yaml_reader.hpp"
 
 namespace myofem::io {
-namespace {
-
-void read_material(YamlReader& r, const YAML::Node& mats, const std::string& name, Material* m) {
-  const std::string p = "materials." + name;
-  const YAML::Node s = r.section(mats, name, p, {"youngs_modulus", "poisson_ratio", "density"});
-  r.number(s, "youngs_modulus", p, &m->youngs_modulus);
-  r.number(s, "poisson_ratio", p, &m->poisson_ratio);
-  r.number(s, "density", p, &m->density);
-}
-
-}  // namespace
 
 void RunConfig::fail(const std::exception& e) const { fail_at_key(path, lines, e); }
 
@@ -27,8 +17,8 @@ RunConfig load_run_config(const std::string& path) {
   cfg.path = path;
   const YAML::Node root = load_yaml_map(path);
   YamlReader r(cfg.path, &cfg.lines);
-  const std::set<std::string> sections = {"mesh", "materials",  "fem",   "fiber",
-                                          "emg",  "activation", "output"};
+  const std::set<std::string> sections = {"mesh",  "materials", "attachments", "fem",
+                                          "fiber", "emg",       "activation",  "output"};
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
     if (!sections.count(key)) {
@@ -38,15 +28,8 @@ RunConfig load_run_config(const std::string& path) {
     }
   }
   SimulatorConfig& sim = cfg.sim;
-
-  const YAML::Node mesh = r.section(root, "mesh", "mesh", {"refine"});
-  r.integer(mesh, "refine", "mesh", &sim.refine);
-
-  const YAML::Node mats = r.section(root, "materials", "materials", {"muscle", "tendon"});
-  if (mats) {
-    read_material(r, mats, "muscle", &sim.materials.muscle);
-    read_material(r, mats, "tendon", &sim.materials.tendon);
-  }
+  cfg.muscle.lines = &cfg.lines;
+  read_muscle_spec(r, root, std::filesystem::path(path).parent_path().string(), &cfg.muscle);
 
   const YAML::Node fem = r.section(
       root, "fem", "fem",
@@ -84,10 +67,11 @@ RunConfig load_run_config(const std::string& path) {
   r.number(fem, "refresh_lag_s", "fem", &sim.refresh_lag_s);
   r.number(fem, "cg_tolerance", "fem", &sim.pcg.tolerance);
 
-  const YAML::Node fiber =
-      r.section(root, "fiber", "fiber",
-                {"max_isometric_force", "fl_width", "shortening_shape", "max_velocity",
-                 "eccentric_plateau", "optimal_length_ratio", "jacobian"});
+  std::set<std::string> fiber_keys = {
+      "max_isometric_force",  "fl_width", "shortening_shape", "max_velocity", "eccentric_plateau",
+      "optimal_length_ratio", "jacobian"};
+  fiber_keys.insert(std::begin(kFiberLayoutKeys), std::end(kFiberLayoutKeys));
+  const YAML::Node fiber = r.section(root, "fiber", "fiber", fiber_keys);
   r.number(fiber, "max_isometric_force", "fiber", &sim.hill.max_isometric_force);
   r.number(fiber, "fl_width", "fiber", &sim.hill.fl_width);
   r.number(fiber, "shortening_shape", "fiber", &sim.hill.shortening_shape);
@@ -165,11 +149,8 @@ RunConfig load_run_config(const std::string& path) {
 
   // Ranges that do not need the EMG's sample rate.
   try {
-    if (sim.refine < 1 || sim.refine > 8)
-      throw std::invalid_argument("mesh.refine = " + std::to_string(sim.refine) +
-                                  ": accepted range is 1..8");
-    validate_material(sim.materials.muscle, "materials.muscle");
-    validate_material(sim.materials.tendon, "materials.tendon");
+    for (const RegionSpec& region : cfg.muscle.regions)
+      validate_material(region.material, "materials." + region.name);
     if (!(sim.step > 0 && sim.step <= 0.05))
       throw std::invalid_argument("fem.step_s = " + std::to_string(sim.step) +
                                   ": accepted range is (0, 0.05] s");

@@ -8,12 +8,14 @@
 #include <string>
 
 #include "emg/emg_excitation.hpp"
+#include "io/muscle_spec.hpp"
 #include "sim/muscle_simulator.hpp"
 
 namespace myofem::io {
 
 struct RunConfig {
-  std::string path;  ///< the file it was read from
+  std::string path;   ///< the file it was read from
+  MuscleSpec muscle;  ///< the muscle: mesh, regions, attachments, fibers (muscle_loader.hpp)
   SimulatorConfig sim;
   EmgFilterParams emg;
   bool calibrate_mvc = true;         ///< emg.mvc: calibrate (peak envelope of the recording)

@@ -12,6 +12,7 @@ add_executable(myofemd
   mesh_command.cpp
   contract_command.cpp
   simulate_command.cpp
+  fibers_command.cpp
   synth_emg_command.cpp
   paper_command.cpp
   run_command.cpp)

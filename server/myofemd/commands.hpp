@@ -22,6 +22,9 @@ void add_simulate_command(CLI::App& app);
 /// `myofemd synth-emg --out FILE [--duration S] [--rate HZ] [--seed N]`.
 void add_synth_emg_command(CLI::App& app);
 
+/// `myofemd fibers --config FILE --out DIR`: the muscle's fibers and fiber field for ParaView.
+void add_fibers_command(CLI::App& app);
+
 /// `myofemd paper --out DIR`: the paper's figures.
 void add_paper_command(CLI::App& app);
 

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   myofem::cli::add_contract_command(app);
   myofem::cli::add_simulate_command(app);
   myofem::cli::add_synth_emg_command(app);
+  myofem::cli::add_fibers_command(app);
   myofem::cli::add_paper_command(app);
   myofem::cli::add_run_command(app);
   try {

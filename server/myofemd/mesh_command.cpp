@@ -7,6 +7,7 @@
 #include "io/gmsh_mesh.hpp"
 #include "io/vtk_writer.hpp"
 #include "mesh/fusiform_muscle.hpp"
+#include "mesh/labelled_mesh.hpp"
 
 namespace myofem::cli {
 
@@ -26,7 +27,9 @@ void add_mesh_command(CLI::App& app) {
     const FusiformMuscle m = make_fusiform_muscle(FusiformParams{}.refined(opt->refine));
     const std::string ext = std::filesystem::path(opt->out).extension().string();
     if (ext == ".msh") {
-      io::write_gmsh(opt->out, m.mesh, m.mesh.rest);
+      // Named as a muscle config reads them: volumes muscle and tendon, surfaces origin and
+      // insertion (the end sections).
+      io::write_gmsh_labelled(opt->out, labelled_fusiform(m), m.mesh.rest);
     } else if (ext == ".vtu") {
       io::write_vtu_volume(opt->out, m.mesh, m.mesh.rest);
     } else {
@@ -34,7 +37,10 @@ void add_mesh_command(CLI::App& app) {
                                   ": unknown extension, accepted are .msh and .vtu");
     }
     std::cout << "wrote " << opt->out << ": " << m.mesh.node_count() << " nodes, "
-              << m.mesh.tet_count() << " tetrahedra\n";
+              << m.mesh.tet_count() << " tetrahedra"
+              << (ext == ".msh" ? "; physical volumes muscle, tendon; surfaces origin, insertion"
+                                : "")
+              << "\n";
   });
 }
 

@@ -22,8 +22,9 @@ bool names_channel(const std::string& want, int channel, const std::vector<std::
 
 }  // namespace
 
-MuscleHost::MuscleHost(const io::MuscleHostConfig& muscle, const io::DaemonConfig& d,
-                       const msgs::Participant& participant, Doorbell* refresh_bell)
+MuscleHost::MuscleHost(const io::MuscleHostConfig& muscle, const MuscleDefinition& definition,
+                       const io::DaemonConfig& d, const msgs::Participant& participant,
+                       Doorbell* refresh_bell)
     : cfg_(muscle),
       h_(muscle.run.sim.step),
       mesh_every_(std::max(1L, std::lround(1.0 / (d.mesh_rate_hz * muscle.run.sim.step)))),
@@ -31,7 +32,7 @@ MuscleHost::MuscleHost(const io::MuscleHostConfig& muscle, const io::DaemonConfi
       max_lag_ns_(std::llround(d.max_lag_s * 1e9)),
       status_period_ns_(std::llround(1e9 / d.status_rate_hz)),
       refresh_bell_(refresh_bell),
-      sim_(muscle.run.sim),
+      sim_(definition, muscle.run.sim),
       chain_(muscle.run.emg, muscle.sample_rate_hz),
       pcg_(dynamic_cast<PcgSolver*>(&sim_.linear_solver())),
       surface_(extract_surface(sim_.model().mesh())),

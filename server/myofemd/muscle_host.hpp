@@ -83,8 +83,10 @@ struct HostCounters {
 class MuscleHost {
  public:
   /// Builds the simulator and the DDS entities. @throws on a bad config or a DDS error.
-  MuscleHost(const io::MuscleHostConfig& muscle, const io::DaemonConfig& daemon,
-             const msgs::Participant& participant, Doorbell* refresh_bell);
+  /// @param definition the muscle `muscle.run` describes (io::load_muscle).
+  MuscleHost(const io::MuscleHostConfig& muscle, const MuscleDefinition& definition,
+             const io::DaemonConfig& daemon, const msgs::Participant& participant,
+             Doorbell* refresh_bell);
   ~MuscleHost();
   MuscleHost(const MuscleHost&) = delete;
   MuscleHost& operator=(const MuscleHost&) = delete;

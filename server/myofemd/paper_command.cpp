@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "emg/emg_excitation.hpp"
 #include "io/emg_recording.hpp"
+#include "io/muscle_loader.hpp"
 #include "io/simulation_config.hpp"
 #include "io/vtk_writer.hpp"
 #include "sim/paper_experiments.hpp"
@@ -42,7 +43,17 @@ void plot(const fs::path& dir, const std::string& script) {
   fs::remove(gp);
 }
 
-void figure3(const SimulatorConfig& base, const fs::path& dir) {
+// The figures are of the paper's generated spindle (its axis is z, its belly the muscle
+// region): the config's materials and refinement, through the loader like any muscle.
+MuscleDefinition paper_muscle(const io::RunConfig& cfg) {
+  if (!cfg.muscle.mesh_file.empty())
+    throw std::runtime_error(cfg.path +
+                             ": myofemd paper reproduces the paper's figures on the "
+                             "generated fusiform muscle (mesh.generate), not on mesh.file");
+  return io::load_muscle(cfg, "paper").definition;
+}
+
+void figure3(const MuscleDefinition& muscle, const SimulatorConfig& base, const fs::path& dir) {
   std::ofstream csv(dir / "fig3.csv");
   csv << "method,parameter,activation,strain_mean,strain_min,strain_max,force_norm,gaussian,"
          "settled\n";
@@ -57,14 +68,14 @@ void figure3(const SimulatorConfig& base, const fs::path& dir) {
   };
   // Full activation where the uniform state is stable (ascending limb); on the descending limb
   // it is not, and the fibers run at a = 0.1 (Fce is proportional to a: force_norm divides it).
-  write("ends", sweep_initial_length(base, range(0.90, 1.00, 0.02), 1.0));
-  write("ends", sweep_initial_length(base, range(1.02, 1.10, 0.02), 0.1));
-  write("optimal_length", sweep_optimal_length(base, range(1.0, 1.6, 0.1)));
+  write("ends", sweep_initial_length(muscle, base, range(0.90, 1.00, 0.02), 1.0));
+  write("ends", sweep_initial_length(muscle, base, range(1.02, 1.10, 0.02), 0.1));
+  write("optimal_length", sweep_optimal_length(muscle, base, range(1.0, 1.6, 0.1)));
   SimulatorConfig low = base;
   std::vector<SettledPoint> desc;
   for (double r : range(0.6, 0.95, 0.05)) {
     low.optimal_length_ratio = r;
-    MuscleSimulator sim(low);
+    MuscleSimulator sim(muscle, low);
     SettledPoint p = settle(sim, 0.1);
     p.parameter = r;
     desc.push_back(p);
@@ -84,10 +95,10 @@ void figure3(const SimulatorConfig& base, const fs::path& dir) {
            "title 'optimal length set apart'\n");
 }
 
-void figure5(const SimulatorConfig& base, const fs::path& dir) {
+void figure5(const MuscleDefinition& muscle, const SimulatorConfig& base, const fs::path& dir) {
   const auto lambdas = range(0.90, 1.10, 0.02);
-  const auto passive = sweep_initial_length(base, lambdas, 0.0);
-  const auto active = sweep_initial_length(base, lambdas, 1.0);
+  const auto passive = sweep_initial_length(muscle, base, lambdas, 0.0);
+  const auto active = sweep_initial_length(muscle, base, lambdas, 1.0);
   std::ofstream csv(dir / "fig5.csv");
   csv << "length_ratio,passive_N,total_N,active_N,active_axial_N,passive_settled,total_settled\n";
   for (size_t i = 0; i < lambdas.size(); ++i)
@@ -104,11 +115,11 @@ void figure5(const SimulatorConfig& base, const fs::path& dir) {
        "'' using 1:2 skip 1 with linespoints title 'passive (a = 0)'\n");
 }
 
-void figure4(const SimulatorConfig& base, const fs::path& dir) {
+void figure4(const MuscleDefinition& muscle, const SimulatorConfig& base, const fs::path& dir) {
   std::ofstream csv(dir / "fig4.csv");
   csv << "activation,max_belly_radius_m,volume_ratio,tendon_force_N\n";
   for (double a : {0.0, 0.5, 1.0}) {
-    MuscleSimulator sim(base);
+    MuscleSimulator sim(muscle, base);
     const SettledPoint p = settle(sim, a);
     csv << a << ',' << p.max_belly_radius << ',' << p.volume_ratio << ',' << p.tendon_force << '\n';
     char name[32];
@@ -136,7 +147,8 @@ Figure6 figure6(const io::RunConfig& cfg_in, const io::EmgRecording& rec, const 
   }
   if (cfg.calibrate_mvc)
     cfg.emg.mvc = calibrate_mvc(cfg.emg, rec.sample_rate_hz, emg, 0, emg.size());
-  const HillComparison c = compare_with_hill_1d(cfg.sim, cfg.emg, rec.sample_rate_hz, emg);
+  const HillComparison c =
+      compare_with_hill_1d(paper_muscle(cfg), cfg.sim, cfg.emg, rec.sample_rate_hz, emg);
   Figure6 r{c.correlation, c.rms_difference,
             *std::max_element(c.force_3d.begin(), c.force_3d.end()),
             *std::max_element(c.force_1d.begin(), c.force_1d.end())};
@@ -177,11 +189,12 @@ void add_paper_command(CLI::App& app) {
     SimulatorConfig statics = cfg.sim;
     statics.fem.gravity.setZero();
     statics.step = 0.005;
-    figure3(statics, dir);
+    const MuscleDefinition muscle = paper_muscle(cfg);
+    figure3(muscle, statics, dir);
     std::cout << "Fig. 3: " << (dir / "fig3.csv").string() << "\n";
-    figure4(statics, dir);
+    figure4(muscle, statics, dir);
     std::cout << "Fig. 4: " << (dir / "fig4.csv").string() << "\n";
-    figure5(statics, dir);
+    figure5(muscle, statics, dir);
     std::cout << "Fig. 5: " << (dir / "fig5.csv").string() << "\n";
     const Figure6 f6 = figure6(cfg, io::read_emg(opt->emg), &dir);
     std::cout << "Fig. 6: " << (dir / "fig6.csv").string() << ": correlation 3D vs 1D "

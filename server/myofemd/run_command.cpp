@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "doorbell.hpp"
 #include "io/daemon_config.hpp"
+#include "io/muscle_loader.hpp"
 #include "msgs/topics.hpp"
 #include "muscle_host.hpp"
 #include "realtime.hpp"
@@ -76,7 +77,16 @@ int run_daemon(const RunOptions& o) {
   for (const io::MuscleHostConfig& m : cfg.muscles) {
     spdlog::info("[{}] building from {} (EMG stream '{}', channel {}, {} Hz, MVC {:.6g})", m.name,
                  m.run.path, m.emg_stream, m.channel, m.sample_rate_hz, m.mvc);
-    hosts.push_back(std::make_unique<daemon::MuscleHost>(m, cfg, participant, refresh.bell()));
+    const io::LoadedMuscle muscle = io::load_muscle(m.run, m.name);
+    spdlog::info(
+        "[{}] mesh {}: {} nodes, {} tets, {} fibers; worst aspect ratio {:.3g}, smallest "
+        "dihedral angle {:.3g} deg",
+        m.name, muscle.mesh_source, muscle.definition.mesh.node_count(),
+        muscle.definition.mesh.tet_count(), muscle.definition.fibers.lines.size(),
+        muscle.quality.worst_aspect_ratio, muscle.quality.min_dihedral_deg);
+    for (const std::string& w : muscle.warnings) spdlog::warn("[{}] {}", m.name, w);
+    hosts.push_back(std::make_unique<daemon::MuscleHost>(m, muscle.definition, cfg, participant,
+                                                         refresh.bell()));
   }
 
   char host[128] = "localhost";

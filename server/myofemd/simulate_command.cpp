@@ -1,4 +1,4 @@
-// `myofemd simulate`: an EMG recording through the paper's muscle, as fast as the machine
+// `myofemd simulate`: an EMG recording through the config's muscle, as fast as the machine
 // allows, bit-for-bit repeatable. Samples enter the EMG chain rounded to float32, the wire
 // contract's precision (24 bits, more than any EMG converter), and the state is written with
 // 17 significant digits, so a replay of the same file through `myofemd run` gives the same
@@ -17,6 +17,7 @@
 #include "commands.hpp"
 #include "emg/emg_excitation.hpp"
 #include "io/emg_recording.hpp"
+#include "io/muscle_loader.hpp"
 #include "io/simulation_config.hpp"
 #include "io/vtk_writer.hpp"
 #include "mesh/surface_extraction.hpp"
@@ -62,7 +63,9 @@ void run_simulate(const SimulateOptions& o) {
                              "' is flat: no MVC can be calibrated from it");
 
   fs::create_directories(o.out);
-  MuscleSimulator sim(cfg.sim);
+  const io::LoadedMuscle muscle = io::load_muscle(cfg);
+  for (const std::string& w : muscle.warnings) std::cerr << "warning: " << w << "\n";
+  MuscleSimulator sim(muscle.definition, cfg.sim);
   EmgExcitation chain(cfg.emg, fs_emg);
   const Surface surface = extract_surface(sim.model().mesh());
   io::PvdSeries series((fs::path(o.out) / "surface.pvd").string());
@@ -125,7 +128,7 @@ void run_simulate(const SimulateOptions& o) {
 
 void add_simulate_command(CLI::App& app) {
   auto opt = std::make_shared<SimulateOptions>();
-  auto* c = app.add_subcommand("simulate", "Drive the paper's muscle with an EMG recording");
+  auto* c = app.add_subcommand("simulate", "Drive the config's muscle with an EMG recording");
   c->add_option("--config", opt->config, "YAML run configuration")->capture_default_str();
   c->add_option("--emg", opt->emg, "EMG recording: .csv (time_s,<channels>), .edf, .bdf, .gdf")
       ->required();

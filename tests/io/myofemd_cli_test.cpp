@@ -3,10 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
+#include <vector>
 
 #include "io/gmsh_mesh.hpp"
 
@@ -115,6 +118,135 @@ TEST(MyofemdCli, SimulateRefusesABadConfigNamingTheLine) {
             0);
   EXPECT_NE(text.find("bad.yaml:3: 'fem.solver' = 'lu'"), std::string::npos) << text;
   EXPECT_FALSE(fs::exists(dir / "out" / "state.csv"));  // nothing runs on a bad config
+}
+
+// The first `seconds` of the bundled recording, as its own file.
+fs::path bundled_emg_cut(const fs::path& dir, double seconds) {
+  std::ifstream in(std::string(MYOFEM_SOURCE_DIR) + "/data/emg/sample_emg.csv");
+  const fs::path out = dir / "emg_cut.csv";
+  std::ofstream o(out);
+  std::string line;
+  const int rows = static_cast<int>(seconds * 2000);  // 2 kHz
+  for (int i = 0; i <= rows && std::getline(in, line); ++i) o << line << '\n';
+  return out;
+}
+
+// config/paper.yaml with each `from` replaced by its `to` (a variant of the shipped muscle).
+fs::path paper_variant(const fs::path& dir,
+                       const std::vector<std::pair<std::string, std::string>>& edits) {
+  std::string text = slurp(std::string(MYOFEM_SOURCE_DIR) + "/config/paper.yaml");
+  for (const auto& [from, to] : edits) {
+    const auto at = text.find(from);
+    if (at == std::string::npos)
+      ADD_FAILURE() << "paper.yaml has no '" << from << "'";
+    else
+      text.replace(at, from.size(), to);
+  }
+  const fs::path p = dir / "variant.yaml";
+  std::ofstream(p) << text;
+  return p;
+}
+
+std::vector<double> column(const std::string& csv, int index) {
+  std::vector<double> v;
+  std::stringstream s(csv);
+  std::string line;
+  std::getline(s, line);
+  while (std::getline(s, line)) {
+    std::stringstream cells(line);
+    std::string cell;
+    for (int i = 0; i <= index; ++i) std::getline(cells, cell, ',');
+    v.push_back(std::stod(cell));
+  }
+  return v;
+}
+
+TEST(MyofemdCli, ThePaperConfigInItsNewWordsGivesTheEarlierReleasesStatesByteForByte) {
+  // tests/data/paper_golden: `myofemd simulate` of config/paper.yaml on the first 4 s of the
+  // bundled recording, run by the release before muscles became definitions (commit 45e8685):
+  // the SHA-256 of its state.csv, and every 50th row to show where a difference starts.
+  const fs::path dir = fs::temp_directory_path() / "myofemd_cli_golden";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string text;
+  ASSERT_EQ(
+      run("simulate --config " + std::string(MYOFEM_SOURCE_DIR) + "/config/paper.yaml" + " --emg " +
+              bundled_emg_cut(dir, 4.0).string() + " --out " + (dir / "out").string(),
+          &text),
+      0)
+      << text;
+  ASSERT_EQ(std::system(("sha256sum " + (dir / "out" / "state.csv").string() +
+                         " | cut -d' ' -f1 > " + (dir / "sha").string())
+                            .c_str()),
+            0);
+  const std::string golden = std::string(MYOFEM_SOURCE_DIR) + "/tests/data/paper_golden/";
+  EXPECT_EQ(slurp(dir / "sha"), slurp(golden + "state_4s.sha256"));
+  std::stringstream want(slurp(golden + "state_4s_every50.csv")),
+      got(slurp(dir / "out" / "state.csv"));
+  std::string w, g;
+  for (int row = 0; std::getline(got, g); ++row) {
+    if (row % 50 != 0) continue;
+    ASSERT_TRUE(std::getline(want, w));
+    ASSERT_EQ(g, w) << "state.csv row " << row;
+  }
+}
+
+TEST(MyofemdCli, FibersWritesTheFibersAndTheirFileReproducesTheRunExactly) {
+  const fs::path dir = fs::temp_directory_path() / "myofemd_cli_fibers";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string cfg = std::string(MYOFEM_SOURCE_DIR) + "/config/paper.yaml";
+  std::string text;
+  ASSERT_EQ(run("fibers --config " + cfg + " --out " + (dir / "fibers").string(), &text), 0)
+      << text;
+  EXPECT_NE(text.find("fibers: 61, 10 Hill elements each"), std::string::npos) << text;
+  EXPECT_NE(text.find("pennation at the insertion (deg)"), std::string::npos) << text;
+  EXPECT_TRUE(fs::exists(dir / "fibers" / "fibers.vtu"));
+  const fs::path from_file =
+      paper_variant(dir, {{"  source: generator",
+                           "  source: file\n  file: " + (dir / "fibers" / "fibers.csv").string()}});
+  const fs::path emg = bundled_emg_cut(dir, 1.0);
+  for (const auto& [config, out] : {std::pair{fs::path(cfg), "built_in"}, {from_file, "file"}})
+    ASSERT_EQ(run("simulate --config " + config.string() + " --emg " + emg.string() + " --out " +
+                      (dir / out).string(),
+                  &text),
+              0)
+        << text;
+  EXPECT_EQ(slurp(dir / "built_in" / "state.csv"), slurp(dir / "file" / "state.csv"));
+}
+
+TEST(MyofemdCli, ThePaperMuscleFromItsMeshFileWithLaplaceFibersPullsLikeItsBuiltInFibers) {
+  const fs::path dir = fs::temp_directory_path() / "myofemd_cli_laplace";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string text;
+  ASSERT_EQ(run("mesh fusiform --out " + (dir / "paper.msh").string(), &text), 0) << text;
+  // The same muscle read from the file `myofemd mesh fusiform` wrote (its physical groups name
+  // the attachments as paper.yaml does), with fibers traced through the Laplace field.
+  const fs::path laplace = paper_variant(
+      dir, {{"  generate: fusiform", "  file: " + (dir / "paper.msh").string() + "\n #"},
+            {"  refine: 1", " #"},
+            {"  source: generator", "  source: laplace\n  count: 61\n  elements: 10"}});
+  const std::string emg = std::string(MYOFEM_SOURCE_DIR) + "/data/emg/sample_emg.csv";
+  const std::string cfg = std::string(MYOFEM_SOURCE_DIR) + "/config/paper.yaml";
+  for (const auto& [config, out] : {std::pair{fs::path(cfg), "built_in"}, {laplace, "laplace"}})
+    ASSERT_EQ(run("simulate --config " + config.string() + " --emg " + emg + " --out " +
+                      (dir / out).string(),
+                  &text),
+              0)
+        << text;
+  const std::vector<double> a = column(slurp(dir / "built_in" / "state.csv"), 3),
+                            b = column(slurp(dir / "laplace" / "state.csv"), 3);
+  ASSERT_EQ(a.size(), b.size());
+  const double peak = *std::max_element(a.begin(), a.end());
+  double worst = 0;
+  for (size_t k = 0; k < a.size(); ++k) worst = std::max(worst, std::abs(a[k] - b[k]));
+  EXPECT_GT(peak, 500);  // the recording's bursts
+  EXPECT_LT(worst, 0.02 * peak) << "largest difference " << worst << " N of a " << peak
+                                << " N peak";
+  std::cout << "Laplace vs built-in fibers over the bundled recording: largest tendon-force "
+               "difference "
+            << worst << " N (" << 100 * worst / peak << " % of the " << peak << " N peak)\n";
 }
 
 }  // namespace

@@ -28,8 +28,11 @@ std::string error_of(const std::string& path) {
 
 TEST(SimulationConfig, PaperConfigLoadsWithThePapersValues) {
   const RunConfig c = load_run_config(std::string(MYOFEM_SOURCE_DIR) + "/config/paper.yaml");
-  EXPECT_EQ(c.sim.refine, 1);
-  EXPECT_EQ(c.sim.materials.tendon.youngs_modulus, 400e6);
+  EXPECT_EQ(c.muscle.refine, 1);
+  EXPECT_TRUE(c.muscle.mesh_file.empty());
+  ASSERT_EQ(c.muscle.regions.size(), 2u);
+  EXPECT_EQ(c.muscle.regions[1].name, "tendon");
+  EXPECT_EQ(c.muscle.regions[1].material.youngs_modulus, 400e6);
   EXPECT_EQ(c.sim.hill.max_isometric_force, 1000);
   EXPECT_EQ(c.sim.step, 0.001);
   EXPECT_EQ(c.emg.notch_hz, 50);

@@ -8,6 +8,7 @@
 #include "io/emg_recording.hpp"
 #include "io/simulation_config.hpp"
 #include "sim/paper_experiments.hpp"
+#include "sim/paper_muscle.hpp"
 
 namespace myofem {
 namespace {
@@ -33,17 +34,19 @@ TEST(PaperFigures, Fig3ForceLengthFollowsTheGaussianWithin2Percent) {
   const SimulatorConfig c = statics();
   // Ends moved: full activation on the ascending limb; a = 0.1 past the peak, where the uniform
   // state at full activation is unstable (Fce is proportional to a).
-  expect_on_gaussian(sweep_initial_length(c, {0.9, 0.95, 1.0}, 1.0), c.hill.fl_width, "ends");
-  expect_on_gaussian(sweep_initial_length(c, {1.05, 1.1}, 0.1), c.hill.fl_width, "ends");
+  expect_on_gaussian(sweep_initial_length(make_paper_definition(), c, {0.9, 0.95, 1.0}, 1.0),
+                     c.hill.fl_width, "ends");
+  expect_on_gaussian(sweep_initial_length(make_paper_definition(), c, {1.05, 1.1}, 0.1),
+                     c.hill.fl_width, "ends");
   // Optimal length set apart from the rest length: the whole curve, eps from -0.39 to +0.66.
-  const auto up = sweep_optimal_length(c, {1.2, 1.6});
+  const auto up = sweep_optimal_length(make_paper_definition(), c, {1.2, 1.6});
   expect_on_gaussian(up, c.hill.fl_width, "optimal");
   EXPECT_LT(up.back().strain_mean, -0.35);
   SimulatorConfig low = c;
   std::vector<SettledPoint> down;
   for (double r : {0.6, 0.8}) {
     low.optimal_length_ratio = r;
-    MuscleSimulator sim(low);
+    MuscleSimulator sim(make_paper_definition(), low);
     down.push_back(settle(sim, 0.1));
   }
   expect_on_gaussian(down, c.hill.fl_width, "optimal, descending");
@@ -53,8 +56,8 @@ TEST(PaperFigures, Fig3ForceLengthFollowsTheGaussianWithin2Percent) {
 TEST(PaperFigures, Fig5PassiveForceIsZeroAtNaturalLengthAndGrowsBeyond) {
   const SimulatorConfig c = statics();
   const std::vector<double> lengths = {0.96, 1.0, 1.02, 1.05, 1.1};
-  const auto passive = sweep_initial_length(c, lengths, 0.0);
-  const auto total = sweep_initial_length(c, {1.02}, 1.0);
+  const auto passive = sweep_initial_length(make_paper_definition(), c, lengths, 0.0);
+  const auto total = sweep_initial_length(make_paper_definition(), c, {1.02}, 1.0);
   EXPECT_NEAR(passive[1].tendon_force, 0.0, 1e-6);
   for (size_t i = 1; i < passive.size(); ++i) {
     ASSERT_TRUE(passive[i].settled);
@@ -75,7 +78,8 @@ TEST(PaperFigures, Fig6ThreeDimensionalForceFollowsTheHillModel) {
   const io::EmgRecording rec =
       io::read_emg(std::string(MYOFEM_SOURCE_DIR) + "/data/emg/sample_emg.csv");
   cfg.emg.mvc = calibrate_mvc(cfg.emg, rec.sample_rate_hz, rec.data[0], 0, rec.sample_count());
-  const HillComparison r = compare_with_hill_1d(cfg.sim, cfg.emg, rec.sample_rate_hz, rec.data[0]);
+  const HillComparison r = compare_with_hill_1d(make_paper_definition(), cfg.sim, cfg.emg,
+                                                rec.sample_rate_hz, rec.data[0]);
   EXPECT_GE(r.correlation, 0.9);
   EXPECT_LT(r.rms_difference, 0.1);
   RecordProperty("correlation", std::to_string(r.correlation));

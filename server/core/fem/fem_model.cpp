@@ -6,17 +6,39 @@
 #include <string>
 
 namespace myofem {
+namespace {
+
+std::vector<Material> materials_of_tets(const TetMesh& mesh, const RegionMaterials& materials) {
+  validate_material(materials.muscle, "material.muscle");
+  validate_material(materials.tendon, "material.tendon");
+  std::vector<Material> out;
+  out.reserve(mesh.region.size());
+  for (Region r : mesh.region) out.push_back(materials.of(r));
+  return out;
+}
+
+}  // namespace
 
 FemModel::FemModel(TetMesh mesh, const RegionMaterials& materials, std::vector<int> fixed_nodes,
                    const FemOptions& options, std::vector<SlidingNode> sliding,
+                   const std::vector<std::array<int, 2>>& couplings)
+    : FemModel(mesh, materials_of_tets(mesh, materials), std::move(fixed_nodes), options,
+               std::move(sliding), couplings) {}
+
+FemModel::FemModel(TetMesh mesh, const std::vector<Material>& tet_materials,
+                   std::vector<int> fixed_nodes, const FemOptions& options,
+                   std::vector<SlidingNode> sliding,
                    const std::vector<std::array<int, 2>>& couplings)
     : mesh_(std::move(mesh)),
       options_(options),
       fixed_nodes_(std::move(fixed_nodes)),
       sliding_(std::move(sliding)) {
   validate_mesh(mesh_, "FEM mesh");
-  validate_material(materials.muscle, "material.muscle");
-  validate_material(materials.tendon, "material.tendon");
+  if (tet_materials.size() != mesh_.tets.size())
+    throw std::invalid_argument(std::to_string(tet_materials.size()) + " materials for " +
+                                std::to_string(mesh_.tets.size()) + " tetrahedra");
+  for (size_t e = 0; e < tet_materials.size(); ++e)
+    validate_material(tet_materials[e], "material of tetrahedron " + std::to_string(e));
   if (!(std::isfinite(options_.rayleigh_mass) && options_.rayleigh_mass >= 0))
     throw std::invalid_argument("fem.rayleigh_mass must be finite and >= 0 (1/s)");
   if (!(std::isfinite(options_.rayleigh_stiffness) && options_.rayleigh_stiffness >= 0))
@@ -50,7 +72,7 @@ FemModel::FemModel(TetMesh mesh, const RegionMaterials& materials, std::vector<i
   node_mass_ = Eigen::VectorXd::Zero(n);
   for (int e = 0; e < ne; ++e) {
     const Tet& t = mesh_.tets[e];
-    const Material& mat = materials.of(mesh_.region[e]);
+    const Material& mat = tet_materials[e];
     elements_.push_back(CorotationalElement::make(gather(mesh_.rest, t), lame_parameters(mat)));
     element_mass_[e] = mat.density * elements_.back().volume;
     for (int k = 0; k < 4; ++k) node_mass_[t[k]] += element_mass_[e] / 4.0;

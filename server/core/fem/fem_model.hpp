@@ -61,6 +61,10 @@ class FemModel {
   FemModel(TetMesh mesh, const RegionMaterials& materials, std::vector<int> fixed_nodes,
            const FemOptions& options = {}, std::vector<SlidingNode> sliding = {},
            const std::vector<std::array<int, 2>>& couplings = {});
+  /// The same with a material per tet (`tet_materials`, one per tet, each validated).
+  FemModel(TetMesh mesh, const std::vector<Material>& tet_materials, std::vector<int> fixed_nodes,
+           const FemOptions& options = {}, std::vector<SlidingNode> sliding = {},
+           const std::vector<std::array<int, 2>>& couplings = {});
 
   const TetMesh& mesh() const { return mesh_; }
   const FemOptions& options() const { return options_; }

@@ -24,10 +24,14 @@ Eigen::Vector4d barycentric(const TetMesh& mesh, const Tet& t, const Eigen::Vect
 
 EmbeddedFibers::EmbeddedFibers(const TetMesh& mesh,
                                const std::vector<std::vector<Eigen::Vector3d>>& fibers,
-                               const HillParams& hill, double ratio)
+                               const HillParams& hill, double ratio,
+                               const std::vector<double>& force_share)
     : hill_(hill) {
   validate_hill(hill_);
   if (fibers.empty()) throw std::invalid_argument("fibers: at least one fiber is required");
+  if (!force_share.empty() && force_share.size() != fibers.size())
+    throw std::invalid_argument("fibers: " + std::to_string(force_share.size()) +
+                                " force shares for " + std::to_string(fibers.size()) + " fibers");
   fiber_count_ = static_cast<int>(fibers.size());
   elements_per_fiber_ = 0;
   for (size_t f = 0; f < fibers.size(); ++f) {
@@ -67,6 +71,8 @@ EmbeddedFibers::EmbeddedFibers(const TetMesh& mesh,
         throw std::invalid_argument("fiber " + std::to_string(f) + " segment " + std::to_string(i) +
                                     " has zero length");
       elements_.push_back({first + static_cast<int>(i), first + static_cast<int>(i) + 1, l0, l0});
+      if (!force_share.empty())
+        element_force_.push_back(hill_.max_isometric_force * force_share[f]);
       last_of_fiber_.push_back(i + 2 == fibers[f].size());
     }
     elements_per_fiber_ =
@@ -159,9 +165,9 @@ Eigen::Vector3d EmbeddedFibers::element_rest_midpoint(const TetMesh& mesh, int k
 void EmbeddedFibers::contribute(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v,
                                 double force_scale, double kv_scale, double k_scale, double d_scale,
                                 Eigen::Matrix3Xd* forces, BlockSparseMatrix* matrix) {
-  const double f_unit = hill_.max_isometric_force / fiber_count_;  // F0 / Nf (N)
   double sum_e = 0, sum_rate = 0, total = 0, axial = 0;
   double min_e = std::numeric_limits<double>::infinity(), max_e = -min_e;
+  const double f_equal = hill_.max_isometric_force / fiber_count_;  // F0 / Nf (N)
   double* values = matrix ? matrix->values().data() : nullptr;
   for (size_t k = 0; k < elements_.size(); ++k) {
     const Element& el = elements_[k];
@@ -174,6 +180,7 @@ void EmbeddedFibers::contribute(const Eigen::Matrix3Xd& x, const Eigen::Matrix3X
     const double eps = (l - el.optimal_length) / el.optimal_length;
     const double rate = u.dot(dv) / el.optimal_length;
     const double fl = force_length(hill_, eps), fv = force_velocity(hill_, rate);
+    const double f_unit = element_force_.empty() ? f_equal : element_force_[k];  // N
     const double F = activation_ * fl * fv * f_unit;
     element_strain_[k] = eps;
     sum_e += eps;

@@ -29,11 +29,15 @@ struct FiberStats {
 class EmbeddedFibers final : public ForceField {
  public:
   /// Embeds `fibers` (each a polyline of >= 2 points, m, in the rest configuration) in `mesh`.
-  /// Optimal lengths are `optimal_length_ratio` times the rest lengths of the segments.
+  /// Optimal lengths are `optimal_length_ratio` times the rest lengths of the segments. Fiber f
+  /// develops `force_share[f]` of F0 (unitless, summing to 1: the cross-section it stands for),
+  /// or F0 / fiber count when `force_share` is empty.
   /// @throws std::invalid_argument naming the fiber and point outside the mesh, a fiber with
-  ///   fewer than 2 points or a zero-length segment, or invalid Hill parameters.
+  ///   fewer than 2 points or a zero-length segment, a share count that is not the fiber count,
+  ///   or invalid Hill parameters.
   EmbeddedFibers(const TetMesh& mesh, const std::vector<std::vector<Eigen::Vector3d>>& fibers,
-                 const HillParams& hill, double optimal_length_ratio = 1.0);
+                 const HillParams& hill, double optimal_length_ratio = 1.0,
+                 const std::vector<double>& force_share = {});
 
   /// Node pairs the fibers couple (for FemModel's pattern).
   std::vector<std::array<int, 2>> couplings() const;
@@ -100,6 +104,7 @@ class EmbeddedFibers final : public ForceField {
   std::vector<char> last_of_fiber_;  // per element: the fiber's last
   FiberStats stats_;
   std::vector<double> element_strain_;
+  std::vector<double> element_force_;  // N per element: its fiber's share of F0 (empty: equal)
   double contractile_force_ = 0, axial_force_ = 0;
   Eigen::Vector3d axis_ = Eigen::Vector3d::UnitZ();
 };

@@ -8,14 +8,6 @@
 
 namespace myofem {
 
-std::vector<std::vector<Eigen::Vector3d>> paper_fibers(const FusiformMuscle& m) {
-  std::vector<std::vector<Eigen::Vector3d>> fibers(m.points_per_section);
-  for (int p = 0; p < m.points_per_section; ++p)
-    for (int s = m.first_belly_section; s <= m.last_belly_section; ++s)
-      fibers[p].push_back(m.mesh.rest.col(m.node(s, p)));
-  return fibers;
-}
-
 namespace {
 
 std::variant<FirstOrderActivation, NeuralActivation> make_activation(const SimulatorConfig& c) {
@@ -37,31 +29,32 @@ PcgOptions solver_options(const SimulatorConfig& c) {
   return o;
 }
 
-// The model, with the fibers' couplings in its pattern.
-PaperMuscle build(const SimulatorConfig& c, std::unique_ptr<EmbeddedFibers>* fibers) {
-  PaperMuscle p = make_paper_muscle(c.refine, c.fem, c.materials);
-  *fibers = std::make_unique<EmbeddedFibers>(p.muscle.mesh, paper_fibers(p.muscle), c.hill,
-                                             c.optimal_length_ratio);
-  std::vector<int> fixed = p.model->fixed_nodes();
-  p.model = std::make_unique<FemModel>(p.muscle.mesh, c.materials, fixed, c.fem,
-                                       std::vector<SlidingNode>{}, (*fibers)->couplings());
-  (*fibers)->bind(*p.model);
-  return p;
+// The model, with the fibers' couplings in its pattern; every attachment fixed.
+std::unique_ptr<FemModel> build(const MuscleDefinition& d, const SimulatorConfig& c,
+                                std::unique_ptr<EmbeddedFibers>* fibers) {
+  validate_muscle_definition(d);
+  *fibers = std::make_unique<EmbeddedFibers>(d.mesh, d.fibers.lines, c.hill, c.optimal_length_ratio,
+                                             d.fibers.force_share);
+  (*fibers)->set_axis(d.line_of_action);
+  auto model = std::make_unique<FemModel>(d.mesh, d.tet_materials(), d.fixed_nodes(), c.fem,
+                                          std::vector<SlidingNode>{}, (*fibers)->couplings());
+  (*fibers)->bind(*model);
+  return model;
 }
 
 }  // namespace
 
-MuscleSimulator::MuscleSimulator(const SimulatorConfig& config)
+MuscleSimulator::MuscleSimulator(const MuscleDefinition& muscle, const SimulatorConfig& config)
     : config_(config),
+      muscle_(muscle),
       fibers_(),
-      muscle_(build(config, &fibers_)),
+      model_(build(muscle_, config, &fibers_)),
       stepper_(std::make_unique<ImplicitEulerStepper>(
-          *muscle_.model, make_linear_solver(config.solver, solver_options(config)),
-          config.stepper)),
+          *model_, make_linear_solver(config.solver, solver_options(config)), config.stepper)),
       activation_(make_activation(config)),
-      state_(FemState::at_rest(*muscle_.model)),
-      no_external_(Eigen::Matrix3Xd::Zero(3, muscle_.model->node_count())),
-      rest_volume_(mesh_volume(muscle_.model->mesh(), muscle_.model->mesh().rest)) {
+      state_(FemState::at_rest(*model_)),
+      no_external_(Eigen::Matrix3Xd::Zero(3, model_->node_count())),
+      rest_volume_(mesh_volume(model_->mesh(), model_->mesh().rest)) {
   // One step at rest with zero excitation factorises the preconditioner (and sizes every
   // workspace); pinned, it is where every run, and every run after reset(), starts from: no
   // 20 ms factorisation on the first step of a live stream, and the same start offline.
@@ -97,19 +90,19 @@ const MuscleOutputs& MuscleSimulator::step(double excitation) {
   if (!out_.report.ok) {
     // Diverged: back to rest, reported; the caller counts it.
     ++failures_;
-    state_.set_rest(*muscle_.model);
+    state_.set_rest(*model_);
   }
-  out_.force_vector = stepper_->reaction_sum(muscle_.distal_end);
-  out_.force = out_.force_vector.z();
+  out_.force_vector = stepper_->reaction_sum(muscle_.insertion().nodes);
+  out_.force = out_.force_vector.dot(muscle_.line_of_action);
   out_.contractile_force = fibers_->contractile_force();
   out_.axial_fiber_force = fibers_->axial_force();
   out_.fibers = fibers_->stats();
-  out_.volume_ratio = mesh_volume(muscle_.model->mesh(), state_.x) / rest_volume_;
+  out_.volume_ratio = mesh_volume(model_->mesh(), state_.x) / rest_volume_;
   return out_;
 }
 
 void MuscleSimulator::reset() {
-  state_.set_rest(*muscle_.model);
+  state_.set_rest(*model_);
   std::visit([](auto& a) { a.reset(); }, activation_);
   stepper_->reset();
   time_ = 0;

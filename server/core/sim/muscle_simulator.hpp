@@ -1,6 +1,7 @@
 #pragma once
-// One object that owns the paper muscle's mesh, fibers, FEM and activation state and advances
-// them by one step of h given the excitation (the composition of the pipeline's stages).
+// One object that owns a muscle's FEM model, fibers and activation state and advances them by
+// one step of h given the excitation (the composition of the pipeline's stages). The muscle is a
+// MuscleDefinition: the paper's spindle or any mesh with attachments and fibers.
 
 #include <memory>
 #include <variant>
@@ -9,17 +10,16 @@
 #include "activation/neural_activation.hpp"
 #include "fem/implicit_euler.hpp"
 #include "fiber/embedded_fibers.hpp"
-#include "sim/paper_muscle.hpp"
+#include "sim/muscle_definition.hpp"
 
 namespace myofem {
 
 enum class ActivationModel { kFirstOrder, kNeural };
 
+/// How a muscle is simulated (the muscle itself is a MuscleDefinition).
 struct SimulatorConfig {
-  int refine = 1;      ///< mesh refinement of the paper muscle
   double step = 1e-3;  ///< h (s)
   FemOptions fem{};    ///< rotation, mass, damping, gravity
-  RegionMaterials materials = paper_materials();
   SolverKind solver = SolverKind::kPcgFactor;
   /// Refresh the factor preconditioner past 3 CG iterations: the fibers' Jacobian (its
   /// force-velocity damping) moves the system far from the rest state as activation changes.
@@ -46,10 +46,11 @@ struct MuscleOutputs {
   double time = 0;        ///< s, end of the step
   double excitation = 0;  ///< unitless
   double activation = 0;  ///< unitless
-  double force = 0;       ///< N: axial reaction at the distal fixed end (tendon force)
-  Eigen::Vector3d force_vector = Eigen::Vector3d::Zero();  ///< N: that end's whole reaction
+  /// N: the insertion's reaction along the line of action (the tendon force)
+  double force = 0;
+  Eigen::Vector3d force_vector = Eigen::Vector3d::Zero();  ///< N: the insertion's whole reaction
   double contractile_force = 0;  ///< N: the fibers' force, sum of Fce / elements per fiber
-  double axial_fiber_force = 0;  ///< N: the same, of the components along the muscle axis
+  double axial_fiber_force = 0;  ///< N: the same, of the components along the line of action
   FiberStats fibers;             ///< contractile strain (unitless) and rate (1/s)
   double volume_ratio = 1;       ///< V / V0 (unitless)
   StepReport report;
@@ -57,8 +58,9 @@ struct MuscleOutputs {
 
 class MuscleSimulator {
  public:
-  /// @throws std::invalid_argument for invalid parameters (naming them).
-  explicit MuscleSimulator(const SimulatorConfig& config);
+  /// @throws std::invalid_argument for an invalid muscle (validate_muscle_definition) or
+  ///   invalid parameters (naming them).
+  MuscleSimulator(const MuscleDefinition& muscle, const SimulatorConfig& config);
 
   /// Advances one step h with excitation u in [0, 1]. Does not allocate. A failed step (solver,
   /// NaN or inverted elements) resets the state to rest and is reported in outputs.report.
@@ -82,8 +84,8 @@ class MuscleSimulator {
   const MuscleOutputs& outputs() const { return out_; }
   const FemState& state() const { return state_; }
   FemState& mutable_state() { return state_; }
-  const PaperMuscle& muscle() const { return muscle_; }
-  const FemModel& model() const { return *muscle_.model; }
+  const MuscleDefinition& muscle() const { return muscle_; }
+  const FemModel& model() const { return *model_; }
   EmbeddedFibers& fibers() { return *fibers_; }
   const SimulatorConfig& config() const { return config_; }
 
@@ -91,8 +93,9 @@ class MuscleSimulator {
   double activate(double u);
 
   SimulatorConfig config_;
-  std::unique_ptr<EmbeddedFibers> fibers_;  // before muscle_: build() fills it
-  PaperMuscle muscle_;
+  MuscleDefinition muscle_;
+  std::unique_ptr<EmbeddedFibers> fibers_;  // before model_: build() fills it
+  std::unique_ptr<FemModel> model_;
   std::unique_ptr<ImplicitEulerStepper> stepper_;
   std::variant<FirstOrderActivation, NeuralActivation> activation_;
   FemState state_;
@@ -101,8 +104,5 @@ class MuscleSimulator {
   long failures_ = 0;
   MuscleOutputs out_;
 };
-
-/// The paper's 61 fibers: one per section point through the belly's sections (rest positions).
-std::vector<std::vector<Eigen::Vector3d>> paper_fibers(const FusiformMuscle& m);
 
 }  // namespace myofem

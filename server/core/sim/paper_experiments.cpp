@@ -9,11 +9,12 @@
 namespace myofem {
 
 double max_belly_radius(const MuscleSimulator& sim) {
-  const FusiformMuscle& m = sim.muscle().muscle;
+  const TetMesh& mesh = sim.muscle().mesh;
   double r = 0;
-  for (int s = m.first_belly_section; s <= m.last_belly_section; ++s)
-    for (int p = 0; p < m.points_per_section; ++p)
-      r = std::max(r, sim.state().x.col(m.node(s, p)).head<2>().norm());
+  for (int e = 0; e < mesh.tet_count(); ++e) {
+    if (mesh.region[e] != Region::kMuscle) continue;
+    for (int n : mesh.tets[e]) r = std::max(r, sim.state().x.col(n).head<2>().norm());
+  }
   return r;
 }
 
@@ -55,12 +56,13 @@ void stretch_muscle(MuscleSimulator& sim, double stretch) {
   s.v.setZero();
 }
 
-std::vector<SettledPoint> sweep_initial_length(const SimulatorConfig& config,
+std::vector<SettledPoint> sweep_initial_length(const MuscleDefinition& muscle,
+                                               const SimulatorConfig& config,
                                                const std::vector<double>& stretches,
                                                double activation) {
   std::vector<SettledPoint> points;
   for (double lambda : stretches) {
-    MuscleSimulator sim(config);
+    MuscleSimulator sim(muscle, config);
     stretch_muscle(sim, lambda);
     SettledPoint p = settle(sim, activation);
     p.parameter = lambda;
@@ -69,13 +71,14 @@ std::vector<SettledPoint> sweep_initial_length(const SimulatorConfig& config,
   return points;
 }
 
-std::vector<SettledPoint> sweep_optimal_length(const SimulatorConfig& config,
+std::vector<SettledPoint> sweep_optimal_length(const MuscleDefinition& muscle,
+                                               const SimulatorConfig& config,
                                                const std::vector<double>& ratios) {
   std::vector<SettledPoint> points;
   for (double r : ratios) {
     SimulatorConfig c = config;
     c.optimal_length_ratio = r;
-    MuscleSimulator sim(c);
+    MuscleSimulator sim(muscle, c);
     SettledPoint p = settle(sim, 1.0);
     p.parameter = r;
     points.push_back(p);
@@ -83,9 +86,10 @@ std::vector<SettledPoint> sweep_optimal_length(const SimulatorConfig& config,
   return points;
 }
 
-HillComparison compare_with_hill_1d(const SimulatorConfig& config, const EmgFilterParams& emg,
-                                    double fs, std::span<const double> samples) {
-  MuscleSimulator sim(config);
+HillComparison compare_with_hill_1d(const MuscleDefinition& muscle, const SimulatorConfig& config,
+                                    const EmgFilterParams& emg, double fs,
+                                    std::span<const double> samples) {
+  MuscleSimulator sim(muscle, config);
   EmgExcitation chain(emg, fs);
   HillMuscleTendonParams hp;
   hp.hill = config.hill;

@@ -26,7 +26,8 @@ struct SettledPoint {
   bool settled = false;          ///< the force stopped changing (else: no equilibrium reached)
 };
 
-/// Largest distance (m) of a belly node from the muscle axis in sim's current state.
+/// Largest distance (m) from the muscle's axis (z) of a node of its contractile tets (the
+/// belly) in sim's current state.
 double max_belly_radius(const MuscleSimulator& sim);
 
 /// Settles `sim` at a constant activation: steps until the tendon force changes by less than
@@ -38,12 +39,14 @@ SettledPoint settle(MuscleSimulator& sim, double activation, double max_time = 3
 void stretch_muscle(MuscleSimulator& sim, double stretch);
 
 /// Fig. 3 and 5 by moving the ends: for each stretch, settled at `activation`.
-std::vector<SettledPoint> sweep_initial_length(const SimulatorConfig& config,
+std::vector<SettledPoint> sweep_initial_length(const MuscleDefinition& muscle,
+                                               const SimulatorConfig& config,
                                                const std::vector<double>& stretches,
                                                double activation);
 
 /// Fig. 3 by the fibers' optimal length (natural length, full activation).
-std::vector<SettledPoint> sweep_optimal_length(const SimulatorConfig& config,
+std::vector<SettledPoint> sweep_optimal_length(const MuscleDefinition& muscle,
+                                               const SimulatorConfig& config,
                                                const std::vector<double>& ratios);
 
 /// Fig. 6: an EMG channel (sampled at fs, Hz) through the 3D model and through the 1D Hill
@@ -54,7 +57,8 @@ struct HillComparison {
   double rms_difference = 0;  ///< of the normalised forces (unitless)
 };
 /// @pre emg parameters valid for fs, mvc set.
-HillComparison compare_with_hill_1d(const SimulatorConfig& config, const EmgFilterParams& emg,
-                                    double fs, std::span<const double> samples);
+HillComparison compare_with_hill_1d(const MuscleDefinition& muscle, const SimulatorConfig& config,
+                                    const EmgFilterParams& emg, double fs,
+                                    std::span<const double> samples);
 
 }  // namespace myofem

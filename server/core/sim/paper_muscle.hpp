@@ -8,6 +8,7 @@
 
 #include "fem/fem_model.hpp"
 #include "mesh/fusiform_muscle.hpp"
+#include "sim/muscle_definition.hpp"
 
 namespace myofem {
 
@@ -35,5 +36,15 @@ void set_junction_pulls(const PaperMuscle& p, const Eigen::Matrix3Xd& x, double 
 /// Builds the set-up on the paper's mesh refined `refine` times (1 = the paper's 7128 tets).
 PaperMuscle make_paper_muscle(int refine = 1, const FemOptions& options = {},
                               const RegionMaterials& materials = paper_materials());
+
+/// The paper's 61 fibers (refined: more): one per section point through the belly's sections
+/// (rest positions, m), from the proximal junction to the distal one.
+std::vector<std::vector<Eigen::Vector3d>> paper_fibers(const FusiformMuscle& m);
+
+/// The paper's muscle as a definition: regions "muscle" and "tendon" with `materials`, origin
+/// the first section, insertion the last, the generator's fibers with equal shares, line of
+/// action +z (exactly: the generator's axis). What config/paper.yaml describes.
+MuscleDefinition make_paper_definition(int refine = 1,
+                                       const RegionMaterials& materials = paper_materials());
 
 }  // namespace myofem

@@ -38,7 +38,7 @@ void reference(const FemModel& model, const Eigen::Matrix3Xd& x, const Eigen::Ma
 }
 
 void expect_matches_reference(const TetMesh& mesh, RotationMethod method) {
-  const FemModel model(mesh, {}, {}, {.rotation = method});
+  const FemModel model(mesh, RegionMaterials{}, {}, {.rotation = method});
   std::mt19937 rng(7);
   std::normal_distribution<double> noise(0.0, 1.0);
   // A strained, rotated, moving state.
@@ -74,7 +74,7 @@ TEST(BatchedElementPass, MatchesTheScalarElementForEveryRotationMethod) {
 
 TEST(BatchedElementPass, CountsInvertedElements) {
   const TetMesh box = test::make_box_mesh(0.01, 0.01, 0.01, 1, 1, 1);
-  const FemModel model(box, {}, {}, {});
+  const FemModel model(box, RegionMaterials{}, {}, {});
   Eigen::Matrix3Xd x = box.rest;
   x.row(2) *= -1.0;  // mirror: every tet inverted
   BatchedElementPass pass(model);

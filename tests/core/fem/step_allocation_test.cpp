@@ -52,7 +52,7 @@ TEST(StepAllocation, RefactoringEveryStepAllocatesNothing) {
 }
 
 TEST(StepAllocation, MuscleSimulatorStepWithFibersAllocatesNothing) {
-  MuscleSimulator sim({});
+  MuscleSimulator sim(make_paper_definition(), {});
   for (int k = 0; k < 5; ++k) sim.step(0.5);
   test::MallocCounter counter;
   for (int k = 0; k < 300; ++k) sim.step(k % 100 < 50 ? 1.0 : 0.0);
@@ -62,7 +62,7 @@ TEST(StepAllocation, MuscleSimulatorStepWithFibersAllocatesNothing) {
 // The daemon's RESET command runs in its step loop: the reset and the steps after it (which
 // start from the pinned rest preconditioner) must not allocate either.
 TEST(StepAllocation, MuscleSimulatorResetAndTheStepsAfterItAllocateNothing) {
-  MuscleSimulator sim({});
+  MuscleSimulator sim(make_paper_definition(), {});
   for (int k = 0; k < 100; ++k) sim.step(k % 50 < 25 ? 1.0 : 0.0);
   test::MallocCounter counter;
   sim.reset();

@@ -55,7 +55,7 @@ TEST(EmbeddedFibers, JacobianIsMinusTheForceDerivative) {
   Fixture f;
   EmbeddedFibers fib(f.mesh, f.fibers, {}, 1.1);  // shortened: ascending limb, slope > 0
   fib.set_activation(0.8);
-  const FemModel model(f.mesh, {}, {}, {}, {}, fib.couplings());
+  const FemModel model(f.mesh, RegionMaterials{}, {}, {}, {}, fib.couplings());
   fib.bind(model);
   Eigen::Matrix3Xd x = f.mesh.rest;
   x.row(2) *= 0.98;

@@ -1,4 +1,5 @@
 #include "sim/muscle_simulator.hpp"
+#include "sim/paper_muscle.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +15,7 @@ namespace myofem {
 namespace {
 
 TEST(MuscleSimulator, IsometricContractionPullsOnTheTendonsAndSwellsTheBelly) {
-  MuscleSimulator sim({});
+  MuscleSimulator sim(make_paper_definition(), {});
   const double r0 = max_belly_radius(sim);
   for (int k = 0; k < 400; ++k) ASSERT_TRUE(sim.step(1.0).report.ok) << k;
   const MuscleOutputs& out = sim.outputs();
@@ -32,7 +33,7 @@ TEST(MuscleSimulator, IsometricContractionPullsOnTheTendonsAndSwellsTheBelly) {
 }
 
 TEST(MuscleSimulator, RelaxedMuscleCarriesNoTendonForce) {
-  MuscleSimulator sim({.fem = {.gravity = Eigen::Vector3d::Zero()}});
+  MuscleSimulator sim(make_paper_definition(), {.fem = {.gravity = Eigen::Vector3d::Zero()}});
   for (int k = 0; k < 50; ++k) sim.step(0.0);
   EXPECT_NEAR(sim.outputs().force, 0.0, 1e-6);
   EXPECT_NEAR(sim.outputs().activation, 0.0, 1e-12);
@@ -47,7 +48,7 @@ TEST(MuscleSimulator, FiberJacobianKeepsFastFullContractionPhysicalAtLargeSteps)
   // (-2 N, -8 N) on relaxation. That is when the Jacobian is needed.
   for (double h : {0.01, 0.02}) {
     for (bool jacobian : {true, false}) {
-      MuscleSimulator sim({.step = h, .fiber_jacobian = jacobian});
+      MuscleSimulator sim(make_paper_definition(), {.step = h, .fiber_jacobian = jacobian});
       double lo = 1e9, hi = -1e9;
       for (int k = 0; k < static_cast<int>(0.6 / h); ++k) {
         sim.set_activation_override(static_cast<int>(k * h / 0.05 + 1e-9) % 2 == 0 ? 1.0 : 0.0);
@@ -75,7 +76,8 @@ TEST(MuscleSimulator, DeferredRefreshOnAnotherThreadGivesTheSameTrajectoryBitFor
   const auto drive = [](MuscleSimulator& sim, int k) {
     return sim.step(k % 200 < 100 ? 0.9 : 0.05);  // bursts: the CG slows, refreshes follow
   };
-  MuscleSimulator inline_sim({}), threaded_sim({});
+  MuscleSimulator inline_sim(make_paper_definition(), {}),
+      threaded_sim(make_paper_definition(), {});
   auto* threaded_pcg = dynamic_cast<PcgSolver*>(&threaded_sim.linear_solver());
   ASSERT_NE(threaded_pcg, nullptr);
   std::atomic<bool> stop{false};

@@ -1,0 +1,77 @@
+#pragma once
+// A muscle as data (DESIGN.md, "A muscle is data"): a tet mesh with named material regions,
+// named attachments and its fibers. The paper's spindle is one instance (paper_muscle.hpp); a
+// mesh file with a computed fiber field is another (server/io/muscle_loader.hpp). Everything
+// downstream - MuscleSimulator, the daemon, the dashboard - takes this and nothing else.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "fem/material.hpp"
+#include "mesh/tet_mesh.hpp"
+
+namespace myofem {
+
+/// A named set of tets with one material. `tissue` colours it (muscle or tendon) and says
+/// whether fibers may run through it (muscle only).
+struct MaterialRegion {
+  std::string name;
+  Material material{};
+  Region tissue = Region::kMuscle;
+};
+
+/// A named set of surface nodes held fixed (the next step drives them).
+struct Attachment {
+  std::string name;
+  std::vector<int> nodes;  ///< mesh node indices, increasing
+};
+
+/// The contractile fibers: polylines at rest (m), each pair of consecutive points one Hill
+/// element, and each fiber's share of F0.
+struct FiberLayout {
+  std::vector<std::vector<Eigen::Vector3d>> lines;
+  /// Per fiber, summing to 1 (unitless): the cross-sectional area it stands for over the
+  /// whole. Empty: equal shares, F0 / fiber count each.
+  std::vector<double> force_share;
+};
+
+struct MuscleDefinition {
+  std::string name = "muscle";
+  TetMesh mesh;                         ///< rest positions (m); mesh.region is each tet's tissue
+  std::vector<MaterialRegion> regions;  ///< at least one
+  std::vector<int> region_of_tet;       ///< index into regions, one per tet
+  /// attachments[0] is the origin, attachments[1] the insertion (the tendon force is its
+  /// reaction), any further ones are also fixed.
+  std::vector<Attachment> attachments;
+  FiberLayout fibers;
+  /// Unit vector of the muscle's line of action, origin to insertion: the tendon force is the
+  /// insertion's reaction along it.
+  Eigen::Vector3d line_of_action = Eigen::Vector3d::UnitZ();
+
+  const Attachment& origin() const { return attachments[0]; }
+  const Attachment& insertion() const { return attachments[1]; }
+  /// Material of every tet (for FemModel).
+  std::vector<Material> tet_materials() const;
+  /// Every attachment's nodes, attachment by attachment (the FEM's fixed nodes).
+  std::vector<int> fixed_nodes() const;
+};
+
+/// Unit vector from the centroid of `from`'s nodes to that of `to`'s (rest positions).
+/// @throws std::invalid_argument if the centroids coincide.
+Eigen::Vector3d centroid_direction(const TetMesh& mesh, const std::vector<int>& from,
+                                   const std::vector<int>& to);
+
+/// Checks the attachments alone: at least an origin and an insertion, each non-empty with node
+/// indices in range, no node in two. @throws std::invalid_argument naming the attachments.
+void validate_attachments(const MuscleDefinition& d);
+
+/// Checks everything a simulation relies on: the mesh (validate_mesh), one region per tet,
+/// valid materials, the mesh in one piece, at least an origin and an insertion, each non-empty
+/// with node indices in range, no node in two attachments, at least one fiber of >= 2 points,
+/// shares positive and summing to 1, a unit line of action.
+/// @throws std::invalid_argument naming the attachment, region, fiber or tet at fault.
+void validate_muscle_definition(const MuscleDefinition& d);
+
+}  // namespace myofem

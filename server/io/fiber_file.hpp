@@ -1,0 +1,23 @@
+#pragma once
+// Fiber polylines as CSV: a header `fiber,x,y,z` (optionally `,share`), then one row per point,
+// fibers numbered from 0 with their points in order, origin end first. Coordinates in the mesh
+// file's units (scaled with it); `share` is the fiber's part of F0 (its rows repeat it).
+
+#include <string>
+
+#include "sim/muscle_definition.hpp"
+
+namespace myofem::io {
+
+/// Reads fibers, multiplying coordinates by `scale` (m per file unit). Without a share column
+/// every fiber gets F0 / count (FiberLayout::force_share empty); with one, the shares are
+/// normalised to sum to 1.
+/// @throws std::runtime_error "FILE:LINE: what" for a bad header, a cell that is not a number,
+///   a non-finite coordinate, fibers out of order, a fiber of fewer than 2 points, a share <= 0.
+FiberLayout read_fiber_csv(const std::string& path, double scale = 1.0);
+
+/// Writes `fibers` (m) with 17 significant digits, so that reading them back is exact; the share
+/// column only when the layout has shares. @throws std::runtime_error if it cannot write.
+void write_fiber_csv(const std::string& path, const FiberLayout& fibers);
+
+}  // namespace myofem::io

@@ -1,0 +1,222 @@
+// A muscle from a config: the paper's muscle in the new words, a real gmsh mesh with named
+// attachments and Laplace fibers, fibers from a file, and every refusal with what and where.
+
+#include "io/muscle_loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "io/fiber_file.hpp"
+#include "io/gmsh_mesh.hpp"
+#include "mesh/fusiform_muscle.hpp"
+#include "mesh/labelled_mesh.hpp"
+#include "sim/paper_experiments.hpp"
+#include "sim/paper_muscle.hpp"
+
+namespace myofem::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
+
+fs::path temp_dir() {
+  const fs::path d = fs::temp_directory_path() /
+                     ("myofem_muscle_" +
+                      std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  fs::create_directories(d);
+  return d;
+}
+
+fs::path write_config(const fs::path& dir, const std::string& text) {
+  const fs::path p = dir / "muscle.yaml";
+  std::ofstream(p) << text;
+  return p;
+}
+
+std::string error_of(const fs::path& config) {
+  try {
+    load_muscle(load_run_config(config.string()));
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// The paper's mesh as `myofemd mesh fusiform` writes it, with its physical groups.
+fs::path paper_msh(const fs::path& dir) {
+  const fs::path p = dir / "paper.msh";
+  const FusiformMuscle m = make_fusiform_muscle();
+  write_gmsh_labelled(p.string(), labelled_fusiform(m), m.mesh.rest);
+  return p;
+}
+
+TEST(MuscleLoader, ThePaperConfigIsThePaperMuscle) {
+  const RunConfig cfg = load_run_config(MYOFEM_SOURCE_DIR "/config/paper.yaml");
+  const MuscleDefinition d = load_muscle(cfg).definition;
+  const MuscleDefinition p = make_paper_definition();
+  EXPECT_EQ(d.mesh.tets, p.mesh.tets);
+  EXPECT_EQ(d.mesh.region, p.mesh.region);
+  EXPECT_EQ(d.fixed_nodes(), p.fixed_nodes());
+  ASSERT_EQ(d.fibers.lines.size(), 61u);
+  EXPECT_EQ(d.fibers.lines, p.fibers.lines);
+  EXPECT_TRUE(d.fibers.force_share.empty());
+  EXPECT_EQ(d.line_of_action, Eigen::Vector3d::UnitZ());
+}
+
+TEST(MuscleLoader, AMeshFileWithNamedGroupsIsTheSameMuscle) {
+  const fs::path d = temp_dir();
+  paper_msh(d);
+  const fs::path cfg = write_config(d, R"(mesh:
+  file: paper.msh
+attachments:
+  origin: {surface: origin}
+  insertion: {surface: insertion}
+materials:
+  muscle: {youngs_modulus: 1.0e6}
+  tendon: {youngs_modulus: 400.0e6}
+)");
+  const LoadedMuscle m = load_muscle(load_run_config(cfg.string()));
+  const MuscleDefinition p = make_paper_definition();
+  EXPECT_EQ(m.definition.mesh.tets, p.mesh.tets);
+  EXPECT_EQ(m.definition.mesh.region, p.mesh.region);
+  EXPECT_EQ(m.definition.fixed_nodes(), p.fixed_nodes());
+  EXPECT_NEAR((m.definition.line_of_action - Eigen::Vector3d::UnitZ()).norm(), 0, 1e-12);
+  // Laplace fibers by default on a file: 61, 10 elements each, shares summing to 1.
+  ASSERT_EQ(m.definition.fibers.lines.size(), 61u);
+  EXPECT_EQ(m.definition.fibers.lines[0].size(), 11u);
+  double sum = 0;
+  for (double s : m.definition.fibers.force_share) sum += s;
+  EXPECT_NEAR(sum, 1, 1e-12);
+}
+
+TEST(MuscleLoader, FibersFromAFileAreTheGeneratorsExactly) {
+  const fs::path d = temp_dir();
+  write_fiber_csv((d / "fibers.csv").string(), make_paper_definition().fibers);
+  const fs::path cfg = write_config(d, "fiber:\n  source: file\n  file: fibers.csv\n");
+  const MuscleDefinition m = load_muscle(load_run_config(cfg.string())).definition;
+  EXPECT_EQ(m.fibers.lines, make_paper_definition().fibers.lines);  // 17 digits: exact
+  EXPECT_TRUE(m.fibers.force_share.empty());
+}
+
+// A unipennate block made by the real gmsh: a box of fibers along n, rotated by the pennation
+// angle about y, its two end faces (the aponeuroses) slanted to the tendon's axis z.
+TEST(MuscleLoader, AGmshPennateBlocksFibersRunAtItsPennationAngleAndPullF0CosAngle) {
+  if (std::system("command -v gmsh > /dev/null 2>&1") != 0) GTEST_FAIL() << "gmsh not installed";
+  const fs::path d = temp_dir();
+  const double angle_deg = 20;
+  std::ofstream(d / "block.geo") << R"(SetFactory("OpenCASCADE");
+Box(1) = {-0.01, -0.01, 0, 0.02, 0.02, 0.04};
+Rotate {{0, 1, 0}, {0, 0, 0}, )" << angle_deg
+                                 << R"( * Pi / 180} { Volume{1}; }
+Physical Volume("muscle") = {1};
+Physical Surface("origin") = {5};
+Physical Surface("insertion") = {6};
+Mesh.MeshSizeMax = 0.004;
+)";
+  ASSERT_EQ(std::system(("gmsh -3 -format msh22 -o " + (d / "block.msh").string() + " " +
+                         (d / "block.geo").string() + " > " + (d / "gmsh.log").string() + " 2>&1")
+                            .c_str()),
+            0);
+  const fs::path cfg = write_config(d, R"(mesh:
+  file: block.msh
+attachments:
+  origin: {surface: origin}
+  insertion: {surface: insertion, line_of_action: [0, 0, 1]}
+fiber:
+  source: laplace
+  count: 20
+fem:
+  gravity: [0, 0, 0]
+  step_s: 0.005
+)");
+  const RunConfig rc = load_run_config(cfg.string());
+  const LoadedMuscle m = load_muscle(rc);
+  const double angle = angle_deg / kDegreesPerRadian;
+  const Eigen::Vector3d n(std::sin(angle), 0, std::cos(angle));
+  for (size_t f = 0; f < m.definition.fibers.lines.size(); ++f) {
+    const auto& line = m.definition.fibers.lines[f];
+    const Eigen::Vector3d dir = (line.back() - line.front()).normalized();
+    const double to_z = std::acos(dir.z()) * kDegreesPerRadian;
+    EXPECT_NEAR(to_z, angle_deg, 1.0) << "fiber " << f;
+    EXPECT_LT(std::acos(std::min(1.0, dir.dot(n))) * kDegreesPerRadian, 1.0) << "fiber " << f;
+  }
+  MuscleSimulator sim(m.definition, rc.sim);
+  const SettledPoint p = settle(sim, 1.0);
+  ASSERT_TRUE(p.settled);
+  const double f0 = rc.sim.hill.max_isometric_force;
+  EXPECT_NEAR(p.tendon_force, f0 * std::cos(angle), 0.02 * f0 * std::cos(angle));
+}
+
+TEST(MuscleLoader, BadMusclesAreRefusedNamingWhatAndWhere) {
+  const fs::path d = temp_dir();
+  paper_msh(d);
+  const std::string head = "mesh:\n  file: paper.msh\n";
+  const auto expect = [&](const std::string& body, const std::string& want) {
+    const bool materials = body.find("materials:") != std::string::npos;
+    const std::string tail = materials ? "" : "materials:\n  tendon: {youngs_modulus: 4.0e8}\n";
+    const std::string e = error_of(write_config(d, head + body + tail));
+    EXPECT_NE(e.find(want), std::string::npos) << "got: " << e;
+  };
+  expect("", "muscle.yaml:2: a mesh file needs 'attachments'");
+  expect("attachments:\n  origin: {surface: origin}\n",
+         "muscle.yaml:4: 'attachments.insertion' is required");
+  expect("attachments:\n  origin: {surface: origin}\n  insertion: {surface: elbow}\n",
+         "attachments.insertion: the mesh has no surface group 'elbow' (its groups: insertion, "
+         "origin)");
+  expect(
+      "attachments:\n  origin: {surface: origin}\n"
+      "  insertion: {plane: {point: [0, 0, 5], normal: [0, 0, 1], distance: 0.001}}\n",
+      "attachments.insertion: selects no surface node");
+  expect(
+      "attachments:\n  origin: {surface: origin}\n"
+      "  insertion: {box: {min: [-1, -1, -1], max: [1, 1, 0.001]}}\n",
+      "attachments.insertion and attachments.origin touch");
+  expect(
+      "attachments:\n  origin: {surface: origin}\n  insertion: {surface: insertion}\n"
+      "materials:\n  tendon: {youngs_modulus: 4.0e8}\n  belly: {youngs_modulus: 1.0e6}\n",
+      "materials.belly: the mesh has no volume group 'belly'");
+  expect(
+      "  scale: 10000\nattachments:\n  origin: {surface: origin}\n"
+      "  insertion: {surface: insertion}\n",
+      "muscle.yaml:3: mesh.scale = 10000: the muscle would measure");
+  expect(
+      "attachments:\n  origin: {surface: origin, plane: {point: [0, 0, 0], normal: [0, 0, 1], "
+      "distance: 0}}\n  insertion: {surface: insertion}\n",
+      "'attachments.origin' must select its nodes one way");
+  // A fiber direction across the muscle: the lines leave through the side, far from either end.
+  expect(
+      "attachments:\n  origin: {surface: origin}\n  insertion: {surface: insertion}\n"
+      "fiber:\n  source: constant\n  direction: [1, 0, 0]\n  count: 5\n",
+      "fiber.source: fiber ");
+}
+
+TEST(MuscleLoader, AMeshInTwoPiecesIsRefused) {
+  const fs::path d = temp_dir();
+  // Two paper muscles side by side in one file.
+  const FusiformMuscle m = make_fusiform_muscle();
+  LabelledMesh two = labelled_fusiform(m);
+  const int n = m.mesh.node_count();
+  two.mesh.rest.conservativeResize(3, 2 * n);
+  two.mesh.rest.rightCols(n) = m.mesh.rest;
+  two.mesh.rest.rightCols(n).row(0).array() += 0.1;
+  for (const Tet& t : m.mesh.tets)
+    two.mesh.tets.push_back({t[0] + n, t[1] + n, t[2] + n, t[3] + n});
+  two.mesh.region.insert(two.mesh.region.end(), m.mesh.region.begin(), m.mesh.region.end());
+  two.group_of_tet.insert(two.group_of_tet.end(), two.group_of_tet.begin(), two.group_of_tet.end());
+  write_gmsh_labelled((d / "two.msh").string(), two, two.mesh.rest);
+  const std::string e = error_of(write_config(
+      d,
+      "mesh:\n  file: two.msh\nattachments:\n  origin: {surface: origin}\n"
+      "  insertion: {surface: insertion}\nmaterials:\n  tendon: {youngs_modulus: 4.0e8}\n"
+      "fiber:\n  source: constant\n"));
+  EXPECT_NE(e.find("the mesh is in 2 pieces (tetrahedron 7128 is not connected"), std::string::npos)
+      << "got: " << e;
+}
+
+}  // namespace
+}  // namespace myofem::io
