@@ -65,12 +65,15 @@ int main(int argc, char** argv) {
   int frame_samples = 2;
   bool realtime = false;
   double step_s = 0.001;
-  CLI::App app{"rt_latency: end-to-end latency of myofemd on the paper muscle"};
+  std::string simulation = std::string(MYOFEM_SOURCE_DIR) + "/config/paper.yaml";
+  CLI::App app{"rt_latency: end-to-end latency of myofemd on the paper muscle (or another)"};
   app.add_option("--seconds", seconds, "Seconds of EMG to stream")->capture_default_str();
   app.add_option("--frame-samples", frame_samples, "Samples per frame (2 kHz)")
       ->capture_default_str();
   app.add_flag("--realtime", realtime, "Ask the daemon for SCHED_FIFO and mlockall");
   app.add_option("--step", step_s, "Simulation step h (s)")->capture_default_str();
+  app.add_option("--simulation", simulation, "Simulation config of the muscle (e.g. biceps.yaml)")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   const std::string src = MYOFEM_SOURCE_DIR;
@@ -81,8 +84,8 @@ int main(int argc, char** argv) {
     std::ofstream cfg(dir + "/myofemd.yaml");
     cfg << "daemon:\n  realtime: " << (realtime ? "true" : "false")
         << "\ndds:\n  domain_id: " << domain << "\n  config: " << src
-        << "/config/cyclonedds-loopback.xml\nmuscles:\n  - name: paper\n    simulation: " << src
-        << "/config/paper.yaml\n    emg_stream: emg0\n    mvc_calibration: " << src
+        << "/config/cyclonedds-loopback.xml\nmuscles:\n  - name: paper\n    simulation: "
+        << simulation << "\n    emg_stream: emg0\n    mvc_calibration: " << src
         << "/data/emg/sample_emg.csv\n    step_s: " << step_s << "\n";
   }
   const pid_t daemon = fork();

@@ -24,8 +24,6 @@ namespace {
 // units mistake (mm read as m, or the reverse).
 constexpr double kMinMuscleSize = 1e-3;
 constexpr double kMaxMuscleSize = 2.0;
-// Where traced fibers start: the potential's middle level set.
-constexpr double kSeedLevel = 0.5;
 
 std::string join(const std::vector<std::string>& names) {
   std::string s;
@@ -138,8 +136,9 @@ void trace(const MuscleSpec& spec, const Surface& surface, LoadedMuscle* out) {
   std::vector<char> contractile(d.mesh.tets.size());
   for (size_t e = 0; e < contractile.size(); ++e)
     contractile[e] = d.mesh.region[e] == Region::kMuscle;
-  const CrossSectionSeeds seeds =
-      seed_cross_section(d.mesh, out->field->potential, contractile, kSeedLevel, spec.fiber_count);
+  out->seed_level = widest_cross_section_level(d.mesh, out->field->potential, contractile);
+  const CrossSectionSeeds seeds = seed_cross_section(d.mesh, out->field->potential, contractile,
+                                                     out->seed_level, spec.fiber_count);
   const TetLocator locator(d.mesh);
   const FiberTraceDomain domain{.mesh = &d.mesh,
                                 .locator = &locator,

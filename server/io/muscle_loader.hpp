@@ -22,6 +22,7 @@ struct LoadedMuscle {
   std::vector<std::string> warnings;  ///< quality past MeshQualityLimits: the host logs them
   std::optional<FiberField> field;    ///< for traced fibers (laplace, constant)
   std::vector<double> seed_area;      ///< m^2 per traced fiber (its cross-section)
+  double seed_level = 0;              ///< the potential's level the seeds lie on
 };
 
 /// @param name the muscle's name (the daemon's; "muscle" offline).

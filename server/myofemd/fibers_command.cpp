@@ -83,8 +83,11 @@ void run_fibers(const FibersOptions& o) {
   if (!m.seed_area.empty()) {
     double total = 0;
     for (double a : m.seed_area) total += a;
-    std::printf("cross-section at potential 0.5: %.1f mm^2 (F0 split by it: share %.4f..%.4f)\n",
-                total * 1e6, spread(d.fibers.force_share).min, spread(d.fibers.force_share).max);
+    std::printf(
+        "seeded on the widest cross-section (potential %.2f): %.1f mm^2; F0 split by "
+        "area, shares %.4f..%.4f\n",
+        m.seed_level, total * 1e6, spread(d.fibers.force_share).min,
+        spread(d.fibers.force_share).max);
   }
   std::cout << "wrote " << fibers_vtu.string() << " and " << fibers_csv.string();
   if (m.field) {

@@ -218,5 +218,34 @@ TEST(MuscleLoader, AMeshInTwoPiecesIsRefused) {
       << "got: " << e;
 }
 
+// The bundled real biceps (Visible Human Male, meshed by scripts/mesh-biceps): its fibers run
+// from the origin's end to the insertion's, and its potential rises steadily along it.
+TEST(MuscleLoader, TheBundledBicepsTracesFibersEndToEndAndItsPotentialRisesAlongIt) {
+  const LoadedMuscle m = load_muscle(load_run_config(MYOFEM_SOURCE_DIR "/config/biceps.yaml"));
+  const MuscleDefinition& d = m.definition;
+  EXPECT_EQ(d.mesh.tet_count(), 5687);
+  ASSERT_EQ(d.fibers.lines.size(), 100u);
+  // The origin is the surface above z = 270 mm, the insertion below 24 mm (config/biceps.yaml).
+  for (size_t f = 0; f < d.fibers.lines.size(); ++f) {
+    EXPECT_GT(d.fibers.lines[f].front().z(), 0.255) << "fiber " << f;
+    EXPECT_LT(d.fibers.lines[f].back().z(), 0.035) << "fiber " << f;
+    EXPECT_GT(d.fibers.force_share[f], 0.25 / 100) << "fiber " << f;  // no starved seed
+  }
+  // Mean potential over 20 mm slabs, from the insertion's tip (z = 9 mm) to the origin's
+  // (338 mm): falls at every slab, no plateau (it rises from the origin to the insertion).
+  ASSERT_TRUE(m.field);
+  std::vector<double> sum(17, 0.0), count(17, 0.0);
+  for (int i = 0; i < d.mesh.node_count(); ++i) {
+    const int slab = static_cast<int>(d.mesh.rest(2, i) / 0.02);
+    if (slab < 0 || slab >= 17) continue;
+    sum[slab] += m.field->potential[i];
+    count[slab] += 1;
+  }
+  for (int s = 1; s < 17; ++s) {
+    ASSERT_GT(count[s], 0) << "slab " << s;
+    EXPECT_LT(sum[s] / count[s], sum[s - 1] / count[s - 1]) << "slab " << s;
+  }
+}
+
 }  // namespace
 }  // namespace myofem::io

@@ -17,11 +17,21 @@ struct CrossSectionSeeds {
   double total_area = 0;                ///< m^2
 };
 
+/// Area (m^2) of the level set `potential` = `level` within the contractile tets.
+double cross_section_area(const TetMesh& mesh, const Eigen::VectorXd& potential,
+                          const std::vector<char>& contractile_tet, double level);
+
+/// The level in (0, 1), on a grid of `levels` steps, whose cross-section is the largest: where
+/// the muscle's fibers stand side by side (the belly), not where they converge (the tips carry
+/// most of the potential's drop, so the middle level may lie in a tendon tip).
+double widest_cross_section_level(const TetMesh& mesh, const Eigen::VectorXd& potential,
+                                  const std::vector<char>& contractile_tet, int levels = 50);
+
 /// Cuts the contractile tets (`contractile_tet[e]` != 0) at `potential` (per node) = `level`
-/// into triangles, then places `count` seeds by farthest-point sampling refined by area-weighted
-/// Lloyd iterations (deterministic), each snapped to the centroid of one of its triangles.
-/// @throws std::invalid_argument if the level set misses the contractile tets or has fewer
-///   facets than `count`.
+/// into triangles (split until each seed's share holds about 16), then places `count` seeds by
+/// farthest-point sampling refined by area-weighted Lloyd iterations (deterministic), each
+/// snapped to the centroid of one of its triangles.
+/// @throws std::invalid_argument if the level set misses the contractile tets.
 CrossSectionSeeds seed_cross_section(const TetMesh& mesh, const Eigen::VectorXd& potential,
                                      const std::vector<char>& contractile_tet, double level,
                                      int count);

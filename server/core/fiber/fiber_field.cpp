@@ -70,6 +70,29 @@ void set_directions(const TetMesh& mesh, FiberField* f) {
   }
 }
 
+// The flux condition holds grad u . n = 0 on the surface between the attachments; the
+// discrete gradients near it, averaged to the nodes, keep an error across it that would steer
+// fibers into the wall. Remove the normal part at those nodes (area-weighted vertex normals).
+void tangent_on_the_side(const TetMesh& mesh, const Surface& surface,
+                         const std::vector<char>& in_origin, const std::vector<char>& in_insertion,
+                         FiberField* f) {
+  Eigen::Matrix3Xd normal = Eigen::Matrix3Xd::Zero(3, mesh.node_count());
+  for (const auto& tri : surface.triangles) {
+    const int a = surface.node_of_vertex[tri[0]], b = surface.node_of_vertex[tri[1]],
+              c = surface.node_of_vertex[tri[2]];
+    const Eigen::Vector3d n =
+        (mesh.rest.col(b) - mesh.rest.col(a)).cross(mesh.rest.col(c) - mesh.rest.col(a));
+    for (int v : {a, b, c}) normal.col(v) += n;
+  }
+  for (int node : surface.node_of_vertex) {
+    if (in_origin[node] || in_insertion[node] || !(normal.col(node).norm() > 0)) continue;
+    const Eigen::Vector3d n = normal.col(node).normalized();
+    Eigen::Vector3d d = f->node_direction.col(node);
+    d -= d.dot(n) * n;
+    if (d.norm() > 0) f->node_direction.col(node) = d.normalized();
+  }
+}
+
 void rescale_to_unit(Eigen::VectorXd* u) {
   const double lo = u->minCoeff(), hi = u->maxCoeff();
   if (!(hi > lo)) throw std::invalid_argument("the fiber potential has no spread");
@@ -132,6 +155,7 @@ FiberField solve_laplace_fiber_field(const TetMesh& mesh, const Surface& surface
   for (int i = 0; i < n; ++i) f.potential[i] = i == pinned ? 0.0 : x[reduced(i)];
   rescale_to_unit(&f.potential);
   set_directions(mesh, &f);
+  tangent_on_the_side(mesh, surface, in_origin, in_insertion, &f);
   return f;
 }
 

@@ -15,6 +15,10 @@ namespace {
 constexpr int kExitBisections = 30;
 // A line longer than this many bounding-box diagonals circles: it never reaches the end.
 constexpr double kMaxLengthOverDiagonal = 4.0;
+// A line whose potential moves by less than kStallPotential over kStallSteps steps has stalled
+// (the field turns it into the surface and back).
+constexpr int kStallSteps = 40;
+constexpr double kStallPotential = 1e-6;
 // Sliding along the outer surface: the least tangential part of the field's direction that
 // still counts as running along it (unitless), how far toward the tet's centre the line is
 // pulled back in (a fraction of the way), and the shortest step tried (a fraction of one).
@@ -156,7 +160,29 @@ std::vector<Eigen::Vector3d> trace_half(const FiberTraceDomain& d, const FiberTr
   const double reach_limit = o.attachment_reach * d.locator->typical_edge();
   bool into_other_region = false;
   double reach = 0;
+  // Arrived: the line's potential is within the range its attachment spans (the flux
+  // condition does not hold an attachment at one potential), and the line is near it.
+  double arrive = sign > 0 ? 1.0 : 0.0;
+  for (int n : sign > 0 ? *d.insertion : *d.origin)
+    arrive = sign > 0 ? std::min(arrive, d.field->potential[n])
+                      : std::max(arrive, d.field->potential[n]);
+  const auto arrived = [&](double u) {
+    return (sign > 0 ? u >= arrive : u <= arrive) &&
+           distance_to(mesh, target, pts.back()) <= reach_limit;
+  };
+  std::vector<double> potential{potential_at(d, seed)};
   for (;;) {
+    if (arrived(potential.back())) {
+      reach = 0;
+      break;
+    }
+    if (potential.size() > kStallSteps &&
+        std::abs(potential.back() - potential[potential.size() - 1 - kStallSteps]) <
+            kStallPotential)
+      throw std::invalid_argument("fiber " + std::to_string(fiber) + " (seed " + where(seed) +
+                                  ") stalls at " + where(pts.back()) + " (potential " +
+                                  std::to_string(potential.back()) + ") short of the " +
+                                  target_name + ": the fiber field turns it into the surface");
     if (line.step(pts.back(), h, &next, &exit, &beyond)) {
       pts.push_back(next);
     } else {
@@ -169,6 +195,7 @@ std::vector<Eigen::Vector3d> trace_half(const FiberTraceDomain& d, const FiberTr
       pts.push_back(next);
     }
     length += h;
+    potential.push_back(potential_at(d, pts.back()));
     if (length > kMaxLengthOverDiagonal * diagonal)
       throw std::invalid_argument("fiber " + std::to_string(fiber) + " (seed " + where(seed) +
                                   ") never reaches the " + target_name + ": it runs on for " +
