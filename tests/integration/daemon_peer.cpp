@@ -44,8 +44,10 @@ std::string write_daemon_config(const std::string& dir, int domain,
     << keys << "dds:\n  domain_id: " << domain << "\n  config: " << loopback_config()
     << "\nmuscles:\n";
   for (const HostedSpec& m : muscles) {
-    f << "  - name: " << m.name << "\n    simulation: " << MYOFEM_SOURCE_DIR
-      << "/config/paper.yaml\n    emg_stream: " << m.stream << "\n";
+    f << "  - name: " << m.name << "\n    simulation: "
+      << (m.simulation.empty() ? std::string(MYOFEM_SOURCE_DIR) + "/config/paper.yaml"
+                               : m.simulation)
+      << "\n    emg_stream: " << m.stream << "\n";
     if (m.extra.find("mvc") == std::string::npos) f << "    mvc: 0.001\n";
     if (!m.extra.empty()) f << "    " << m.extra << "\n";
   }

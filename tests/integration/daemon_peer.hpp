@@ -8,6 +8,7 @@
 #include <chrono>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "msgs/topics.hpp"
@@ -20,12 +21,20 @@ std::string loopback_config();
 std::string make_temp_dir(const std::string& name);
 
 struct HostedSpec {
-  std::string name = "m";
-  std::string stream = "s";
-  std::string extra;  ///< more YAML keys for the muscle entry, e.g. "mvc: 0.001"
+  HostedSpec(std::string name = "m", std::string stream = "s", std::string extra = "",
+             std::string simulation = "")
+      : name(std::move(name)),
+        stream(std::move(stream)),
+        extra(std::move(extra)),
+        simulation(std::move(simulation)) {}
+  std::string name;
+  std::string stream;
+  std::string extra;       ///< more YAML keys for the muscle entry, e.g. "mvc: 0.001"
+  std::string simulation;  ///< the simulation config; empty: config/paper.yaml
 };
 
-/// Writes `dir`/myofemd.yaml hosting `muscles` on `domain` (realtime off, the paper muscle,
+/// Writes `dir`/myofemd.yaml hosting `muscles` on `domain` (realtime off, the paper muscle
+/// unless a spec names its simulation,
 /// MVC 0.001 V unless `extra` says otherwise) with `daemon_keys` added to the daemon section.
 std::string write_daemon_config(const std::string& dir, int domain,
                                 const std::vector<HostedSpec>& muscles,

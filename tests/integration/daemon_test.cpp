@@ -333,24 +333,30 @@ TEST(Daemon, CommandsAreAnsweredWithTheirIdAndTakeEffect) {
   EXPECT_LT(std::abs(first.force_n), 5.0);
 }
 
-TEST(Daemon, ReplayOfARecordingGivesTheOfflineRunsStatesExactly) {
-  const std::string dir = make_temp_dir("replay_equivalence");
-  // 3 s of the bundled recording.
-  {
-    std::ifstream in(std::string(MYOFEM_SOURCE_DIR) + "/data/emg/sample_emg.csv");
-    std::ofstream out(dir + "/cut.csv");
-    std::string line;
-    for (int i = 0; i <= 6000 && std::getline(in, line); ++i) out << line << "\n";
-  }
-  Process offline({program("MYOFEM_BIN"), "simulate", "--config",
-                   std::string(MYOFEM_SOURCE_DIR) + "/config/paper.yaml", "--emg", dir + "/cut.csv",
-                   "--out", dir + "/offline"},
+// The first `seconds` of the bundled recording as dir/cut.csv.
+std::string cut_recording(const std::string& dir, double seconds) {
+  std::ifstream in(std::string(MYOFEM_SOURCE_DIR) + "/data/emg/sample_emg.csv");
+  std::ofstream out(dir + "/cut.csv");
+  std::string line;
+  const int rows = static_cast<int>(seconds * 2000);  // 2 kHz
+  for (int i = 0; i <= rows && std::getline(in, line); ++i) out << line << "\n";
+  return dir + "/cut.csv";
+}
+
+// Runs `simulation` offline on dir/cut.csv and live through a daemon fed by myofem-replay of
+// the same file, and checks that the live states are the offline rows, every value exactly.
+void expect_live_equals_offline(const std::string& dir, int domain, const std::string& simulation,
+                                size_t steps) {
+  const std::string cut = dir + "/cut.csv";
+  Process offline({program("MYOFEM_BIN"), "simulate", "--config", simulation, "--emg", cut, "--out",
+                   dir + "/offline"},
                   dir + "/simulate.log");
-  Daemon d("replay_daemon", 15, {{"paper", "emg0", "mvc_calibration: " + dir + "/cut.csv"}});
-  auto p = participant(15);
-  MusclePeer peer(p, "paper");
-  ASSERT_TRUE(wait_status(peer, myofem_msg_dds__EMG_STALE, 20s)) << read_file(d.log);
-  Process replay({program("MYOFEM_REPLAY"), "--emg", dir + "/cut.csv", "--domain-id", "15",
+  Daemon d(dir.substr(dir.rfind('/') + 1) + "_daemon", domain,
+           {HostedSpec("m", "emg0", "mvc_calibration: " + cut, simulation)});
+  auto p = participant(domain);
+  MusclePeer peer(p, "m");
+  ASSERT_TRUE(wait_status(peer, myofem_msg_dds__EMG_STALE, 30s)) << read_file(d.log);
+  Process replay({program("MYOFEM_REPLAY"), "--emg", cut, "--domain-id", std::to_string(domain),
                   "--dds-config", loopback_config()},
                  dir + "/replay.log");
   // Take states as they come (a reader keeps the last 64) until the replay is done.
@@ -364,7 +370,7 @@ TEST(Daemon, ReplayOfARecordingGivesTheOfflineRunsStatesExactly) {
   ASSERT_TRUE(eventually(
       [&] {
         peer.poll();
-        return peer.states.size() >= 3000;
+        return peer.states.size() >= steps;
       },
       10s))
       << peer.states.size() << "\n"
@@ -378,7 +384,7 @@ TEST(Daemon, ReplayOfARecordingGivesTheOfflineRunsStatesExactly) {
   std::getline(csv, line);
   size_t k = 0;
   double worst = 0;
-  while (std::getline(csv, line) && k < 3000) {
+  while (std::getline(csv, line) && k < steps) {
     std::vector<double> v;
     std::stringstream s(line);
     for (std::string cell; std::getline(s, cell, ',');) v.push_back(std::stod(cell));
@@ -391,9 +397,34 @@ TEST(Daemon, ReplayOfARecordingGivesTheOfflineRunsStatesExactly) {
       worst = std::max(worst, std::abs(pr[0] - pr[1]) / std::max(1e-12, std::abs(pr[0])));
     ASSERT_EQ(m.sim_time_ns, std::llround(v[0] * 1e9)) << "step " << k;
   }
-  EXPECT_EQ(k, 3000u);
+  EXPECT_EQ(k, steps);
   EXPECT_LE(worst, 1e-12) << "worst relative difference";
-  EXPECT_GT(peer.states[2999].force_n, 1.0);  // the recording drives the muscle
+  EXPECT_GT(peer.states[steps - 1].force_n, 1.0);  // the recording drives the muscle
+}
+
+TEST(Daemon, ReplayOfARecordingGivesTheOfflineRunsStatesExactly) {
+  const std::string dir = make_temp_dir("replay_equivalence");
+  cut_recording(dir, 3.0);
+  expect_live_equals_offline(dir, 15, std::string(MYOFEM_SOURCE_DIR) + "/config/paper.yaml", 3000);
+}
+
+TEST(Daemon, AMeshFileMuscleLiveGivesItsOfflineStatesExactly) {
+  // The bundled biceps (a gmsh mesh, box attachments, Laplace fibers) at its live step, 10 ms.
+  const std::string dir = make_temp_dir("replay_equivalence_biceps");
+  cut_recording(dir, 3.0);
+  std::ifstream in(std::string(MYOFEM_SOURCE_DIR) + "/config/biceps.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string cfg = text.str();
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"../data/", std::string(MYOFEM_SOURCE_DIR) + "/data/"},
+        {"  step_s: 0.001", "  step_s: 0.01"}}) {
+    const auto at = cfg.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    cfg.replace(at, from.size(), to);
+  }
+  std::ofstream(dir + "/biceps.yaml") << cfg;
+  expect_live_equals_offline(dir, 19, dir + "/biceps.yaml", 300);
 }
 
 TEST(Daemon, TwoMusclesInOneDaemonAndTwoDaemonsOnOneDomainKeepApart) {
