@@ -41,6 +41,7 @@ myofem_test(io_tests
   io/emg_recording_test.cpp
   io/simulation_config_test.cpp
   io/muscle_loader_test.cpp
+  io/vtu_mesh_test.cpp
   io/myofemd_cli_test.cpp)
 target_compile_definitions(io_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(io_tests myofemd)

@@ -11,6 +11,7 @@ add_library(myofem_io
   muscle_loader.cpp
   fiber_file.cpp
   fiber_vtk_writer.cpp
+  vtu_mesh.cpp
   daemon_config.cpp)
 target_include_directories(myofem_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(myofem_io PUBLIC myofem_mesh)

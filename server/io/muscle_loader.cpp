@@ -10,6 +10,7 @@
 #include "io/fiber_file.hpp"
 #include "io/gmsh_mesh.hpp"
 #include "io/tetgen_mesh.hpp"
+#include "io/vtu_mesh.hpp"
 #include "mesh/fusiform_muscle.hpp"
 #include "mesh/labelled_mesh.hpp"
 #include "mesh/node_selection.hpp"
@@ -36,6 +37,7 @@ LabelledMesh read_mesh(const MuscleSpec& spec) {
   const fs::path p(spec.mesh_file);
   const std::string ext = p.extension().string();
   if (ext == ".msh") return read_gmsh_labelled(spec.mesh_file);
+  if (ext == ".vtu") return read_vtu(spec.mesh_file);
   if (ext == ".node" || ext == ".ele") {
     const std::string base = (p.parent_path() / p.stem()).string();
     LabelledMesh l;
@@ -44,8 +46,9 @@ LabelledMesh read_mesh(const MuscleSpec& spec) {
     for (Region r : l.mesh.region) l.group_of_tet.push_back(r == Region::kTendon ? 1 : 0);
     return l;
   }
-  throw std::invalid_argument("mesh.file = " + spec.mesh_file + ": unknown mesh format '" + ext +
-                              "' (accepted: .msh Gmsh 2.2/4.1 ASCII, .node/.ele TetGen)");
+  throw std::invalid_argument(
+      "mesh.file = " + spec.mesh_file + ": unknown mesh format '" + ext +
+      "' (accepted: .msh Gmsh 2.2/4.1 ASCII, .node/.ele TetGen, .vtu VTK XML ASCII)");
 }
 
 // Region per tet from the volume groups; tets in no group (or a group no material names) take

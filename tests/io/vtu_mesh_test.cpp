@@ -1,0 +1,99 @@
+#include "io/vtu_mesh.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "io/muscle_loader.hpp"
+#include "io/vtk_writer.hpp"
+#include "mesh/fusiform_muscle.hpp"
+#include "sim/paper_muscle.hpp"
+
+namespace myofem::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path temp_dir() {
+  const fs::path d = fs::temp_directory_path() /
+                     ("myofem_vtu_" +
+                      std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  fs::create_directories(d);
+  return d;
+}
+
+std::string error_of(const fs::path& p) {
+  try {
+    read_vtu(p.string());
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// One tetrahedron and a triangle, with `tail` replacing the cell arrays' end.
+std::string one_tet(const std::string& format = "ascii", const std::string& types = "10 5",
+                    const std::string& offsets = "4 7") {
+  return "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\">\n"
+         "<UnstructuredGrid>\n<Piece NumberOfPoints=\"4\" NumberOfCells=\"2\">\n"
+         "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"" +
+         format +
+         "\">\n0 0 0 1 0 0 0 1 0 0 0 1\n</DataArray></Points>\n<Cells>\n"
+         "<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n0 1 2 3 0 1 2\n"
+         "</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n" +
+         offsets + "\n</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n" +
+         types + "\n</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+}
+
+TEST(VtuMesh, ReadsWhatTheProjectWritesWithItsRegions) {
+  const FusiformMuscle m = make_fusiform_muscle();
+  const fs::path p = temp_dir() / "paper.vtu";
+  write_vtu_volume(p.string(), m.mesh, m.mesh.rest);
+  const LabelledMesh l = read_vtu(p.string());
+  EXPECT_EQ(l.mesh.tets, m.mesh.tets);
+  EXPECT_EQ(l.mesh.region, m.mesh.region);
+  EXPECT_EQ(l.volume_groups, (std::vector<std::string>{"muscle", "tendon"}));
+  // 9 significant digits: positions within a nanometre.
+  EXPECT_LT((l.mesh.rest - m.mesh.rest).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(VtuMesh, AVtuMuscleWithPlaneAttachmentsIsThePaperMuscle) {
+  const fs::path d = temp_dir();
+  const FusiformMuscle m = make_fusiform_muscle();
+  write_vtu_volume((d / "paper.vtu").string(), m.mesh, m.mesh.rest);
+  std::ofstream(d / "muscle.yaml") << R"(mesh:
+  file: paper.vtu
+attachments:
+  origin: {plane: {point: [0, 0, 0], normal: [0, 0, 1], distance: 1.0e-6}}
+  insertion: {plane: {point: [0, 0, 0.22], normal: [0, 0, 1], distance: 1.0e-6}}
+materials:
+  muscle: {youngs_modulus: 1.0e6}
+  tendon: {youngs_modulus: 400.0e6}
+fiber:
+  source: constant
+  count: 12
+)";
+  const LoadedMuscle l = load_muscle(load_run_config((d / "muscle.yaml").string()));
+  EXPECT_EQ(l.definition.fixed_nodes(), make_paper_definition().fixed_nodes());
+  EXPECT_EQ(l.definition.fibers.lines.size(), 12u);
+}
+
+TEST(VtuMesh, BadFilesAreRefusedNamingFileAndLine) {
+  const fs::path d = temp_dir();
+  const auto expect = [&](const std::string& text, const std::string& want) {
+    std::ofstream(d / "bad.vtu") << text;
+    const std::string e = error_of(d / "bad.vtu");
+    EXPECT_NE(e.find(want), std::string::npos) << "got: " << e;
+  };
+  expect(one_tet(), "");  // the good one
+  EXPECT_EQ(error_of(d / "bad.vtu"), "");
+  expect(one_tet("binary"), "bad.vtu:5: DataArray '' has format 'binary': only ASCII");
+  expect(one_tet("ascii", "12 5"), "bad.vtu:15: cell 0 has VTK type 12: only tetrahedra (10)");
+  expect(one_tet("ascii", "10 5", "4 9"), "bad.vtu:12: offset 9 of cell 1 is outside");
+  expect(one_tet("ascii", "10"), "bad.vtu:12: 2 offsets and 1 types for NumberOfCells = 2");
+  expect("<VTKFile type=\"PolyData\">", "bad.vtu:1: not a VTK unstructured grid");
+}
+
+}  // namespace
+}  // namespace myofem::io
