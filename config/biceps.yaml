@@ -7,13 +7,15 @@ mesh:
   file: ../data/muscles/biceps/biceps.msh
   scale: 0.001              # the mesh is in mm
 
-# Boxes in the mesh's mm. Insertion: the distal tip's last 15 mm (elbow; the mesh starts at
-# z = 9). Origin: everything above z = 270, where the belly has narrowed into the two heads'
-# tendons (at 8 mm the neck there is one or two tets thick, too thin to trace fibers through;
-# the 5 mm mesh traces up to z = 323).
+# Boxes in the mesh's mm, over the thin ends, which are tendon rather than belly. Insertion:
+# the distal tip below z = 40 (elbow; the mesh starts at z = 9): with only its last 15 mm held,
+# the fibers' whole pull ends in a 7 mm thick strand of 1 MPa "muscle", whose tets invert
+# above a = 0.6 (measured: 37 failed steps over the bundled recording; none with 40).
+# Origin: everything above z = 270, where the belly has narrowed into the two heads' tendons
+# (at 8 mm the neck is one or two tets thick, too thin to trace fibers through).
 attachments:
   origin: {box: {min: [0, 0, 270], max: [400, 400, 400]}}
-  insertion: {box: {min: [0, 0, 0], max: [400, 400, 24]}}
+  insertion: {box: {min: [0, 0, 0], max: [400, 400, 40]}}
 
 materials:                  # one region: the whole mesh is muscle ("default": tets in no group)
   muscle:

@@ -16,8 +16,8 @@ muscles:
     channel: 0
     channel_count: 1
     sample_rate_hz: 2000
-    # The live step. Offline on this project's 2-core VM the biceps takes 10.1 ms per 10 ms step
-    # (6.6 CG iterations; 2.8 ms per 1 ms step): 10 ms is the shortest step near real time
-    # (README, "Your own muscle"). Where a step runs late the daemon skips and counts it.
-    step_s: 0.01
+    # The live step. On this project's 2-core VM (bench/rt_latency --simulation biceps.yaml,
+    # 30 s): at 5 ms no deadline miss, end to end p50 3.3 ms, p99 48 ms; at 2 ms it falls
+    # behind (a third of the steps skipped). README, "Your own muscle".
+    step_s: 0.005
     mvc_calibration: ../data/emg/sample_emg.csv

@@ -409,7 +409,7 @@ TEST(Daemon, ReplayOfARecordingGivesTheOfflineRunsStatesExactly) {
 }
 
 TEST(Daemon, AMeshFileMuscleLiveGivesItsOfflineStatesExactly) {
-  // The bundled biceps (a gmsh mesh, box attachments, Laplace fibers) at its live step, 10 ms.
+  // The bundled biceps (a gmsh mesh, box attachments, Laplace fibers) at its live step, 5 ms.
   const std::string dir = make_temp_dir("replay_equivalence_biceps");
   cut_recording(dir, 3.0);
   std::ifstream in(std::string(MYOFEM_SOURCE_DIR) + "/config/biceps.yaml");
@@ -418,13 +418,13 @@ TEST(Daemon, AMeshFileMuscleLiveGivesItsOfflineStatesExactly) {
   std::string cfg = text.str();
   for (const auto& [from, to] :
        {std::pair<std::string, std::string>{"../data/", std::string(MYOFEM_SOURCE_DIR) + "/data/"},
-        {"  step_s: 0.001", "  step_s: 0.01"}}) {
+        {"  step_s: 0.001", "  step_s: 0.005"}}) {
     const auto at = cfg.find(from);
     ASSERT_NE(at, std::string::npos) << from;
     cfg.replace(at, from.size(), to);
   }
   std::ofstream(dir + "/biceps.yaml") << cfg;
-  expect_live_equals_offline(dir, 19, dir + "/biceps.yaml", 300);
+  expect_live_equals_offline(dir, 19, dir + "/biceps.yaml", 600);
 }
 
 TEST(Daemon, TwoMusclesInOneDaemonAndTwoDaemonsOnOneDomainKeepApart) {

@@ -225,10 +225,10 @@ TEST(MuscleLoader, TheBundledBicepsTracesFibersEndToEndAndItsPotentialRisesAlong
   const MuscleDefinition& d = m.definition;
   EXPECT_EQ(d.mesh.tet_count(), 5687);
   ASSERT_EQ(d.fibers.lines.size(), 100u);
-  // The origin is the surface above z = 270 mm, the insertion below 24 mm (config/biceps.yaml).
+  // The origin is the surface above z = 270 mm, the insertion below 40 mm (config/biceps.yaml).
   for (size_t f = 0; f < d.fibers.lines.size(); ++f) {
     EXPECT_GT(d.fibers.lines[f].front().z(), 0.255) << "fiber " << f;
-    EXPECT_LT(d.fibers.lines[f].back().z(), 0.035) << "fiber " << f;
+    EXPECT_LT(d.fibers.lines[f].back().z(), 0.05) << "fiber " << f;
     EXPECT_GT(d.fibers.force_share[f], 0.25 / 100) << "fiber " << f;  // no starved seed
   }
   // Mean potential over 20 mm slabs, from the insertion's tip (z = 9 mm) to the origin's
