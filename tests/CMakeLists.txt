@@ -44,6 +44,11 @@ myofem_test(io_tests
   io/vtu_mesh_test.cpp
   io/myofemd_cli_test.cpp)
 target_compile_definitions(io_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The golden states were made by the Release build with the default -march: other builds
+# (sanitizers, other optimisation or FMA use) round differently, and skip that comparison.
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT MYOFEM_SANITIZE AND MYOFEM_ARCH STREQUAL "x86-64-v3")
+  target_compile_definitions(io_tests PRIVATE MYOFEM_GOLDEN_BUILD=1)
+endif()
 add_dependencies(io_tests myofemd)
 
 # Lint: the core stays pure, and the tree is clang-formatted.

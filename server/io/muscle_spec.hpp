@@ -46,8 +46,8 @@ enum class FiberSource {
 struct MuscleSpec {
   /// mesh.file (.msh, .node/.ele or .vtu) resolved against the config's folder; empty: generate
   std::string mesh_file;
-  int refine = 1;         ///< mesh.refine of the generator
-  double scale = 1.0;     ///< mesh.scale: file units to m (0.001 for mm)
+  int refine = 1;                   ///< mesh.refine of the generator
+  double scale = 1.0;               ///< mesh.scale: file units to m (0.001 for mm)
   std::vector<RegionSpec> regions;  ///< in the config's order
   /// origin, insertion, then the others in the config's order.
   std::vector<AttachmentSpec> attachments;

@@ -165,6 +165,10 @@ TEST(MyofemdCli, ThePaperConfigInItsNewWordsGivesTheEarlierReleasesStatesByteFor
   // tests/data/paper_golden: `myofemd simulate` of config/paper.yaml on the first 4 s of the
   // bundled recording, run by the release before muscles became definitions (commit 45e8685):
   // the SHA-256 of its state.csv, and every 50th row to show where a difference starts.
+#ifndef MYOFEM_GOLDEN_BUILD
+  GTEST_SKIP() << "the golden states are the Release build's (-march=x86-64-v3, no sanitizer): "
+                  "this build rounds differently";
+#endif
   const fs::path dir = fs::temp_directory_path() / "myofemd_cli_golden";
   fs::remove_all(dir);
   fs::create_directories(dir);
