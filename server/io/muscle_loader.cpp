@@ -155,6 +155,21 @@ void trace(const MuscleSpec& spec, const Surface& surface, LoadedMuscle* out) {
   out->seed_area = seeds.area;
 }
 
+// Every point of fibers read from a file lies in the mesh (else the embedding fails later,
+// naming neither the file nor the key).
+void check_inside(const TetMesh& mesh, const FiberLayout& fibers, const std::string& file) {
+  const TetLocator locator(mesh);
+  for (size_t f = 0; f < fibers.lines.size(); ++f)
+    for (size_t i = 0; i < fibers.lines[f].size(); ++i) {
+      const Eigen::Vector3d& x = fibers.lines[f][i];
+      if (locator.locate(x, 1e-9).tet >= 0) continue;
+      std::ostringstream s;
+      s << "fiber.file: " << file << ": fiber " << f << " point " << i << " (" << x[0] << ", "
+        << x[1] << ", " << x[2] << " m after mesh.scale) lies outside the mesh";
+      throw std::invalid_argument(s.str());
+    }
+}
+
 }  // namespace
 
 LoadedMuscle load_muscle(const RunConfig& cfg, const std::string& name) {
@@ -221,6 +236,7 @@ LoadedMuscle load_muscle(const RunConfig& cfg, const std::string& name) {
         break;
       case FiberSource::kFile:
         d.fibers = read_fiber_csv(spec.fiber_file, spec.scale);
+        check_inside(d.mesh, d.fibers, spec.fiber_file);
         break;
       case FiberSource::kLaplace:
       case FiberSource::kConstant:

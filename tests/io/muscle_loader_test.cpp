@@ -103,6 +103,17 @@ TEST(MuscleLoader, FibersFromAFileAreTheGeneratorsExactly) {
   EXPECT_TRUE(m.fibers.force_share.empty());
 }
 
+TEST(MuscleLoader, AFiberFileWithAPointOutsideTheMeshIsRefusedNamingItAndTheKey) {
+  const fs::path d = temp_dir();
+  FiberLayout fibers = make_paper_definition().fibers;
+  fibers.lines[3][2].x() += 1.0;  // a metre off
+  write_fiber_csv((d / "fibers.csv").string(), fibers);
+  const std::string e = error_of(write_config(d, "fiber:\n  source: file\n  file: fibers.csv\n"));
+  EXPECT_NE(e.find("muscle.yaml:3: fiber.file: "), std::string::npos) << e;
+  EXPECT_NE(e.find("fibers.csv: fiber 3 point 2 ("), std::string::npos) << e;
+  EXPECT_NE(e.find("lies outside the mesh"), std::string::npos) << e;
+}
+
 // A unipennate block made by the real gmsh: a box of fibers along n, rotated by the pennation
 // angle about y, its two end faces (the aponeuroses) slanted to the tendon's axis z.
 TEST(MuscleLoader, AGmshPennateBlocksFibersRunAtItsPennationAngleAndPullF0CosAngle) {

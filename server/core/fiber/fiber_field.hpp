@@ -10,7 +10,8 @@
 //   -div grad u = 0 in the mesh,  grad u . n = -1 / A_origin on the origin's faces,
 //   +1 / A_insertion on the insertion's, 0 elsewhere; u pinned at one node, then rescaled to
 //   [0, 1]. Linear tets: the gradient is constant per tet; a node's direction is the
-//   volume-weighted mean of its tets', interpolated linearly for tracing.
+//   volume-weighted mean of its tets' (on the surface between the attachments, with its
+//   normal part removed: the flux condition), interpolated linearly for tracing.
 
 #include <vector>
 
@@ -23,7 +24,8 @@ namespace myofem {
 struct FiberField {
   Eigen::VectorXd potential;        ///< per node, 0 (origin side) .. 1 (insertion), unitless
   Eigen::Matrix3Xd tet_direction;   ///< unit, per tet: grad u / |grad u|
-  Eigen::Matrix3Xd node_direction;  ///< unit, per node (volume-weighted mean of its tets')
+  /// unit, per node: volume-weighted mean of its tets', tangent on the lateral surface
+  Eigen::Matrix3Xd node_direction;
 };
 
 /// Solves the flux problem above on the whole mesh (through CHOLMOD). An attachment's area is
