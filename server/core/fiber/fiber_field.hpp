@@ -22,8 +22,8 @@
 namespace myofem {
 
 struct FiberField {
-  Eigen::VectorXd potential;        ///< per node, 0 (origin side) .. 1 (insertion), unitless
-  Eigen::Matrix3Xd tet_direction;   ///< unit, per tet: grad u / |grad u|
+  Eigen::VectorXd potential;       ///< per node, 0 (origin side) .. 1 (insertion), unitless
+  Eigen::Matrix3Xd tet_direction;  ///< unit, per tet: grad u / |grad u|
   /// unit, per node: volume-weighted mean of its tets', tangent on the lateral surface
   Eigen::Matrix3Xd node_direction;
 };
