@@ -1,5 +1,7 @@
 #include "fiber/embedded_fibers.hpp"
 
+#include "mesh/tet_locator.hpp"
+
 #include <Eigen/LU>
 
 #include <algorithm>
@@ -34,6 +36,7 @@ EmbeddedFibers::EmbeddedFibers(const TetMesh& mesh,
                                 " force shares for " + std::to_string(fibers.size()) + " fibers");
   fiber_count_ = static_cast<int>(fibers.size());
   elements_per_fiber_ = 0;
+  const TetLocator locator(mesh);
   for (size_t f = 0; f < fibers.size(); ++f) {
     if (fibers[f].size() < 2)
       throw std::invalid_argument("fiber " + std::to_string(f) + " has " +
@@ -41,11 +44,13 @@ EmbeddedFibers::EmbeddedFibers(const TetMesh& mesh,
     const int first = static_cast<int>(points_.size());
     for (size_t i = 0; i < fibers[f].size(); ++i) {
       const Eigen::Vector3d& X = fibers[f][i];
-      // The containing tet: the one whose smallest barycentric coordinate is largest.
+      // The containing tet: the one whose smallest barycentric coordinate is largest, first
+      // in index order among equals. Only tets whose bounding boxes reach X's bucket can hold
+      // it (the locator lists them in index order): the same choice as a search of all tets.
       double best = -std::numeric_limits<double>::infinity();
       int best_tet = -1;
       Eigen::Vector4d best_w;
-      for (int e = 0; e < mesh.tet_count(); ++e) {
+      for (int e : locator.candidates(X)) {
         const Eigen::Vector4d w = barycentric(mesh, mesh.tets[e], X);
         if (w.minCoeff() > best) {
           best = w.minCoeff();

@@ -62,21 +62,25 @@ TetLocator::TetLocator(const TetMesh& mesh) : mesh_(mesh) {
           tets_[fill[(i * dims_[1] + j) * dims_[2] + k]++] = e;
 }
 
-TetLocator::Hit TetLocator::locate(const Eigen::Vector3d& x, double tolerance) const {
-  Hit hit;
+std::span<const int> TetLocator::candidates(const Eigen::Vector3d& x) const {
   int cell[3];
   for (int k = 0; k < 3; ++k) {
     const double c = (x[k] - origin_[k]) / cell_;
-    if (c < -1e-9 * dims_[k] || c > dims_[k] * (1 + 1e-9)) return hit;
+    if (!(c >= -1e-9 * dims_[k] && c <= dims_[k] * (1 + 1e-9))) return {};
     cell[k] = std::clamp(static_cast<int>(c), 0, dims_[k] - 1);
   }
   const int b = (cell[0] * dims_[1] + cell[1]) * dims_[2] + cell[2];
+  return {tets_.data() + start_[b], static_cast<size_t>(start_[b + 1] - start_[b])};
+}
+
+TetLocator::Hit TetLocator::locate(const Eigen::Vector3d& x, double tolerance) const {
+  Hit hit;
   double best = -tolerance;
-  for (int i = start_[b]; i < start_[b + 1]; ++i) {
-    const Eigen::Vector4d w = barycentric_coordinates(mesh_.rest, mesh_.tets[tets_[i]], x);
+  for (int e : candidates(x)) {
+    const Eigen::Vector4d w = barycentric_coordinates(mesh_.rest, mesh_.tets[e], x);
     if (w.minCoeff() >= best) {
       best = w.minCoeff();
-      hit.tet = tets_[i];
+      hit.tet = e;
       hit.weights = w;
     }
   }

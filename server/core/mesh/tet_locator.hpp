@@ -4,6 +4,7 @@
 // the tets whose bounding boxes overlap it; built once, queried in O(tets per bucket).
 
 #include <array>
+#include <span>
 #include <vector>
 
 #include "mesh/tet_mesh.hpp"
@@ -26,6 +27,10 @@ class TetLocator {
   /// The tet holding `x` (m), with a tolerance of `tolerance` on the barycentric coordinates;
   /// among several (on a shared face), the one whose smallest coordinate is largest.
   Hit locate(const Eigen::Vector3d& x, double tolerance = 1e-10) const;
+
+  /// Every tet whose bounding box overlaps the bucket of `x`, in increasing index order (a
+  /// superset of the tets holding `x`; empty outside the mesh's bounding box).
+  std::span<const int> candidates(const Eigen::Vector3d& x) const;
 
   /// A typical edge length of the mesh (m): the cube root of the mean tet volume times 2.
   double typical_edge() const { return typical_edge_; }
