@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -155,6 +156,26 @@ void trace(const MuscleSpec& spec, const Surface& surface, LoadedMuscle* out) {
   out->seed_area = seeds.area;
 }
 
+// Warnings for a mesh past MeshQualityLimits (the host logs them).
+std::vector<std::string> quality_warnings(const MeshQuality& q, const std::string& source) {
+  const MeshQualityLimits limits;
+  std::vector<std::string> out;
+  if (q.worst_aspect_ratio > limits.max_aspect_ratio) {
+    std::ostringstream w;
+    w << source << ": tetrahedron " << q.worst_aspect_tet << " has aspect ratio "
+      << q.worst_aspect_ratio << " (warning past " << limits.max_aspect_ratio
+      << ": slivers stiffen the system and slow the solver)";
+    out.push_back(w.str());
+  }
+  if (q.min_dihedral_deg < limits.min_dihedral_deg) {
+    std::ostringstream w;
+    w << source << ": tetrahedron " << q.min_dihedral_tet << " has a dihedral angle of "
+      << q.min_dihedral_deg << " degrees (warning below " << limits.min_dihedral_deg << ")";
+    out.push_back(w.str());
+  }
+  return out;
+}
+
 // Every point of fibers read from a file lies in the mesh (else the embedding fails later,
 // naming neither the file nor the key).
 void check_inside(const TetMesh& mesh, const FiberLayout& fibers, const std::string& file) {
@@ -179,9 +200,11 @@ LoadedMuscle load_muscle(const RunConfig& cfg, const std::string& name) {
   d.name = name;
   try {
     const bool generated = spec.mesh_file.empty();
+    std::optional<FusiformMuscle> fusiform;  // the generator's, for its fibers
     LabelledMesh l;
     if (generated) {
-      l = labelled_fusiform(make_fusiform_muscle(FusiformParams{}.refined(spec.refine)));
+      fusiform = make_fusiform_muscle(FusiformParams{}.refined(spec.refine));
+      l = labelled_fusiform(*fusiform);
       out.mesh_source = "fusiform generator, refine " + std::to_string(spec.refine);
     } else {
       l = read_mesh(spec);
@@ -202,21 +225,7 @@ LoadedMuscle load_muscle(const RunConfig& cfg, const std::string& name) {
     validate_mesh(d.mesh, out.mesh_source);
     validate_one_piece(d.mesh, out.mesh_source);
     out.quality = mesh_quality(d.mesh);
-    const MeshQualityLimits limits;
-    std::ostringstream w;
-    if (out.quality.worst_aspect_ratio > limits.max_aspect_ratio) {
-      w << out.mesh_source << ": tetrahedron " << out.quality.worst_aspect_tet
-        << " has aspect ratio " << out.quality.worst_aspect_ratio << " (warning past "
-        << limits.max_aspect_ratio << ": slivers stiffen the system and slow the solver)";
-      out.warnings.push_back(w.str());
-    }
-    if (out.quality.min_dihedral_deg < limits.min_dihedral_deg) {
-      std::ostringstream v;
-      v << out.mesh_source << ": tetrahedron " << out.quality.min_dihedral_tet
-        << " has a dihedral angle of " << out.quality.min_dihedral_deg << " degrees (warning below "
-        << limits.min_dihedral_deg << ")";
-      out.warnings.push_back(v.str());
-    }
+    out.warnings = quality_warnings(out.quality, out.mesh_source);
 
     const Surface surface = extract_surface(d.mesh);
     for (const AttachmentSpec& a : spec.attachments)
@@ -232,7 +241,7 @@ LoadedMuscle load_muscle(const RunConfig& cfg, const std::string& name) {
                            : centroid_direction(d.mesh, d.origin().nodes, d.insertion().nodes);
     switch (spec.fiber_source) {
       case FiberSource::kGenerator:
-        d.fibers.lines = paper_fibers(make_fusiform_muscle(FusiformParams{}.refined(spec.refine)));
+        d.fibers.lines = paper_fibers(*fusiform);  // the spec refuses it without mesh.generate
         break;
       case FiberSource::kFile:
         d.fibers = read_fiber_csv(spec.fiber_file, spec.scale);
