@@ -67,7 +67,10 @@ struct MeshSlot {
   std::vector<float> positions, strain;
 };
 
-/// Counters shared between the threads (relaxed atomics: each has one writer).
+/// Counters shared between the threads (relaxed atomics). Most have one writer; the two that
+/// have two change only by read-modify-write, so no update is lost: publish_errors (reception
+/// and publisher threads, fetch_add) and step_us_max (raised by the step thread by
+/// compare-exchange, taken and cleared by the status publisher's exchange).
 struct HostCounters {
   std::atomic<uint64_t> steps{0}, deadline_misses{0}, frames_accepted{0}, samples_accepted{0};
   std::array<std::atomic<uint64_t>, static_cast<int>(RejectReason::kCount)> rejected{};

@@ -46,8 +46,12 @@ void MuscleHost::take_step(double u, int64_t arrival_ns, int64_t source_time_ns)
 
   counters_.steps.fetch_add(1, std::memory_order_relaxed);
   if (!o.report.ok) counters_.simulation_resets.fetch_add(1, std::memory_order_relaxed);
-  if (compute_us > counters_.step_us_max.load(std::memory_order_relaxed))
-    counters_.step_us_max.store(compute_us, std::memory_order_relaxed);
+  // Raise the maximum by compare-exchange: a load then a store loses this step when the status
+  // publisher clears the maximum in between (it compared with the old maximum). Lock-free.
+  double max_us = counters_.step_us_max.load(std::memory_order_relaxed);
+  while (compute_us > max_us && !counters_.step_us_max.compare_exchange_weak(
+                                    max_us, compute_us, std::memory_order_relaxed)) {
+  }
   if (pcg_ != nullptr)
     counters_.refreshes.store(
         static_cast<uint64_t>(pcg_->deferred_refreshes() + pcg_->inline_refactors()),
