@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(myofem_test_support STATIC support/box_mesh.cpp)
+add_library(myofem_test_support STATIC support/box_mesh.cpp support/temp_dir.cpp)
 target_include_directories(myofem_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(myofem_test_support PUBLIC myofem_core GTest::gtest GTest::gtest_main)
 
@@ -45,7 +45,7 @@ myofem_test(io_tests
   io/myofemd_cli_test.cpp)
 target_compile_definitions(io_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The golden states were made by the Release build with the default -march: other builds
-# (sanitizers, other optimisation or FMA use) round differently, and skip that comparison.
+# (sanitizers, other optimisation or FMA use) round differently and do not build that test.
 if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT MYOFEM_SANITIZE AND MYOFEM_ARCH STREQUAL "x86-64-v3")
   target_compile_definitions(io_tests PRIVATE MYOFEM_GOLDEN_BUILD=1)
 endif()

@@ -16,6 +16,7 @@
 #include "mesh/labelled_mesh.hpp"
 #include "sim/paper_experiments.hpp"
 #include "sim/paper_muscle.hpp"
+#include "support/temp_dir.hpp"
 
 namespace myofem::io {
 namespace {
@@ -24,13 +25,7 @@ namespace fs = std::filesystem;
 
 constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
 
-fs::path temp_dir() {
-  const fs::path d = fs::temp_directory_path() /
-                     ("myofem_muscle_" +
-                      std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir() { return test::test_temp_dir("myofem_muscle"); }
 
 fs::path write_config(const fs::path& dir, const std::string& text) {
   const fs::path p = dir / "muscle.yaml";

@@ -161,14 +161,14 @@ std::vector<double> column(const std::string& csv, int index) {
   return v;
 }
 
+// The golden states are the Release build's (-march=x86-64-v3, no sanitizer, see
+// tests/CMakeLists.txt): another build rounds differently (FMA contraction), so only that one
+// has this test.
+#ifdef MYOFEM_GOLDEN_BUILD
 TEST(MyofemdCli, ThePaperConfigInItsNewWordsGivesTheEarlierReleasesStatesByteForByte) {
   // tests/data/paper_golden: `myofemd simulate` of config/paper.yaml on the first 4 s of the
   // bundled recording, run by the release before muscles became definitions (commit 45e8685):
   // the SHA-256 of its state.csv, and every 50th row to show where a difference starts.
-#ifndef MYOFEM_GOLDEN_BUILD
-  GTEST_SKIP() << "the golden states are the Release build's (-march=x86-64-v3, no sanitizer): "
-                  "this build rounds differently";
-#endif
   const fs::path dir = fs::temp_directory_path() / "myofemd_cli_golden";
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -194,6 +194,7 @@ TEST(MyofemdCli, ThePaperConfigInItsNewWordsGivesTheEarlierReleasesStatesByteFor
     ASSERT_EQ(g, w) << "state.csv row " << row;
   }
 }
+#endif  // MYOFEM_GOLDEN_BUILD
 
 TEST(MyofemdCli, FibersWritesTheFibersAndTheirFileReproducesTheRunExactly) {
   const fs::path dir = fs::temp_directory_path() / "myofemd_cli_fibers";

@@ -9,19 +9,14 @@
 #include "io/vtk_writer.hpp"
 #include "mesh/fusiform_muscle.hpp"
 #include "sim/paper_muscle.hpp"
+#include "support/temp_dir.hpp"
 
 namespace myofem::io {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path temp_dir() {
-  const fs::path d = fs::temp_directory_path() /
-                     ("myofem_vtu_" +
-                      std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir() { return test::test_temp_dir("myofem_vtu"); }
 
 std::string error_of(const fs::path& p) {
   try {
