@@ -1,8 +1,13 @@
 find_package(benchmark REQUIRED)
+# The paper muscle as `myofemd simulate` runs it, for the benchmarks.
+add_library(myofem_bench_run STATIC muscle_run.cpp)
+target_link_libraries(myofem_bench_run PUBLIC myofem_core myofem_io)
+target_compile_definitions(myofem_bench_run PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 add_executable(step_benchmark step_benchmark.cpp)
-target_link_libraries(step_benchmark PRIVATE myofem_core benchmark::benchmark)
+target_link_libraries(step_benchmark PRIVATE myofem_bench_run myofem_runtime benchmark::benchmark)
 add_executable(kernel_benchmark kernel_benchmark.cpp)
-target_link_libraries(kernel_benchmark PRIVATE myofem_core benchmark::benchmark)
+target_link_libraries(kernel_benchmark PRIVATE myofem_core myofem_runtime benchmark::benchmark)
 
 # The daemon from outside: end-to-end latency, CPU, memory and deadline misses.
 add_executable(rt_latency rt_latency.cpp)

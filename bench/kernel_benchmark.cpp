@@ -1,5 +1,6 @@
 // The pieces of one implicit step on the paper's muscle, timed apart: element assembly,
-// matrix-vector product, CHOLMOD numeric factorisation and one factor solve.
+// matrix-vector product, CHOLMOD numeric factorisation and one factor solve. The element pass
+// and the float solve take the thread count (1, 2) as their argument.
 //
 //   build/bench/kernel_benchmark
 
@@ -9,6 +10,7 @@
 #include "fem/element_assembly.hpp"
 #include "fem/fem_state.hpp"
 #include "sim/paper_muscle.hpp"
+#include "step_threads.hpp"
 
 namespace myofem {
 namespace {
@@ -28,12 +30,14 @@ struct Fixture {
 
 void BM_PaperAssembly(benchmark::State& state) {
   Fixture f;
+  StepThreads threads(static_cast<int>(state.range(0)));
+  f.a.set_tasks(threads);
   for (auto _ : state) {
     f.a.run(f.s.x, &f.s.v, 0.101, 1e-3, true, 1.0001, 1e-4 + 1e-6);
     benchmark::DoNotOptimize(f.a.matrix().values().data());
   }
 }
-BENCHMARK(BM_PaperAssembly)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PaperAssembly)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 void BM_PaperForcesOnly(benchmark::State& state) {
   Fixture f;
@@ -78,15 +82,18 @@ BENCHMARK(BM_PaperFactorSolve)->Unit(benchmark::kMicrosecond);
 void BM_PaperFactorSolveSingle(benchmark::State& state) {
   Fixture f;
   CholmodFactor c;
+  StepThreads threads(static_cast<int>(state.range(0)));
   c.analyze(f.a.matrix());
   c.factorize(f.a.matrix());
   c.solve_single(f.b.data(), f.x.data());  // converts the factor once
   for (auto _ : state) {
-    c.solve_single(f.b.data(), f.x.data());
+    c.solve_single(f.b.data(), f.x.data(), threads);
     benchmark::DoNotOptimize(f.x.data());
   }
+  state.counters["parallel_share"] = c.single().parallel_share();
+  state.counters["larger_group"] = c.single().larger_group_share();
 }
-BENCHMARK(BM_PaperFactorSolveSingle)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PaperFactorSolveSingle)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace myofem

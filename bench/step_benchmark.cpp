@@ -6,6 +6,11 @@
 // is solved to a relative residual of 1e-6.
 //
 //   build/bench/step_benchmark --benchmark_filter=Paper
+//
+// BM_PaperMuscle is the muscle a user runs: config/paper.yaml with its 61 fibers (their
+// Jacobian in the step), driven by the bundled recording, on 1 or 2 threads.
+//
+//   build/bench/step_benchmark --benchmark_filter=PaperMuscle
 
 #include <benchmark/benchmark.h>
 
@@ -15,17 +20,14 @@
 #include <string>
 
 #include "fem/implicit_euler.hpp"
+#include "muscle_run.hpp"
 #include "sim/paper_muscle.hpp"
+#include "step_threads.hpp"
 
 namespace myofem {
 namespace {
 
-double peak_rss_mb() {
-  std::ifstream status("/proc/self/status");
-  for (std::string line; std::getline(status, line);)
-    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
-  return 0;
-}
+using bench::peak_rss_mb;
 
 void run_steps(benchmark::State& state, int refine, SolverKind solver, RotationMethod rotation) {
   PaperMuscle p = make_paper_muscle(refine, {.rotation = rotation});
@@ -91,6 +93,42 @@ BENCHMARK(BM_RefinedStep)
     ->Args({4, int(SolverKind::kPcgFactor)})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(30);
+
+// The first kMuscleSteps steps of the bundled recording (its first contractions), from rest.
+constexpr long kMuscleSteps = 4000;
+
+void BM_PaperMuscle(benchmark::State& state) {
+  bench::MuscleRun run = bench::load_muscle_run("config/paper.yaml", 1);
+  StepThreads threads(static_cast<int>(state.range(0)));
+  MuscleSimulator& sim = *run.simulator;
+  sim.set_tasks(threads);
+  const long refreshes_before = sim.preconditioner_counts().refreshes;
+  long k = 0;
+  double iterations = 0, worst = 0;
+  for (auto _ : state) {
+    const MuscleOutputs& out = sim.step(run.excitation[k++ % run.excitation.size()]);
+    if (!out.report.ok) {
+      state.SkipWithError("step failed");
+      break;
+    }
+    iterations += out.report.solve.iterations;
+    worst = std::max(worst, out.report.solve.relative_residual);
+  }
+  const double simulated_s = static_cast<double>(k) * sim.config().step;
+  state.counters["steps_per_s"] = benchmark::Counter(double(k), benchmark::Counter::kIsRate);
+  state.counters["cg_iters"] = iterations / std::max<long>(k, 1);
+  state.counters["refreshes_per_s"] =
+      (sim.preconditioner_counts().refreshes - refreshes_before) / simulated_s;
+  state.counters["max_rel_residual"] = worst;
+  state.counters["threads"] = threads.threads();
+  state.counters["peak_rss_MB"] = peak_rss_mb();
+}
+BENCHMARK(BM_PaperMuscle)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(kMuscleSteps)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace myofem

@@ -34,7 +34,10 @@ myofem_test(fem_tests
   core/fem/batched_element_pass_test.cpp
   core/fem/bar_test.cpp
   core/fem/implicit_euler_test.cpp
-  core/fem/linear_solver_test.cpp)
+  core/fem/linear_solver_test.cpp
+  core/fem/two_thread_step_test.cpp
+  runtime/step_threads_test.cpp)
+target_link_libraries(fem_tests PRIVATE myofem_runtime)
 myofem_test(io_tests
   io/gmsh_mesh_test.cpp
   io/tetgen_mesh_test.cpp
@@ -62,7 +65,7 @@ endif()
 
 # The allocation guard interposes malloc: its own executable.
 add_executable(allocation_tests core/fem/step_allocation_test.cpp support/malloc_counter.cpp)
-target_link_libraries(allocation_tests PRIVATE myofem_test_support)
+target_link_libraries(allocation_tests PRIVATE myofem_test_support myofem_runtime)
 gtest_discover_tests(allocation_tests DISCOVERY_TIMEOUT 60)
 
 myofem_test(validation_tests validation/paper_figures_test.cpp)

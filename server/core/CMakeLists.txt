@@ -18,8 +18,11 @@ add_library(myofem_fem
   fem/corotational_element.cpp
   fem/block_sparse_matrix.cpp
   fem/fem_model.cpp
+  fem/parallel_tasks.cpp
+  fem/element_partition.cpp
   fem/batched_element_pass.cpp
   fem/element_assembly.cpp
+  fem/two_way_ordering.cpp
   fem/cholmod_factor.cpp
   fem/recycling_allocator.cpp
   fem/supernodal_solve.cpp

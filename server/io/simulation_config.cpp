@@ -34,7 +34,7 @@ RunConfig load_run_config(const std::string& path) {
   const YAML::Node fem = r.section(
       root, "fem", "fem",
       {"step_s", "rotation", "mass", "rayleigh_mass", "rayleigh_stiffness", "gravity", "solver",
-       "newton_iterations", "refresh_iterations", "refresh_lag_s", "cg_tolerance"});
+       "newton_iterations", "refresh_iterations", "refresh_lag_s", "cg_tolerance", "threads"});
   r.number(fem, "step_s", "fem", &sim.step);
   if (fem && fem["rotation"]) {
     const std::string rot = r.choice(fem, "rotation", "fem", "qr", {"qr", "polar", "none"});
@@ -66,6 +66,10 @@ RunConfig load_run_config(const std::string& path) {
   r.integer(fem, "refresh_iterations", "fem", &sim.pcg.refresh_iterations);
   r.number(fem, "refresh_lag_s", "fem", &sim.refresh_lag_s);
   r.number(fem, "cg_tolerance", "fem", &sim.pcg.tolerance);
+  r.integer(fem, "threads", "fem", &cfg.threads);
+  if (fem && fem["threads"] && cfg.threads != 1 && cfg.threads != 2)
+    r.fail(fem["threads"], "'fem.threads' = " + std::to_string(cfg.threads) +
+                               ": accepted 1 or 2 (leave it out for the machine's default)");
 
   std::set<std::string> fiber_keys = {
       "max_isometric_force",  "fl_width", "shortening_shape", "max_velocity", "eccentric_plateau",

@@ -18,11 +18,14 @@ struct RunConfig {
   MuscleSpec muscle;  ///< the muscle: mesh, regions, attachments, fibers (muscle_loader.hpp)
   SimulatorConfig sim;
   EmgFilterParams emg;
-  bool calibrate_mvc = true;         ///< emg.mvc: calibrate (peak envelope of the recording)
-  std::string channel;               ///< emg.channel; empty: the recording's first
-  double mvc_window_start_s = 0;     ///< emg.mvc_window_s[0]: calibration window start (s)
-  double mvc_window_end_s = 1e300;   ///< emg.mvc_window_s[1]; past the end: to the end
-  double surface_rate_hz = 30;       ///< output.surface_rate_hz: .vtu frames per simulated second
+  bool calibrate_mvc = true;        ///< emg.mvc: calibrate (peak envelope of the recording)
+  std::string channel;              ///< emg.channel; empty: the recording's first
+  double mvc_window_start_s = 0;    ///< emg.mvc_window_s[0]: calibration window start (s)
+  double mvc_window_end_s = 1e300;  ///< emg.mvc_window_s[1]; past the end: to the end
+  double surface_rate_hz = 30;      ///< output.surface_rate_hz: .vtu frames per simulated second
+  /// fem.threads: threads of the step's element pass and preconditioner solve, 1 or 2; 0 (the
+  /// key left out) lets the host take what the machine has, up to 2. Same results either way.
+  int threads = 0;
   std::map<std::string, int> lines;  ///< key path -> line, for messages
 
   /// Rethrows `e` (a validator's message naming a key) as "FILE:LINE: message" with the line of

@@ -20,6 +20,12 @@ bool names_channel(const std::string& want, int channel, const std::vector<std::
   return channel < static_cast<int>(labels.size()) && labels[channel] == want;
 }
 
+// The live host's simulator: a factor that is late is not waited for (PcgOptions).
+SimulatorConfig live_config(SimulatorConfig c) {
+  c.pcg.refresh_never_waits = true;
+  return c;
+}
+
 }  // namespace
 
 MuscleHost::MuscleHost(const io::MuscleHostConfig& muscle, const MuscleDefinition& definition,
@@ -32,9 +38,9 @@ MuscleHost::MuscleHost(const io::MuscleHostConfig& muscle, const MuscleDefinitio
       max_lag_ns_(std::llround(d.max_lag_s * 1e9)),
       status_period_ns_(std::llround(1e9 / d.status_rate_hz)),
       refresh_bell_(refresh_bell),
-      sim_(definition, muscle.run.sim),
+      step_threads_(muscle.run.threads > 0 ? muscle.run.threads : StepThreads::machine_default()),
+      sim_(definition, live_config(muscle.run.sim)),
       chain_(muscle.run.emg, muscle.sample_rate_hz),
-      pcg_(dynamic_cast<PcgSolver*>(&sim_.linear_solver())),
       surface_(extract_surface(sim_.model().mesh())),
       strain_map_(std::make_unique<SurfaceStrainMap>(sim_.model().mesh(), surface_, sim_.fibers())),
       check_(FrameCheckLimits{muscle.channel_count, muscle.sample_rate_hz, d.max_frame_samples,
@@ -69,6 +75,7 @@ MuscleHost::MuscleHost(const io::MuscleHostConfig& muscle, const MuscleDefinitio
   waitset_->attach(info_reader_.get());
   waitset_->attach(cmd_reader_.get());
   counters_.mvc.store(muscle.mvc);
+  sim_.set_tasks(step_threads_);
   // The first factorisation happens on the first step, as offline (a warm-up step here would
   // change the trajectory); its 20 ms are the one stall of a run.
 }
@@ -95,12 +102,9 @@ void MuscleHost::stop() {
   waitset_->wake();
   for (std::thread* t : {&reception_, &stepper_, &publisher_})
     if (t->joinable()) t->join();
-  if (pcg_ != nullptr)
-    spdlog::info(
-        "[{}] {} steps; preconditioner: {} refreshes off the step loop, {} swaps that "
-        "waited for the factorisation, {} refactorisations in the loop",
-        cfg_.name, counters_.steps.load(), pcg_->deferred_refreshes(), pcg_->swap_waits(),
-        pcg_->inline_refactors());
+  spdlog::info("[{}] {} steps on {} thread(s); preconditioner: {} refreshes, {} of them late",
+               cfg_.name, counters_.steps.load(), step_threads_.threads(),
+               counters_.refreshes.load(), counters_.late_refreshes.load());
 }
 
 msgs::HostedMuscle MuscleHost::description() const {
@@ -116,9 +120,7 @@ msgs::HostedMuscle MuscleHost::description() const {
   return h;
 }
 
-void MuscleHost::run_pending_refresh() {
-  if (pcg_ != nullptr) pcg_->factorize_pending();
-}
+void MuscleHost::run_pending_refresh() { sim_.refresh_preconditioner(); }
 
 // ---- reception ---------------------------------------------------------------------------
 
@@ -306,6 +308,14 @@ void MuscleHost::publish_status(int64_t period_ns) {
   s.stream_restarts = counters_.stream_restarts.load();
   s.simulation_resets = resets;
   s.preconditioner_refreshes = counters_.refreshes.load();
+  s.late_refreshes = counters_.late_refreshes.load();
+  if (s.late_refreshes > last_late_refreshes_) {
+    spdlog::warn(
+        "[{}] a refreshed preconditioner came after its step ({} so far): the refresh thread "
+        "was late, and from t = {:.3f} s this run's states differ from an offline run's",
+        cfg_.name, s.late_refreshes, counters_.sim_time_ns.load() * 1e-9);
+    last_late_refreshes_ = s.late_refreshes;
+  }
   s.publish_errors = counters_.publish_errors.load() + counters_.state_queue_full.load();
   s.step_compute_us_max = counters_.step_us_max.exchange(0);
   s.mvc = counters_.mvc.load();

@@ -21,12 +21,12 @@
 #include "doorbell.hpp"
 #include "emg/emg_excitation.hpp"
 #include "emg_frame_check.hpp"
-#include "fem/pcg_solver.hpp"
 #include "io/daemon_config.hpp"
 #include "msgs/topics.hpp"
 #include "outputs/surface_strain.hpp"
 #include "sim/muscle_simulator.hpp"
 #include "spsc_queue.hpp"
+#include "step_threads.hpp"
 
 namespace myofem::daemon {
 
@@ -75,7 +75,7 @@ struct HostCounters {
   std::atomic<uint64_t> steps{0}, deadline_misses{0}, frames_accepted{0}, samples_accepted{0};
   std::array<std::atomic<uint64_t>, static_cast<int>(RejectReason::kCount)> rejected{};
   std::atomic<uint64_t> gaps_filled{0}, samples_filled{0}, stream_restarts{0};
-  std::atomic<uint64_t> simulation_resets{0}, refreshes{0}, publish_errors{0};
+  std::atomic<uint64_t> simulation_resets{0}, refreshes{0}, late_refreshes{0}, publish_errors{0};
   std::atomic<uint64_t> state_queue_full{0};
   std::atomic<double> step_us_max{0};
   std::atomic<int64_t> sim_time_ns{0};
@@ -102,7 +102,8 @@ class MuscleHost {
   const std::string& name() const { return cfg_.name; }
   /// What MuscleInfo_ lists for it (strings point into this host).
   msgs::HostedMuscle description() const;
-  /// For the daemon's refresh worker: factorises a pending preconditioner snapshot.
+  /// For the daemon's refresh worker: factorises a pending preconditioner snapshot (the step
+  /// never waits for it; one that comes late is counted in ServerStatus_.late_refreshes).
   void run_pending_refresh();
 
  private:
@@ -127,9 +128,9 @@ class MuscleHost {
   int64_t stale_timeout_ns_, max_lag_ns_, status_period_ns_;
   Doorbell* refresh_bell_;
 
+  StepThreads step_threads_;  // the step's second core (fem.threads); outlives sim_
   MuscleSimulator sim_;
   EmgExcitation chain_;
-  PcgSolver* pcg_ = nullptr;  // when the solver is one
   Surface surface_;
   std::unique_ptr<SurfaceStrainMap> strain_map_;
   EmgFrameCheck check_;
@@ -159,7 +160,7 @@ class MuscleHost {
   std::vector<std::string> channel_labels_;  // from the stream's info (reception thread)
   std::string last_error_;
   std::mutex error_mutex_;
-  uint64_t status_seq_ = 0, last_steps_ = 0, last_resets_ = 0;
+  uint64_t status_seq_ = 0, last_steps_ = 0, last_resets_ = 0, last_late_refreshes_ = 0;
   int64_t last_sim_time_ns_ = 0;
 
   std::thread reception_, stepper_, publisher_;

@@ -42,7 +42,7 @@ void MuscleHost::take_step(double u, int64_t arrival_ns, int64_t source_time_ns)
   const int64_t start = monotonic_ns();
   const MuscleOutputs& o = sim_.step(u);
   const double compute_us = static_cast<double>(monotonic_ns() - start) * 1e-3;
-  if (pcg_ != nullptr && pcg_->refresh_pending()) refresh_bell_->ring();
+  if (sim_.preconditioner_refresh_pending()) refresh_bell_->ring();
 
   counters_.steps.fetch_add(1, std::memory_order_relaxed);
   if (!o.report.ok) counters_.simulation_resets.fetch_add(1, std::memory_order_relaxed);
@@ -52,10 +52,9 @@ void MuscleHost::take_step(double u, int64_t arrival_ns, int64_t source_time_ns)
   while (compute_us > max_us && !counters_.step_us_max.compare_exchange_weak(
                                     max_us, compute_us, std::memory_order_relaxed)) {
   }
-  if (pcg_ != nullptr)
-    counters_.refreshes.store(
-        static_cast<uint64_t>(pcg_->deferred_refreshes() + pcg_->inline_refactors()),
-        std::memory_order_relaxed);
+  const MuscleSimulator::PreconditionerCounts pc = sim_.preconditioner_counts();
+  counters_.refreshes.store(static_cast<uint64_t>(pc.refreshes), std::memory_order_relaxed);
+  counters_.late_refreshes.store(static_cast<uint64_t>(pc.late_swaps), std::memory_order_relaxed);
   const int64_t sim_ns = std::llround(o.time * 1e9);
   counters_.sim_time_ns.store(sim_ns, std::memory_order_relaxed);
 

@@ -23,6 +23,7 @@
 #include "mesh/surface_extraction.hpp"
 #include "sim/emg_step_schedule.hpp"
 #include "sim/muscle_simulator.hpp"
+#include "step_threads.hpp"
 
 namespace myofem::cli {
 namespace {
@@ -66,6 +67,8 @@ void run_simulate(const SimulateOptions& o) {
   const io::LoadedMuscle muscle = io::load_muscle(cfg);
   for (const std::string& w : muscle.warnings) std::cerr << "warning: " << w << "\n";
   MuscleSimulator sim(muscle.definition, cfg.sim);
+  StepThreads threads(cfg.threads > 0 ? cfg.threads : StepThreads::machine_default());
+  sim.set_tasks(threads);
   EmgExcitation chain(cfg.emg, fs_emg);
   const Surface surface = extract_surface(sim.model().mesh());
   io::PvdSeries series((fs::path(o.out) / "surface.pvd").string());
@@ -116,7 +119,8 @@ void run_simulate(const SimulateOptions& o) {
   if (!csv) throw std::runtime_error((fs::path(o.out) / "state.csv").string() + ": write failed");
   std::cout << "simulated " << duration << " s of '" << channel_name << "' (" << rec.source << ", "
             << fs_emg << " Hz) in " << steps << " steps of " << h * 1e3 << " ms: " << wall
-            << " s wall (" << steps / wall << " steps/s, " << duration / wall << "x real time)\n"
+            << " s wall (" << steps / wall << " steps/s, " << duration / wall << "x real time, "
+            << threads.threads() << (threads.threads() == 1 ? " thread" : " threads") << ")\n"
             << "MVC " << cfg.emg.mvc << (cfg.calibrate_mvc ? " (calibrated)" : "")
             << ", NaN samples treated as zero: " << rec.nan_samples
             << ", failed steps reset to rest: " << failures << "\n"

@@ -348,9 +348,6 @@ std::string cut_recording(const std::string& dir, double seconds) {
 void expect_live_equals_offline(const std::string& dir, int domain, const std::string& simulation,
                                 size_t steps) {
   const std::string cut = dir + "/cut.csv";
-  Process offline({program("MYOFEM_BIN"), "simulate", "--config", simulation, "--emg", cut, "--out",
-                   dir + "/offline"},
-                  dir + "/simulate.log");
   Daemon d(dir.substr(dir.rfind('/') + 1) + "_daemon", domain,
            {HostedSpec("m", "emg0", "mvc_calibration: " + cut, simulation)});
   auto p = participant(domain);
@@ -375,9 +372,16 @@ void expect_live_equals_offline(const std::string& dir, int domain, const std::s
       10s))
       << peer.states.size() << "\n"
       << read_file(d.log);
-  ASSERT_EQ(offline.wait(120s), 0) << read_file(dir + "/simulate.log");
   peer.poll();
   EXPECT_EQ(peer.status.deadline_misses, 0u) << "a skipped step makes the runs differ";
+  // The daemon's refresh thread had a core's share for its factorisations: none came late (a
+  // late one is not waited for, and the run leaves offline's from there). So the offline run
+  // comes after the live one, not beside it on the same two cores.
+  EXPECT_EQ(peer.status.late_refreshes, 0u) << read_file(d.log);
+  Process offline({program("MYOFEM_BIN"), "simulate", "--config", simulation, "--emg", cut, "--out",
+                   dir + "/offline"},
+                  dir + "/simulate.log");
+  ASSERT_EQ(offline.wait(120s), 0) << read_file(dir + "/simulate.log");
 
   std::ifstream csv(dir + "/offline/state.csv");
   std::string line;

@@ -167,8 +167,11 @@ std::vector<double> column(const std::string& csv, int index) {
 #ifdef MYOFEM_GOLDEN_BUILD
 TEST(MyofemdCli, ThePaperConfigInItsNewWordsGivesTheEarlierReleasesStatesByteForByte) {
   // tests/data/paper_golden: `myofemd simulate` of config/paper.yaml on the first 4 s of the
-  // bundled recording, run by the release before muscles became definitions (commit 45e8685):
-  // the SHA-256 of its state.csv, and every 50th row to show where a difference starts.
+  // bundled recording: the SHA-256 of its state.csv, and every 50th row to show where a
+  // difference starts. Made by the release before muscles became definitions (commit 45e8685),
+  // and made again when the step went on two threads (its element order and factor ordering
+  // sum in another order: the tendon force moved by 1.2e-5 N at most, of 852 N). The states
+  // are the same with fem.threads 1 or 2 (ThreadCountDoesNotChangeTheStates).
   const fs::path dir = fs::temp_directory_path() / "myofemd_cli_golden";
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -195,6 +198,28 @@ TEST(MyofemdCli, ThePaperConfigInItsNewWordsGivesTheEarlierReleasesStatesByteFor
   }
 }
 #endif  // MYOFEM_GOLDEN_BUILD
+
+// fem.threads changes how fast, never what: the states are the same bytes with 1 and 2.
+TEST(MyofemdCli, ThreadCountDoesNotChangeTheStates) {
+  const fs::path dir = fs::temp_directory_path() / "myofemd_cli_threads";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path emg = bundled_emg_cut(dir, 1.5);
+  std::string text;
+  for (const char* threads : {"1", "2"}) {
+    const fs::path cfg = paper_variant(
+        dir, {{"  cg_tolerance:", std::string("  threads: ") + threads + "\n  cg_tolerance:"}});
+    ASSERT_EQ(run("simulate --config " + cfg.string() + " --emg " + emg.string() + " --out " +
+                      (dir / threads).string(),
+                  &text),
+              0)
+        << text;
+    EXPECT_NE(text.find(std::string(threads) + (threads[0] == '1' ? " thread)" : " threads)")),
+              std::string::npos)
+        << text;
+  }
+  EXPECT_EQ(slurp(dir / "1" / "state.csv"), slurp(dir / "2" / "state.csv"));
+}
 
 TEST(MyofemdCli, FibersWritesTheFibersAndTheirFileReproducesTheRunExactly) {
   const fs::path dir = fs::temp_directory_path() / "myofemd_cli_fibers";

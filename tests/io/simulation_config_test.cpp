@@ -68,8 +68,16 @@ TEST(SimulationConfig, OutOfRangeValuesNameKeyAndLine) {
   const std::string a = write("act.yaml", "activation:\n  model: neural\n  delay_ms: 90\n");
   EXPECT_NE(error_of(a).find(":3: activation.neural.delay_ms = 90"), std::string::npos)
       << error_of(a);
+  const std::string t = write("threads.yaml", "fem:\n  step_s: 0.001\n  threads: 3\n");
+  EXPECT_NE(error_of(t).find(":3: 'fem.threads' = 3: accepted 1 or 2"), std::string::npos)
+      << error_of(t);
   const std::string syntax = write("syntax.yaml", "fem: [\n");
   EXPECT_NE(error_of(syntax).find("YAML syntax"), std::string::npos);
+}
+
+TEST(SimulationConfig, ThreadsDefaultToTheMachineAndAreReadWhenGiven) {
+  EXPECT_EQ(io::load_run_config(write("none.yaml", "fem:\n  step_s: 0.001\n")).threads, 0);
+  EXPECT_EQ(io::load_run_config(write("one.yaml", "fem:\n  threads: 1\n")).threads, 1);
 }
 
 TEST(SimulationConfig, EmgRangesAreCheckedAgainstTheRecordingsRate) {

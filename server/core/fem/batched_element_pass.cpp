@@ -4,6 +4,8 @@
 
 #include <cstring>
 
+#include "fem/element_partition.hpp"
+
 namespace myofem {
 namespace {
 
@@ -114,44 +116,68 @@ inline M3 polar_newton(const M3& F) {
 }  // namespace
 
 BatchedElementPass::BatchedElementPass(const FemModel& model) : model_(model) {
-  const int ne = model.element_count();
-  batches_ = (ne + 3) / 4;
+  const ElementPartition partition = partition_elements(model.mesh());
+  const std::vector<int>* parts[kParts] = {&partition.halves[0], &partition.halves[1],
+                                           &partition.separator};
+  part_batches_[0] = 0;
+  for (int p = 0; p < kParts; ++p)
+    part_batches_[p + 1] = part_batches_[p] + (static_cast<int>(parts[p]->size()) + 3) / 4;
+  batches_ = part_batches_[kParts];
+  separator_elements_ = static_cast<int>(partition.separator.size());
   rest_.assign(static_cast<size_t>(batches_) * kFields * 4, 0.0);
   nodes_.assign(static_cast<size_t>(batches_) * 16, -1);
   slots_.assign(static_cast<size_t>(batches_) * 40, -1);
-  for (int e = 0; e < ne; ++e) {
-    const int b = e / 4, l = e % 4;
-    const CorotationalElement& el = model.elements()[e];
-    double* r = rest_.data() + static_cast<size_t>(b) * kFields * 4;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        r[(3 * i + j) * 4 + l] = el.dm_inv(i, j);
-        r[(9 + 3 * i + j) * 4 + l] = el.rest_frame_t(i, j);
+  for (int p = 0; p < kParts; ++p) {
+    const std::vector<int>& elements = *parts[p];
+    const int lanes = 4 * (part_batches_[p + 1] - part_batches_[p]);
+    for (int i = 0; i < lanes; ++i) {
+      const int b = part_batches_[p] + i / 4, l = i % 4;
+      // Padding lanes repeat the part's first element (valid, finite) on negated nodes
+      // -(n + 1): computed, never scattered.
+      const bool padding = i >= static_cast<int>(elements.size());
+      const int e = elements[padding ? 0 : i];
+      const CorotationalElement& el = model.elements()[e];
+      double* r = rest_.data() + static_cast<size_t>(b) * kFields * 4;
+      for (int row = 0; row < 3; ++row)
+        for (int col = 0; col < 3; ++col) {
+          r[(3 * row + col) * 4 + l] = el.dm_inv(row, col);
+          r[(9 + 3 * row + col) * 4 + l] = el.rest_frame_t(row, col);
+        }
+      r[18 * 4 + l] = el.volume * el.lambda;
+      r[19 * 4 + l] = el.volume * el.mu;
+      for (int k = 0; k < 4; ++k) {
+        const int n = model.mesh().tets[e][k];
+        nodes_[16 * b + 4 * k + l] = padding ? -(1 + n) : n;
       }
-    r[18 * 4 + l] = el.volume * el.lambda;
-    r[19 * 4 + l] = el.volume * el.mu;
-    for (int k = 0; k < 4; ++k) nodes_[16 * b + 4 * k + l] = model.mesh().tets[e][k];
-    for (int k = 0; k < 10; ++k) slots_[40 * b + 4 * k + l] = model.block_slot(e, k);
-  }
-  // Padding lanes repeat element 0's rest data (a valid, finite element) on node 0 of the last
-  // real tet: computed, never scattered.
-  for (int e = ne; e < 4 * batches_; ++e) {
-    const int b = e / 4, l = e % 4;
-    double* r = rest_.data() + static_cast<size_t>(b) * kFields * 4;
-    for (int f = 0; f < kFields; ++f) r[f * 4 + l] = rest_[f * 4];
-    for (int k = 0; k < 4; ++k) nodes_[16 * b + 4 * k + l] = -(1 + model.mesh().tets[0][k]);
+      if (!padding)
+        for (int k = 0; k < 10; ++k) slots_[40 * b + 4 * k + l] = model.block_slot(e, k);
+    }
   }
 }
 
 int BatchedElementPass::run(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v, double c,
                             double force_scale, double stiffness_scale, bool geometric,
-                            Eigen::Matrix3Xd* forces, double* values) const {
+                            Eigen::Matrix3Xd* forces, double* values, ParallelTasks& tasks) const {
+  const PassInputs in{x, v, c, force_scale, stiffness_scale, geometric, forces, values};
+  // The halves share no node: their scatters are disjoint. The separator touches both, so it
+  // runs after them, on the caller's thread.
+  int inverted[2] = {0, 0};
+  tasks.run(2, [&](int half) {
+    inverted[half] = run_batches(part_batches_[half], part_batches_[half + 1], in);
+  });
+  return inverted[0] + inverted[1] + run_batches(part_batches_[2], part_batches_[3], in);
+}
+
+int BatchedElementPass::run_batches(int first, int last, const PassInputs& in) const {
   const RotationMethod method = model_.options().rotation;
-  const double* xp = x.data();
-  const double* vp = v ? v->data() : nullptr;
-  double* fp = forces->data();
+  const double* xp = in.x.data();
+  const double* vp = in.v ? in.v->data() : nullptr;
+  double* fp = in.forces->data();
+  const double c = in.c, force_scale = in.force_scale, stiffness_scale = in.stiffness_scale;
+  const bool geometric = in.geometric;
+  double* values = in.values;
   int inverted = 0;
-  for (int b = 0; b < batches_; ++b) {
+  for (int b = first; b < last; ++b) {
     const double* r = rest_.data() + static_cast<size_t>(b) * kFields * 4;
     const int* nodes = nodes_.data() + 16 * b;
     // Gather the 4 nodes of the 4 lanes (padding lanes read node -(n+1) = n).

@@ -5,7 +5,9 @@
 #include <cholmod.h>
 
 #include <cstring>
+
 #include <stdexcept>
+#include "fem/two_way_ordering.hpp"
 
 // OpenBLAS's own threads only contend with the step loop for this size of factor (measured:
 // 34 ms wall for 21 ms of CPU per factorisation with them); use one when OpenBLAS is the BLAS.
@@ -17,12 +19,10 @@ CholmodFactor::CholmodFactor() : common_((install_recycling_allocator(), new cho
   cholmod_start(common_);
   common_->print = 0;
   common_->error_handler = nullptr;
-  // Let CHOLMOD choose supernodal or simplicial by its flop heuristic; try AMD and METIS
-  // (nested dissection) and keep the sparser factor.
+  // Let CHOLMOD choose supernodal or simplicial by its flop heuristic. One ordering method at
+  // a time: analyze() tries several itself (see there).
   common_->supernodal = CHOLMOD_AUTO;
-  // Try every ordering CHOLMOD has (AMD, METIS, nested dissection variants) once at analysis
-  // and keep the sparsest: on the paper mesh METIS gives 10% fewer entries than the default.
-  common_->nmethods = 9;
+  common_->nmethods = 1;
   if (openblas_set_num_threads != nullptr) openblas_set_num_threads(1);
 }
 
@@ -65,11 +65,39 @@ void CholmodFactor::analyze(const BlockSparseMatrix& A) {
   std::memcpy(matrix_->i, rowind.data(), rowind.size() * sizeof(int));
   std::memset(matrix_->x, 0, rowind.size() * sizeof(double));
   cholmod_free_factor(&factor_, common_);
-  factor_ = cholmod_analyze(matrix_, common_);
+  factor_ = analyze_two_way(level_set_parts(A));
   if (!factor_) throw std::runtime_error("cholmod_analyze failed");
   for (auto* d : {&rhs_, &sol_, &work_y_, &work_e_}) cholmod_free_dense(d, common_);
   rhs_ = cholmod_zeros(n, 1, CHOLMOD_REAL, common_);
   sol_ = cholmod_zeros(n, 1, CHOLMOD_REAL, common_);
+}
+
+cholmod_factor* CholmodFactor::analyze_two_way(const std::vector<int>& block_parts) {
+  // Each candidate ordering (natural: the mesh's own, often banded along a muscle; AMD;
+  // METIS), made two-way by moving the separator last and each half's unknowns together, then
+  // the one with the fewest factor entries. On the paper mesh: natural, 0.87M entries against
+  // 0.85M for the best unconstrained ordering (also natural, a chain no thread can split).
+  cholmod_factor* best = nullptr;
+  for (const int ordering : {CHOLMOD_NATURAL, CHOLMOD_AMD, CHOLMOD_METIS}) {
+    common_->method[0].ordering = ordering;
+    cholmod_factor* unconstrained = cholmod_analyze(matrix_, common_);
+    if (!unconstrained) continue;  // METIS missing from this CHOLMOD build
+    const int* p = static_cast<const int*>(unconstrained->Perm);
+    std::vector<int> perm = order_by_parts(std::vector<int>(p, p + unconstrained->n), block_parts);
+    cholmod_free_factor(&unconstrained, common_);
+    common_->method[0].ordering = CHOLMOD_GIVEN;
+    cholmod_factor* candidate = cholmod_analyze_p(matrix_, perm.data(), nullptr, 0, common_);
+    if (!candidate) continue;
+    if (!best || common_->lnz < best_entries_) {
+      cholmod_free_factor(&best, common_);
+      best = candidate;
+      best_entries_ = common_->lnz;
+    } else {
+      cholmod_free_factor(&candidate, common_);
+    }
+  }
+  common_->method[0].ordering = CHOLMOD_NATURAL;
+  return best;
 }
 
 bool CholmodFactor::factorize(const BlockSparseMatrix& A) {
@@ -89,7 +117,7 @@ void CholmodFactor::solve(const double* b, double* x) {
   std::memcpy(x, sol_->x, rhs_->nrow * sizeof(double));
 }
 
-void CholmodFactor::solve_single(const double* b, double* x) {
+void CholmodFactor::solve_single(const double* b, double* x, ParallelTasks& tasks) {
   if (!single_current_) {
     single_.load(factor_);  // once per factorisation
     single_current_ = true;
@@ -98,7 +126,7 @@ void CholmodFactor::solve_single(const double* b, double* x) {
     solve(b, x);
     return;
   }
-  single_.solve(b, x);
+  single_.solve(b, x, tasks);
 }
 
 double CholmodFactor::factor_nonzeros() const {

@@ -22,7 +22,9 @@ class CholmodFactor {
   CholmodFactor(const CholmodFactor&) = delete;
   CholmodFactor& operator=(const CholmodFactor&) = delete;
 
-  /// Symbolic analysis (fill-reducing ordering) for `A`'s pattern; allocates all workspaces.
+  /// Symbolic analysis for `A`'s pattern; allocates all workspaces. The fill-reducing ordering
+  /// puts a separator of A's graph last (two_way_ordering.hpp), so that the float solve can
+  /// run on two threads; it is the same ordering whatever the threads.
   void analyze(const BlockSparseMatrix& A);
   /// Numeric factorisation of A's current values. Returns false if A is not positive definite.
   bool factorize(const BlockSparseMatrix& A);
@@ -30,14 +32,19 @@ class CholmodFactor {
   void solve(const double* b, double* x);
   /// The same through a single-precision copy of the factor (a preconditioner's accuracy, about
   /// 1e-7 relative times the condition number, at a fraction of the cost); falls back to
-  /// solve() when the factor is not supernodal.
-  void solve_single(const double* b, double* x);
+  /// solve() when the factor is not supernodal. The float solve's subtrees run as `tasks`.
+  void solve_single(const double* b, double* x, ParallelTasks& tasks = inline_tasks());
+  /// The float copy's split over two threads (after a solve_single).
+  const SupernodalSolve& single() const { return single_; }
 
   /// Entries in the factor L (after factorize()).
   double factor_nonzeros() const;
 
  private:
+  cholmod_factor_struct* analyze_two_way(const std::vector<int>& block_parts);
+
   cholmod_common_struct* common_;
+  double best_entries_ = 0;
   cholmod_sparse_struct* matrix_ = nullptr;
   cholmod_factor_struct* factor_ = nullptr;
   cholmod_dense_struct* rhs_ = nullptr;

@@ -46,7 +46,7 @@ int ElementAssembly::run(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v, d
     }
   }
   return batched_.run(x, v, c, force_scale, stiffness_scale, geometric, &forces_,
-                      assemble ? matrix_.values().data() : nullptr);
+                      assemble ? matrix_.values().data() : nullptr, *tasks_);
 }
 
 int ElementAssembly::run_subset(const std::vector<int>& elements, const Eigen::Matrix3Xd& x,

@@ -16,6 +16,10 @@ class ElementAssembly {
  public:
   explicit ElementAssembly(const FemModel& model);
 
+  /// Threads for the element pass (default: the caller's alone). The result is the same bits
+  /// whatever `tasks` has. @pre `tasks` outlives this assembly.
+  void set_tasks(ParallelTasks& tasks) { tasks_ = &tasks; }
+
   /// Sets forces() = force_scale * sum_e f_e(F(x) + c L(v), R(x)), i.e. the elastic force plus
   /// -c K(R) v (pass v = nullptr for c = 0), over all nodes including fixed ones. When
   /// `assemble` is true also sets matrix() = mass_scale M + stiffness_scale K(R).
@@ -55,6 +59,7 @@ class ElementAssembly {
   Eigen::Matrix3Xd forces_;
   BlockSparseMatrix matrix_;
   BatchedElementPass batched_;
+  ParallelTasks* tasks_ = &inline_tasks();
 };
 
 }  // namespace myofem

@@ -55,6 +55,12 @@ class ImplicitEulerStepper {
 
   const FemModel& model() const { return model_; }
   LinearSolver& solver() { return *solver_; }
+  /// Threads for the element pass and the solve (default: the caller's alone); a step gives
+  /// the same bits whatever `tasks` has. @pre `tasks` outlives the stepper.
+  void set_tasks(ParallelTasks& tasks) {
+    assembly_.set_tasks(tasks);
+    solver_->set_tasks(tasks);
+  }
   /// Forgets the warm-start history and the solver's preconditioner: the next step is solved
   /// as the first step of a fresh stepper would be (bit for bit).
   void reset();

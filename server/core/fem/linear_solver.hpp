@@ -6,6 +6,7 @@
 #include <string>
 
 #include "fem/block_sparse_matrix.hpp"
+#include "fem/parallel_tasks.hpp"
 
 namespace myofem {
 
@@ -30,6 +31,9 @@ class LinearSolver {
   virtual std::string name() const = 0;
   /// Forgets everything learnt from earlier solves (preconditioners), as if just analysed.
   virtual void reset() {}
+  /// Threads for the solve's parallel parts (default: the caller's alone); the result is the
+  /// same bits whatever `tasks` has. @pre `tasks` outlives the solver.
+  virtual void set_tasks(ParallelTasks& tasks) { (void)tasks; }
 };
 
 enum class SolverKind {
@@ -52,6 +56,11 @@ struct PcgOptions {
   /// factorisation ran (another thread: PcgSolver::factorize_pending; else inline at the swap).
   /// A solve that does not converge with the old factor still refactors at once.
   int refresh_lag_solves = 0;
+  /// With refresh_lag_solves > 0: a factor not ready at its swap is not waited for. false (an
+  /// offline runner): the swap factorises it then, inline. true (a real-time host, whose own
+  /// thread factorises): the step keeps the old factor and swaps the new one in at the first
+  /// solve after it is ready, counting the swap as late (the run then differs from offline).
+  bool refresh_never_waits = false;
 };
 
 /// Builds a solver. @throws std::invalid_argument for non-positive tolerance or iteration limits.

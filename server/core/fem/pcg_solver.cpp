@@ -60,7 +60,7 @@ void PcgSolver::prepare(const BlockSparseMatrix& A, SolveReport* report) {
 
 void PcgSolver::apply_preconditioner(const double* r, double* z) {
   if (kind_ == Preconditioner::kFactor) {
-    active().solve_single(r, z);
+    active().solve_single(r, z, *tasks_);
     return;
   }
   for (size_t I = 0; I < block_inverse_.size(); ++I) {
@@ -125,8 +125,11 @@ SolveReport PcgSolver::solve(const BlockSparseMatrix& A, const double* b, double
     if (options_.refresh_lag_solves <= 0) {
       stale_ = true;
     } else if (refresh_.load(std::memory_order_acquire) == kIdle) {
+      // Idle: no thread holds the snapshot or the spare, and a discarded refresh is over.
       std::copy(A.values().begin(), A.values().end(), snapshot_->values().begin());
       swap_at_ = solves_ + options_.refresh_lag_solves;
+      refresh_target_ = spare();
+      discard_refresh_ = false;
       refresh_.store(kRequested, std::memory_order_release);
     }
   }
@@ -138,23 +141,33 @@ bool PcgSolver::factorize_pending() {
   int expected = kRequested;
   if (!refresh_.compare_exchange_strong(expected, kWorking, std::memory_order_acq_rel))
     return false;
-  // active_ changes only in kReady, so the spare is this thread's until it publishes it.
-  const bool ok = factors_[spare()].factorize(*snapshot_);
+  // The target was chosen with the request; it is this thread's until it publishes it.
+  const bool ok = factors_[refresh_target_].factorize(*snapshot_);
   refresh_.store(ok ? kReady : kIdle, std::memory_order_release);
   return true;
 }
 
 void PcgSolver::swap_in_refresh(SolveReport* report) {
-  factorize_pending();  // no-op unless nobody has started it
-  if (refresh_.load(std::memory_order_acquire) == kWorking) {
-    ++swap_waits_;
-    while (refresh_.load(std::memory_order_acquire) == kWorking) __builtin_ia32_pause();
+  if (discard_refresh_) {
+    // A refresh of the run before reset(): dropped once its thread is done with it.
+    if (refresh_.load(std::memory_order_acquire) == kWorking) return;
+    discard_refresh_ = false;
+    refresh_.store(kIdle, std::memory_order_release);
+    return;
   }
-  if (refresh_.load(std::memory_order_acquire) == kReady) {
-    active_ = spare();
+  if (!options_.refresh_never_waits) factorize_pending();  // inline unless another thread has it
+  const int state = refresh_.load(std::memory_order_acquire);
+  if (state == kRequested || state == kWorking) {
+    if (!swap_late_) ++late_swaps_;
+    swap_late_ = true;
+    return;  // keep the old factor; try again at the next solve
+  }
+  if (state == kReady) {
+    active_ = refresh_target_;
     ++deferred_swaps_;
     report->refactored = true;
   }
+  swap_late_ = false;
   refresh_.store(kIdle, std::memory_order_release);
 }
 
@@ -170,8 +183,13 @@ void PcgSolver::pin_preconditioner() {
 }
 
 void PcgSolver::reset() {
-  while (refresh_.load(std::memory_order_acquire) == kWorking) __builtin_ia32_pause();
-  refresh_.store(kIdle, std::memory_order_release);
+  // A request nobody took is withdrawn; one being factorised is discarded when it is done.
+  int expected = kRequested;
+  if (!refresh_.compare_exchange_strong(expected, kIdle, std::memory_order_acq_rel)) {
+    if (expected == kWorking) discard_refresh_ = true;
+    if (expected == kReady) refresh_.store(kIdle, std::memory_order_release);
+  }
+  swap_late_ = false;
   solves_ = swap_at_ = 0;
   if (pinned_ >= 0) {
     active_ = pinned_;

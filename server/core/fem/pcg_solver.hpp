@@ -24,6 +24,7 @@ class PcgSolver final : public LinearSolver {
   void analyze(const BlockSparseMatrix& A) override;
   SolveReport solve(const BlockSparseMatrix& A, const double* b, double* x) override;
   std::string name() const override;
+  void set_tasks(ParallelTasks& tasks) override { tasks_ = &tasks; }
 
   /// Forces a refactorisation of the kFactor preconditioner on the next solve.
   void invalidate_preconditioner() { stale_ = true; }
@@ -32,9 +33,16 @@ class PcgSolver final : public LinearSolver {
   /// refresh_iterations, solve() copies the matrix into a snapshot (no allocation) and raises
   /// refresh_pending(); another thread may then call factorize_pending(), which touches only
   /// the snapshot and a spare factor. The L-th solve after the request swaps the fresh factor
-  /// in, factorising it there if no other thread did and waiting if one is at it.
+  /// in. If it is not ready then: without refresh_never_waits it is factorised there, inline
+  /// (no other thread is at it: an offline run); with it, the old factor stays and the new one
+  /// is swapped in at the first solve after it is ready (a late swap). The solve never waits.
   /// Thread-safe between one solving thread and one factorising thread.
   bool refresh_pending() const { return refresh_.load(std::memory_order_acquire) == kRequested; }
+  /// A refresh is requested or being factorised (not yet ready).
+  bool refresh_in_flight() const {
+    const int state = refresh_.load(std::memory_order_acquire);
+    return state == kRequested || state == kWorking;
+  }
   /// Factorises the pending snapshot into the spare factor; returns false when none was
   /// pending. A snapshot that is not positive definite is dropped (the old factor stays).
   bool factorize_pending();
@@ -42,12 +50,14 @@ class PcgSolver final : public LinearSolver {
   /// pins the factor of its rest state, so no run starts with a 20 ms factorisation and every
   /// run after reset() starts alike). Without it, reset() refactors at the next solve.
   void pin_preconditioner();
+  /// Back to the pinned factor; a refresh in progress on the other thread is discarded when
+  /// it completes (reset() does not wait for it).
   void reset() override;
-  /// Factors swapped in by deferred refreshes, refactorisations done inside solve(), and swaps
-  /// that had to wait for the other thread.
+  /// Factors swapped in by deferred refreshes, refactorisations done inside solve(), and
+  /// swaps that came late (the factor was not ready at its step).
   long deferred_refreshes() const { return deferred_swaps_; }
   long inline_refactors() const { return inline_refactors_; }
-  long swap_waits() const { return swap_waits_; }
+  long late_swaps() const { return late_swaps_; }
 
  private:
   void prepare(const BlockSparseMatrix& A, SolveReport* report);
@@ -66,14 +76,18 @@ class PcgSolver final : public LinearSolver {
   // The active one and, with deferred refresh, a spare and a pinned one (pin_preconditioner).
   CholmodFactor factors_[3];
   int active_ = 0, pinned_ = -1;
+  int refresh_target_ = 0;  // the factor a requested refresh fills (set before kRequested)
   bool stale_ = true;
   bool spare_allocated_ = false;
   std::unique_ptr<BlockSparseMatrix> snapshot_;
   std::atomic<int> refresh_{kIdle};
   long solves_ = 0, swap_at_ = 0;
-  long deferred_swaps_ = 0, inline_refactors_ = 0, swap_waits_ = 0;
+  long deferred_swaps_ = 0, inline_refactors_ = 0, late_swaps_ = 0;
+  bool swap_late_ = false;        // the due swap was late: take the factor once it is ready
+  bool discard_refresh_ = false;  // reset() during a refresh: drop its factor when it is done
   std::vector<Eigen::Matrix3d> block_inverse_;
   Eigen::VectorXd r_, z_, p_, ap_;
+  ParallelTasks* tasks_ = &inline_tasks();
 };
 
 }  // namespace myofem

@@ -9,6 +9,7 @@
 #include "activation/first_order_activation.hpp"
 #include "activation/neural_activation.hpp"
 #include "fem/implicit_euler.hpp"
+#include "fem/pcg_solver.hpp"
 #include "fiber/embedded_fibers.hpp"
 #include "sim/muscle_definition.hpp"
 
@@ -74,8 +75,29 @@ class MuscleSimulator {
   /// up: the state and activation stay as they are).
   void skip(long steps) { time_ += static_cast<double>(steps) * config_.step; }
 
-  /// The implicit step's linear solver (a real-time host drives PcgSolver's deferred refresh).
-  LinearSolver& linear_solver() { return stepper_->solver(); }
+  /// The implicit step's linear solver.
+  const LinearSolver& linear_solver() const { return stepper_->solver(); }
+
+  /// The factor preconditioner's refresh off the step (SimulatorConfig::refresh_lag_s), for a
+  /// real-time host's refresh thread. Offline nothing calls these: the step factorises at the
+  /// swap. With pcg.refresh_never_waits a factor not ready at its swap is swapped in later and
+  /// counted (late_swaps): the run then differs from offline, and the host says so.
+  /// A refreshed factor is wanted (callable from any thread).
+  bool preconditioner_refresh_pending() const;
+  /// A refreshed factor is wanted or being factorised, not yet ready (any thread).
+  bool preconditioner_refresh_in_flight() const;
+  /// Factorises the wanted factor (the refresh thread, never the step's); false if none was.
+  bool refresh_preconditioner();
+  struct PreconditionerCounts {
+    long refreshes = 0;   ///< factors swapped in, off the step or inline
+    long late_swaps = 0;  ///< swaps that came after their step (the refresh thread was late)
+  };
+  /// Read by the step thread (the counters are its own).
+  PreconditionerCounts preconditioner_counts() const;
+
+  /// Threads for the step's element pass and preconditioner solve (default: the caller's
+  /// alone). A step gives the same bits with one thread or two. @pre `tasks` outlives this.
+  void set_tasks(ParallelTasks& tasks) { stepper_->set_tasks(tasks); }
 
   /// Overrides the activation (unitless, [0, 1]) for the next steps (tests, Fig. 3-5); a
   /// negative value returns to the activation dynamics.
@@ -97,6 +119,7 @@ class MuscleSimulator {
   std::unique_ptr<EmbeddedFibers> fibers_;  // before model_: build() fills it
   std::unique_ptr<FemModel> model_;
   std::unique_ptr<ImplicitEulerStepper> stepper_;
+  PcgSolver* pcg_ = nullptr;  // the stepper's solver when it is one
   std::variant<FirstOrderActivation, NeuralActivation> activation_;
   FemState state_;
   Eigen::Matrix3Xd no_external_;

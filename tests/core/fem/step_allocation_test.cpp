@@ -8,6 +8,7 @@
 #include "fem/implicit_euler.hpp"
 #include "sim/muscle_simulator.hpp"
 #include "sim/paper_muscle.hpp"
+#include "step_threads.hpp"
 #include "support/malloc_counter.hpp"
 
 namespace myofem {
@@ -55,6 +56,17 @@ TEST(StepAllocation, MuscleSimulatorStepWithFibersAllocatesNothing) {
   MuscleSimulator sim(make_paper_definition(), {});
   for (int k = 0; k < 5; ++k) sim.step(0.5);
   test::MallocCounter counter;
+  for (int k = 0; k < 300; ++k) sim.step(k % 100 < 50 ? 1.0 : 0.0);
+  EXPECT_EQ(counter.count(), 0);
+}
+
+// Two threads: neither the caller nor the worker touches the heap in a step.
+TEST(StepAllocation, MuscleSimulatorStepOnTwoThreadsAllocatesNothing) {
+  StepThreads threads(2);
+  MuscleSimulator sim(make_paper_definition(), {});
+  sim.set_tasks(threads);
+  for (int k = 0; k < 5; ++k) sim.step(0.5);
+  test::MallocCounter counter(test::MallocCounter::kAllThreads);
   for (int k = 0; k < 300; ++k) sim.step(k % 100 < 50 ? 1.0 : 0.0);
   EXPECT_EQ(counter.count(), 0);
 }

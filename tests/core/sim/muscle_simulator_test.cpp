@@ -71,19 +71,20 @@ TEST(MuscleSimulator, FiberJacobianKeepsFastFullContractionPhysicalAtLargeSteps)
 // The deferred preconditioner refresh is what lets the daemon keep 20 ms factorisations off its
 // step loop. Its swap is fixed in solves, so the trajectory is the same bit for bit whether a
 // second thread factorises (the daemon) or the solver does at the swap (the offline runner),
-// and after reset() a simulator repeats its first steps exactly.
+// as long as the factor is ready in time; and after reset() a simulator repeats its first
+// steps exactly.
 TEST(MuscleSimulator, DeferredRefreshOnAnotherThreadGivesTheSameTrajectoryBitForBit) {
   const auto drive = [](MuscleSimulator& sim, int k) {
     return sim.step(k % 200 < 100 ? 0.9 : 0.05);  // bursts: the CG slows, refreshes follow
   };
+  SimulatorConfig never_waits;
+  never_waits.pcg.refresh_never_waits = true;
   MuscleSimulator inline_sim(make_paper_definition(), {}),
-      threaded_sim(make_paper_definition(), {});
-  auto* threaded_pcg = dynamic_cast<PcgSolver*>(&threaded_sim.linear_solver());
-  ASSERT_NE(threaded_pcg, nullptr);
+      threaded_sim(make_paper_definition(), never_waits);
   std::atomic<bool> stop{false};
   std::thread worker([&] {
     while (!stop) {
-      if (!threaded_pcg->factorize_pending()) std::this_thread::yield();
+      if (!threaded_sim.refresh_preconditioner()) std::this_thread::yield();
     }
   });
   std::vector<double> first_forces;
@@ -95,15 +96,42 @@ TEST(MuscleSimulator, DeferredRefreshOnAnotherThreadGivesTheSameTrajectoryBitFor
     ASSERT_EQ(a.fibers.strain_mean, b.fibers.strain_mean) << "step " << k;
     ASSERT_EQ(a.report.solve.iterations, b.report.solve.iterations) << "step " << k;
     first_forces.push_back(a.force);
+    // This host waits for the refresh thread between steps (the step itself never does), so
+    // no factor comes late.
+    while (threaded_sim.preconditioner_refresh_in_flight()) std::this_thread::yield();
   }
   stop = true;
   worker.join();
-  EXPECT_GE(threaded_pcg->deferred_refreshes(), 2);  // refreshes did happen, off the thread
-  auto* inline_pcg = dynamic_cast<PcgSolver*>(&inline_sim.linear_solver());
-  EXPECT_EQ(inline_pcg->deferred_refreshes(), threaded_pcg->deferred_refreshes());
+  const auto counts = threaded_sim.preconditioner_counts();
+  EXPECT_GE(counts.refreshes, 2);  // refreshes did happen, off the thread
+  EXPECT_EQ(counts.late_swaps, 0);
+  EXPECT_EQ(inline_sim.preconditioner_counts().refreshes, counts.refreshes);
 
   inline_sim.reset();
   for (int k = 0; k < 300; ++k) ASSERT_EQ(drive(inline_sim, k).force, first_forces[k]) << k;
+}
+
+// When the refresh thread is late, the step does not wait: it keeps the old factor (CG takes
+// more iterations to the same tolerance), counts the swap as late, and takes the new factor at
+// the first step after it is ready.
+TEST(MuscleSimulator, ALateRefreshIsNotWaitedForButCountedAndSwappedInWhenReady) {
+  SimulatorConfig never_waits;
+  never_waits.pcg.refresh_never_waits = true;
+  MuscleSimulator sim(make_paper_definition(), never_waits);
+  const long refreshes = sim.preconditioner_counts().refreshes;  // the rest state's, pinned
+  for (int k = 0; k < 400 && !sim.preconditioner_refresh_pending(); ++k)
+    ASSERT_TRUE(sim.step(0.9).report.ok);
+  ASSERT_TRUE(sim.preconditioner_refresh_pending()) << "no refresh was requested";
+  // Nobody factorises: the swap's step (30 steps on) and those after it keep the old factor.
+  for (int i = 0; i < 60; ++i) ASSERT_TRUE(sim.step(0.9).report.ok);
+  EXPECT_EQ(sim.preconditioner_counts().late_swaps, 1);
+  EXPECT_EQ(sim.preconditioner_counts().refreshes, refreshes);
+  EXPECT_TRUE(sim.preconditioner_refresh_pending());
+  // Now a refresh thread does it; the next step swaps it in.
+  EXPECT_TRUE(sim.refresh_preconditioner());
+  EXPECT_TRUE(sim.step(0.9).report.solve.refactored);
+  EXPECT_EQ(sim.preconditioner_counts().refreshes, refreshes + 1);
+  EXPECT_EQ(sim.preconditioner_counts().late_swaps, 1);
 }
 
 }  // namespace

@@ -1,0 +1,45 @@
+#include "muscle_run.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include "emg/emg_excitation.hpp"
+#include "io/emg_recording.hpp"
+#include "io/muscle_loader.hpp"
+#include "sim/emg_step_schedule.hpp"
+
+namespace myofem::bench {
+
+MuscleRun load_muscle_run(const std::string& config_path, int refine) {
+  const std::filesystem::path source(MYOFEM_SOURCE_DIR);
+  MuscleRun run;
+  const std::filesystem::path path(config_path);
+  run.config = io::load_run_config((path.is_absolute() ? path : source / path).string());
+  run.config.muscle.refine = refine;
+  const io::EmgRecording rec = io::read_emg((source / "data/emg/sample_emg.csv").string());
+  const std::vector<double>& emg = rec.data[0];
+  const double fs = rec.sample_rate_hz;
+  run.config.emg.mvc = calibrate_mvc(run.config.emg, fs, emg, 0, emg.size());
+  EmgExcitation chain(run.config.emg, fs);
+  const double h = run.config.sim.step;
+  const long steps = static_cast<long>(emg.size() / fs / h + 1e-9);
+  size_t next = 0;
+  double u = 0;
+  for (long k = 0; k < steps; ++k) {
+    while (next < emg.size() && sample_due_before_step_end(static_cast<long>(next), k, fs, h))
+      u = chain.step(static_cast<float>(emg[next++]));
+    run.excitation.push_back(u);
+  }
+  run.simulator =
+      std::make_unique<MuscleSimulator>(io::load_muscle(run.config).definition, run.config.sim);
+  return run;
+}
+
+double peak_rss_mb() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
+  return 0;
+}
+
+}  // namespace myofem::bench
