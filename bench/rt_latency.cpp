@@ -7,7 +7,7 @@
 // figure carried in the state. Also the daemon's CPU time and peak memory, and its deadline
 // misses. Prints percentiles; not a test (no pass/fail).
 //
-//   build/bench/rt_latency [--seconds 60] [--frame-samples 2] [--realtime]
+//   build/bench/rt_latency [--seconds 60] [--frame-samples 2] [--realtime] [--threads 1|2]
 
 #include <fcntl.h>
 #include <signal.h>
@@ -74,6 +74,9 @@ int main(int argc, char** argv) {
   app.add_option("--step", step_s, "Simulation step h (s)")->capture_default_str();
   app.add_option("--simulation", simulation, "Simulation config of the muscle (e.g. biceps.yaml)")
       ->capture_default_str();
+  int threads = 0;
+  app.add_option("--threads", threads, "Step threads, 1 or 2 (0: the config's, else the machine's)")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   const std::string src = MYOFEM_SOURCE_DIR;
@@ -87,6 +90,7 @@ int main(int argc, char** argv) {
         << "/config/cyclonedds-loopback.xml\nmuscles:\n  - name: paper\n    simulation: "
         << simulation << "\n    emg_stream: emg0\n    mvc_calibration: " << src
         << "/data/emg/sample_emg.csv\n    step_s: " << step_s << "\n";
+    if (threads > 0) cfg << "    threads: " << threads << "\n";
   }
   const pid_t daemon = fork();
   if (daemon == 0) {
@@ -129,7 +133,7 @@ int main(int argc, char** argv) {
   std::vector<int64_t> received(static_cast<size_t>(std::lround(seconds / step_s)) + 1, 0);
   std::vector<double> daemon_latency, compute;
   std::atomic<bool> done{false};
-  uint64_t last_seq = 0, misses = 0, state_count = 0, gaps = 0;
+  uint64_t last_seq = 0, misses = 0, late = 0, state_count = 0, gaps = 0;
   std::thread reader([&] {
     while (!done) {
       ws.wait(50'000'000);
@@ -167,11 +171,15 @@ int main(int argc, char** argv) {
   const double wall = static_cast<double>(monotonic_ns() - start) * 1e-9;
   sleep_until_ns(monotonic_ns() + 300'000'000);
   const auto [cpu1, mem1] = usage(daemon);
-  status.take(
-      [&](const msgs::ServerStatus& s, const dds_sample_info_t&) { misses = s.deadline_misses; });
+  status.take([&](const msgs::ServerStatus& s, const dds_sample_info_t&) {
+    misses = s.deadline_misses;
+    late = s.late_refreshes;
+  });
   sleep_until_ns(monotonic_ns() + 600'000'000);  // one more status period
-  status.take(
-      [&](const msgs::ServerStatus& s, const dds_sample_info_t&) { misses = s.deadline_misses; });
+  status.take([&](const msgs::ServerStatus& s, const dds_sample_info_t&) {
+    misses = s.deadline_misses;
+    late = s.late_refreshes;
+  });
   done = true;
   reader.join();
   kill(daemon, SIGTERM);
@@ -197,9 +205,10 @@ int main(int argc, char** argv) {
     e2e.push_back(static_cast<double>(received[k] - written[j]) * 1e-3);
   }
   std::printf(
-      "rt_latency: %.0f s of EMG in %d-sample frames (%.1f ms) at %.0f Hz, %.1f ms steps, paper "
-      "muscle\n",
-      seconds, frame_samples, frame_samples / fs * 1e3, fs, step_s * 1e3);
+      "rt_latency: %.0f s of EMG in %d-sample frames (%.1f ms) at %.0f Hz, %.1f ms steps, %s, "
+      "threads %s\n",
+      seconds, frame_samples, frame_samples / fs * 1e3, fs, step_s * 1e3, simulation.c_str(),
+      threads > 0 ? std::to_string(threads).c_str() : "default");
   std::printf(
       "  end to end, EmgFrame written -> MuscleState received (us): p50 %.0f  p99 %.0f  max %.0f  "
       "(%zu frames, %ld without state)\n",
@@ -211,9 +220,11 @@ int main(int argc, char** argv) {
       "  step compute (us):                                     p50 %.0f  p99 %.0f  max %.0f\n",
       pct(compute, 0.5), pct(compute, 0.99), pct(compute, 1.0));
   std::printf(
-      "  deadline misses %lu, state seq gaps %lu; daemon CPU %.2f s over %.1f s wall (%.0f%% of a "
+      "  deadline misses %lu, late preconditioner refreshes %lu, state seq gaps %lu; daemon CPU "
+      "%.2f s over %.1f s wall (%.0f%% of a "
       "core), peak RSS %.0f MB\n",
-      static_cast<unsigned long>(misses), static_cast<unsigned long>(gaps), cpu1 - cpu0, wall,
-      100 * (cpu1 - cpu0) / wall, std::max(mem0, mem1));
+      static_cast<unsigned long>(misses), static_cast<unsigned long>(late),
+      static_cast<unsigned long>(gaps), cpu1 - cpu0, wall, 100 * (cpu1 - cpu0) / wall,
+      std::max(mem0, mem1));
   return 0;
 }

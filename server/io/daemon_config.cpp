@@ -92,9 +92,10 @@ DaemonConfig load_daemon_config(const std::string& path) {
     const std::string p = "muscles[" + std::to_string(i) + "]";
     YAML::Node holder;
     holder[p] = ms[i];
-    const YAML::Node m = r.section(holder, p, p,
-                                   {"name", "simulation", "emg_stream", "channel", "channel_count",
-                                    "sample_rate_hz", "mvc", "mvc_calibration", "step_s"});
+    const YAML::Node m =
+        r.section(holder, p, p,
+                  {"name", "simulation", "emg_stream", "channel", "channel_count", "sample_rate_hz",
+                   "mvc", "mvc_calibration", "step_s", "threads"});
     if (!m) r.fail(ms[i], "'" + p + "' must be a map");
     MuscleHostConfig h;
     std::string sim = "paper.yaml";
@@ -121,6 +122,12 @@ DaemonConfig load_daemon_config(const std::string& path) {
       if (!(h.run.sim.step > 0 && h.run.sim.step <= 0.05))
         r.fail(m["step_s"],
                "'" + p + ".step_s' = " + std::to_string(h.run.sim.step) + ": accepted (0, 0.05] s");
+    }
+    if (m["threads"]) {
+      r.integer(m, "threads", p, &h.run.threads);
+      if (h.run.threads != 1 && h.run.threads != 2)
+        r.fail(m["threads"],
+               "'" + p + ".threads' = " + std::to_string(h.run.threads) + ": accepted 1 or 2");
     }
     h.mvc_calibration = resolve(path, h.mvc_calibration);
     try {

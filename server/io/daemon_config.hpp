@@ -15,7 +15,7 @@ namespace myofem::io {
 struct MuscleHostConfig {
   std::string name;        ///< the <muscle> of rt/myofem/<muscle>/...
   RunConfig run;           ///< muscles[i].simulation: mesh, materials, fibers, filters; its step
-                           ///< replaced by muscles[i].step_s when given
+                           ///< and fem.threads replaced by muscles[i].step_s and .threads
   std::string emg_stream;  ///< the <stream> of rt/myofem/emg/<stream>
   int channel = 0;         ///< channel index in the stream's frames
   int channel_count = 1;   ///< channels the stream's frames must carry

@@ -54,6 +54,17 @@ TEST(DaemonConfig, TwoMusclesWithTheirOwnStreams) {
   EXPECT_EQ(c.muscles[1].channel, 1);
   EXPECT_EQ(c.muscles[1].mvc, 0.003);
   EXPECT_TRUE(c.dds_config.empty());
+  EXPECT_EQ(c.muscles[0].run.threads, 0);  // paper.yaml leaves it to the machine
+}
+
+TEST(DaemonConfig, AMusclesThreadsOverrideItsSimulationsAndAreChecked) {
+  const std::string m =
+      "muscles:\n  - name: a\n    simulation: " + kPaper + "\n    emg_stream: s\n    mvc: 1\n";
+  EXPECT_EQ(load_daemon_config(write("one.yaml", m + "    threads: 1\n")).muscles[0].run.threads,
+            1);
+  const std::string bad = write("three.yaml", m + "    threads: 3\n");
+  EXPECT_NE(error_of(bad).find(":6: 'muscles[0].threads' = 3: accepted 1 or 2"), std::string::npos)
+      << error_of(bad);
 }
 
 TEST(DaemonConfig, BadValuesNameFileLineAndWhatIsAccepted) {
