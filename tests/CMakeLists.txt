@@ -75,6 +75,7 @@ target_compile_definitions(validation_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJECT
 myofem_test(daemon_unit_tests
   myofemd/emg_frame_check_test.cpp
   myofemd/spsc_queue_test.cpp
+  myofemd/step_timing_test.cpp
   io/daemon_config_test.cpp
   io/synthetic_emg_test.cpp)
 target_link_libraries(daemon_unit_tests PRIVATE myofemd_service)

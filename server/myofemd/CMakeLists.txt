@@ -1,9 +1,12 @@
-# The daemon's pieces that tests drive directly: frame checking, queues.
+# The daemon's pieces that tests drive directly: frame checking, queues, step timing.
 add_library(myofemd_service STATIC
   emg_frame_check.cpp
   realtime.cpp
-  muscle_host.cpp
-  muscle_step_loop.cpp)
+  step_timing.cpp
+  emg_reception.cpp
+  step_loop.cpp
+  state_publisher.cpp
+  muscle_host.cpp)
 target_include_directories(myofemd_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(myofemd_service PUBLIC myofem_core myofem_runtime myofem_io myofem_msgs spdlog::spdlog)
 

@@ -1,0 +1,129 @@
+#pragma once
+// What a hosted muscle's three threads share: the queues and doorbells between them and the
+// counters the status reports. Each queue has one producer and one consumer thread:
+//
+//   emg, commands   reception -> step loop
+//   refusals        reception -> publisher (commands refused on arrival)
+//   states, mesh,   step loop -> publisher
+//   replies
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "doorbell.hpp"
+#include "emg_frame_check.hpp"
+#include "msgs/topics.hpp"
+#include "spsc_queue.hpp"
+
+namespace myofem::daemon {
+
+enum class RunMode : int { kWaiting, kStream, kStale, kPaused };
+
+/// A frame's samples of the muscle's channel, as queued for the step loop.
+struct EmgSlot {
+  bool restart = false;
+  long fill = 0;           // zeros before the samples
+  int64_t t0_ns = 0;       // source time of the first sample
+  int64_t arrival_ns = 0;  // monotonic
+  size_t count = 0;
+  std::vector<float> samples;  // sized at start-up
+};
+
+struct CommandSlot {
+  uint64_t id = 0;
+  myofem_msg_dds__CommandKind_ kind = myofem_msg_dds__RESET;
+  double value = 0;
+  char client[64] = {};
+};
+
+struct ReplySlot {
+  uint64_t id = 0;
+  bool ok = false;
+  char client[64] = {};
+  char message[192] = {};
+};
+
+struct StateSlot {
+  msgs::MuscleState msg{};
+  int64_t arrival_ns = 0;  // of the EMG that completed the step (0: none, a wall-clock step)
+};
+
+struct MeshSlot {
+  uint64_t seq = 0;
+  int64_t sim_time_ns = 0;
+  std::vector<float> positions, strain;
+};
+
+/// Counters shared between the threads (relaxed atomics), each with one writer thread:
+/// reception (frames, rejections, gaps, restarts), step loop (steps, misses, resets, refreshes,
+/// sim time, mode, mvc, state_queue_full), publisher (publish_errors). step_us_max is raised by
+/// the step loop by compare-exchange and taken by the publisher's exchange, so neither loses
+/// the other's update.
+struct HostCounters {
+  std::atomic<uint64_t> steps{0}, deadline_misses{0}, frames_accepted{0}, samples_accepted{0};
+  std::array<std::atomic<uint64_t>, static_cast<int>(RejectReason::kCount)> rejected{};
+  std::atomic<uint64_t> gaps_filled{0}, samples_filled{0}, stream_restarts{0};
+  std::atomic<uint64_t> simulation_resets{0}, refreshes{0}, late_refreshes{0};
+  std::atomic<uint64_t> publish_errors{0}, state_queue_full{0};
+  std::atomic<double> step_us_max{0};
+  std::atomic<int64_t> sim_time_ns{0};
+  std::atomic<int> mode{static_cast<int>(RunMode::kWaiting)};
+  std::atomic<double> mvc{0};
+};
+
+/// The last error the status reports (reception and publisher write it; never the step loop).
+class LastError {
+ public:
+  void set(std::string what) {
+    std::lock_guard lock(mutex_);
+    what_ = std::move(what);
+  }
+  std::string get() const {
+    std::lock_guard lock(mutex_);
+    return what_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::string what_;
+};
+
+/// Sizes of the queues (slots, preallocated).
+struct ChannelSizes {
+  size_t emg_frames = 64;
+  size_t samples_per_frame = 64;  // of the muscle's channel
+  size_t surface_vertices = 0;
+};
+
+struct HostChannels {
+  explicit HostChannels(const ChannelSizes& sizes)
+      : emg(sizes.emg_frames,
+            [&] {
+              EmgSlot s;
+              s.samples.resize(sizes.samples_per_frame);
+              return s;
+            }),
+        mesh(3, [&] {
+          MeshSlot m;
+          m.positions.resize(3 * sizes.surface_vertices);
+          m.strain.resize(sizes.surface_vertices);
+          return m;
+        }) {}
+
+  SpscQueue<EmgSlot> emg;
+  SpscQueue<CommandSlot> commands{32};
+  SpscQueue<ReplySlot> refusals{32};
+  SpscQueue<StateSlot> states{1024};
+  SpscQueue<MeshSlot> mesh;
+  SpscQueue<ReplySlot> replies{32};
+  Doorbell step_bell, publish_bell;
+  HostCounters counters;
+  LastError last_error;
+  std::atomic<bool> stop{false};
+};
+
+}  // namespace myofem::daemon

@@ -1,0 +1,184 @@
+#include "state_publisher.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "realtime.hpp"
+
+namespace myofem::daemon {
+namespace {
+
+// Longest sleep between passes when nothing rings.
+constexpr int64_t kMaxSleepNs = 100'000'000;
+
+}  // namespace
+
+StatePublisher::StatePublisher(std::string muscle, const msgs::Participant& participant,
+                               double status_rate_hz, HostChannels& channels)
+    : name_(std::move(muscle)),
+      ch_(channels),
+      status_period_ns_(std::llround(1e9 / status_rate_hz)),
+      state_writer_(participant, msgs::state_topic(name_), msgs::QosProfile::kState),
+      mesh_writer_(participant, msgs::mesh_topic(name_), msgs::QosProfile::kMesh),
+      topology_writer_(participant, msgs::topology_topic(name_), msgs::QosProfile::kLatched),
+      status_writer_(participant, msgs::status_topic(name_), msgs::QosProfile::kLatched),
+      reply_writer_(participant, msgs::reply_topic(name_), msgs::QosProfile::kCommand) {}
+
+void StatePublisher::publish_topology(const Surface& surface, const Eigen::Matrix3Xd& rest) {
+  std::vector<float> positions(3 * surface.node_of_vertex.size());
+  for (size_t v = 0; v < surface.node_of_vertex.size(); ++v)
+    for (int i = 0; i < 3; ++i)
+      positions[3 * v + i] = static_cast<float>(rest(i, surface.node_of_vertex[v]));
+  std::vector<uint32_t> triangles;
+  std::vector<uint8_t> regions;
+  for (size_t t = 0; t < surface.triangles.size(); ++t) {
+    for (int i = 0; i < 3; ++i) triangles.push_back(static_cast<uint32_t>(surface.triangles[t][i]));
+    regions.push_back(surface.region_of_triangle[t] == Region::kTendon ? 1 : 0);
+  }
+  static const char* kRegionNames[] = {"muscle", "tendon"};
+  msgs::SurfaceTopology topo{};
+  topo.mesh_version = 1;
+  msgs::borrow(topo.rest_positions, positions.data(), positions.size());
+  msgs::borrow(topo.triangles, triangles.data(), triangles.size());
+  msgs::borrow(topo.triangle_region, regions.data(), regions.size());
+  msgs::borrow(topo.region_names, const_cast<char**>(kRegionNames), 2);
+  if (!topology_writer_.write(topo))
+    throw msgs::DdsError("publishing " + topology_writer_.topic(), DDS_RETCODE_ERROR);
+}
+
+void StatePublisher::publish_reply(const ReplySlot& r) {
+  msgs::CommandReply out{};
+  out.id = r.id;
+  out.client = const_cast<char*>(r.client);
+  out.ok = r.ok;
+  out.message = const_cast<char*>(r.message);
+  if (!reply_writer_.write(out)) ch_.counters.publish_errors.fetch_add(1);
+  if (r.ok)
+    spdlog::info("[{}] command {} from '{}': {}", name_, r.id, r.client, r.message);
+  else
+    spdlog::warn("[{}] command {} from '{}' refused: {}", name_, r.id, r.client, r.message);
+}
+
+void StatePublisher::publish_queues() {
+  HostCounters& counters = ch_.counters;
+  while (StateSlot* s = ch_.states.front()) {
+    if (s->arrival_ns != 0)
+      s->msg.latency_us = static_cast<double>(monotonic_ns() - s->arrival_ns) * 1e-3;
+    if (!state_writer_.write(s->msg)) counters.publish_errors.fetch_add(1);
+    ch_.states.pop();
+  }
+  while (MeshSlot* m = ch_.mesh.front()) {
+    msgs::SurfaceFrame f{};
+    f.mesh_version = 1;
+    f.seq = m->seq;
+    f.sim_time_ns = m->sim_time_ns;
+    msgs::borrow(f.positions, m->positions.data(), m->positions.size());
+    msgs::borrow(f.strain, m->strain.data(), m->strain.size());
+    if (!mesh_writer_.write(f)) counters.publish_errors.fetch_add(1);
+    ch_.mesh.pop();
+  }
+  for (SpscQueue<ReplySlot>* q : {&ch_.replies, &ch_.refusals})
+    while (ReplySlot* r = q->front()) {
+      publish_reply(*r);
+      q->pop();
+    }
+}
+
+void StatePublisher::publish_status(int64_t period_ns) {
+  const HostCounters& c = ch_.counters;
+  msgs::ServerStatus s{};
+  s.seq = status_seq_++;
+  s.wall_time_ns = wall_ns();
+  s.muscle = msgs::borrow(name_);
+  switch (static_cast<RunMode>(c.mode.load())) {
+    case RunMode::kStream:
+      s.state = myofem_msg_dds__RUNNING;
+      break;
+    case RunMode::kWaiting:
+    case RunMode::kStale:
+      s.state = myofem_msg_dds__EMG_STALE;
+      break;
+    case RunMode::kPaused:
+      s.state = myofem_msg_dds__PAUSED;
+      break;
+  }
+  const uint64_t resets = c.simulation_resets.load();
+  if (resets != last_resets_) {
+    // A diverged step was reset to rest; repeated failures within the period are a fault.
+    if (resets - last_resets_ > 1) s.state = myofem_msg_dds__FAULT;
+    ch_.last_error.set("simulation step failed (solver, NaN or inverted element): reset to rest");
+    last_resets_ = resets;
+  }
+  const int64_t sim_ns = c.sim_time_ns.load();
+  s.real_time_factor = period_ns > 0 ? static_cast<double>(sim_ns - last_sim_time_ns_) /
+                                           static_cast<double>(period_ns)
+                                     : 0;
+  if (s.real_time_factor < 0) s.real_time_factor = 0;  // a reset rewound the clock
+  last_sim_time_ns_ = sim_ns;
+  s.steps = c.steps.load();
+  s.deadline_misses = c.deadline_misses.load();
+  s.frames_accepted = c.frames_accepted.load();
+  s.samples_accepted = c.samples_accepted.load();
+  const auto at = [&](RejectReason x) { return c.rejected[static_cast<int>(x)].load(); };
+  s.rejected.non_finite = at(RejectReason::kNonFinite);
+  s.rejected.channel_count = at(RejectReason::kChannelCount);
+  s.rejected.sample_rate = at(RejectReason::kSampleRate);
+  s.rejected.too_large = at(RejectReason::kTooLarge);
+  s.rejected.empty = at(RejectReason::kEmpty);
+  s.rejected.seq_not_increasing = at(RejectReason::kSeqNotIncreasing);
+  s.rejected.time_not_increasing = at(RejectReason::kTimeNotIncreasing);
+  s.rejected.queue_full = at(RejectReason::kQueueFull);
+  s.gaps_filled = c.gaps_filled.load();
+  s.samples_filled = c.samples_filled.load();
+  s.stream_restarts = c.stream_restarts.load();
+  s.simulation_resets = resets;
+  s.preconditioner_refreshes = c.refreshes.load();
+  s.late_refreshes = c.late_refreshes.load();
+  if (s.late_refreshes > last_late_refreshes_) {
+    spdlog::warn(
+        "[{}] a refreshed preconditioner came after its step ({} so far): the refresh thread "
+        "was late, and from t = {:.3f} s this run's states differ from an offline run's",
+        name_, s.late_refreshes, sim_ns * 1e-9);
+    last_late_refreshes_ = s.late_refreshes;
+  }
+  s.publish_errors = c.publish_errors.load() + c.state_queue_full.load();
+  s.step_compute_us_max = ch_.counters.step_us_max.exchange(0);
+  s.mvc = c.mvc.load();
+  const std::string error = ch_.last_error.get();
+  s.last_error = msgs::borrow(error);
+  if (!status_writer_.write(s)) ch_.counters.publish_errors.fetch_add(1);
+}
+
+void StatePublisher::log_mode_change(int mode) {
+  if (mode == last_mode_) return;
+  if (last_mode_ >= 0) {
+    static const char* kNames[] = {"waiting for EMG", "running", "emg-stale", "paused"};
+    spdlog::info("[{}] {} -> {}", name_, kNames[last_mode_], kNames[mode]);
+  }
+  last_mode_ = mode;
+}
+
+void StatePublisher::run() {
+  int64_t last_status = monotonic_ns();
+  int64_t next_status = last_status;
+  bool draining = true;
+  while (draining) {
+    // After stop, one more pass sends what the step loop left.
+    draining = !ch_.stop.load();
+    const uint32_t ticket = ch_.publish_bell.ticket();
+    publish_queues();
+    const int mode = ch_.counters.mode.load();
+    const int64_t now = monotonic_ns();
+    if (mode != last_mode_ || now >= next_status) {
+      log_mode_change(mode);
+      publish_status(now - last_status);
+      last_status = now;
+      next_status = now + status_period_ns_;
+    }
+    if (draining) ch_.publish_bell.wait(ticket, std::min<int64_t>(next_status - now, kMaxSleepNs));
+  }
+}
+
+}  // namespace myofem::daemon

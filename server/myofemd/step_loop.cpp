@@ -1,0 +1,211 @@
+#include "step_loop.hpp"
+
+#include <cstdio>
+#include <cstring>
+
+#include "realtime.hpp"
+
+namespace myofem::daemon {
+namespace {
+
+// Longest sleep while paused (commands and stop are looked at between).
+constexpr int64_t kPausedSleepNs = 50'000'000;
+
+}  // namespace
+
+StepLoop::StepLoop(MuscleSimulator& sim, const Surface& surface, const EmgFilterParams& emg,
+                   const StepLoopSettings& s, HostChannels& channels, Doorbell* refresh_bell)
+    : sim_(sim),
+      surface_(surface),
+      chain_(emg, s.sample_rate_hz),
+      strain_map_(std::make_unique<SurfaceStrainMap>(sim.model().mesh(), surface, sim.fibers())),
+      ch_(channels),
+      refresh_bell_(refresh_bell),
+      timing_(sim.config().step, s.sample_rate_hz, s.stale_timeout_ns, s.max_lag_ns),
+      mesh_every_(s.mesh_every) {}
+
+void StepLoop::reply(const CommandSlot& c, bool ok, const char* message) {
+  ReplySlot* r = ch_.replies.begin_push();
+  if (r == nullptr) return;  // 32 replies unpublished: the client times out and retries
+  r->id = c.id;
+  r->ok = ok;
+  std::memcpy(r->client, c.client, sizeof r->client);
+  std::snprintf(r->message, sizeof r->message, "%s", message);
+  ch_.replies.end_push();
+  ch_.publish_bell.ring();
+}
+
+void StepLoop::set_mode(RunMode mode) {
+  timing_.set_mode(mode);
+  ch_.counters.mode.store(static_cast<int>(mode), std::memory_order_relaxed);
+  ch_.publish_bell.ring();
+}
+
+void StepLoop::drop_current() {
+  if (cur_ != nullptr) ch_.emg.pop();
+  cur_ = nullptr;
+}
+
+void StepLoop::emit_mesh() {
+  MeshSlot* m = ch_.mesh.begin_push();
+  if (m == nullptr) return;  // the publisher has not sent the last frames: viewers get the latest
+  const Eigen::Matrix3Xd& x = sim_.state().x;
+  for (size_t v = 0; v < surface_.node_of_vertex.size(); ++v) {
+    const int node = surface_.node_of_vertex[v];
+    for (int i = 0; i < 3; ++i) m->positions[3 * v + i] = static_cast<float>(x(i, node));
+  }
+  strain_map_->fill(sim_.fibers(), m->strain.data());
+  m->seq = mesh_seq_++;
+  m->sim_time_ns = std::llround(sim_.outputs().time * 1e9);
+  ch_.mesh.end_push();
+}
+
+void StepLoop::take_step(double u, int64_t arrival_ns, int64_t source_time_ns) {
+  HostCounters& counters = ch_.counters;
+  const int64_t start = monotonic_ns();
+  const MuscleOutputs& o = sim_.step(u);
+  const double compute_us = static_cast<double>(monotonic_ns() - start) * 1e-3;
+  if (sim_.preconditioner_refresh_pending()) refresh_bell_->ring();
+
+  counters.steps.fetch_add(1, std::memory_order_relaxed);
+  if (!o.report.ok) counters.simulation_resets.fetch_add(1, std::memory_order_relaxed);
+  // Raise the maximum by compare-exchange: a load then a store loses this step when the status
+  // publisher clears the maximum in between (it compared with the old maximum). Lock-free.
+  double max_us = counters.step_us_max.load(std::memory_order_relaxed);
+  while (compute_us > max_us && !counters.step_us_max.compare_exchange_weak(
+                                    max_us, compute_us, std::memory_order_relaxed)) {
+  }
+  const MuscleSimulator::PreconditionerCounts pc = sim_.preconditioner_counts();
+  counters.refreshes.store(static_cast<uint64_t>(pc.refreshes), std::memory_order_relaxed);
+  counters.late_refreshes.store(static_cast<uint64_t>(pc.late_swaps), std::memory_order_relaxed);
+  const int64_t sim_ns = std::llround(o.time * 1e9);
+  counters.sim_time_ns.store(sim_ns, std::memory_order_relaxed);
+
+  if (StateSlot* s = ch_.states.begin_push()) {
+    msgs::MuscleState& m = s->msg;
+    m.seq = state_seq_++;
+    m.sim_time_ns = sim_ns;
+    m.source_time_ns = source_time_ns;
+    m.excitation = o.excitation;
+    m.activation = o.activation;
+    m.force_n = o.force;
+    for (int i = 0; i < 3; ++i) m.force_vector_n[i] = o.force_vector[i];
+    m.contractile_force_n = o.contractile_force;
+    m.ce_strain_mean = o.fibers.strain_mean;
+    m.ce_strain_min = o.fibers.strain_min;
+    m.ce_strain_max = o.fibers.strain_max;
+    m.ce_strain_rate_mean = o.fibers.strain_rate_mean;
+    m.volume_ratio = o.volume_ratio;
+    m.cg_iterations = static_cast<uint32_t>(o.report.solve.iterations);
+    m.step_ok = o.report.ok;
+    m.step_compute_us = compute_us;
+    m.latency_us = 0;  // set by the publisher
+    s->arrival_ns = arrival_ns;
+    ch_.states.end_push();
+  } else {
+    counters.state_queue_full.fetch_add(1, std::memory_order_relaxed);
+  }
+  if (++steps_since_mesh_ >= mesh_every_) {
+    steps_since_mesh_ = 0;
+    emit_mesh();
+  }
+  ch_.publish_bell.ring();
+}
+
+void StepLoop::skip_steps(long steps) {
+  sim_.skip(steps);
+  ch_.counters.deadline_misses.fetch_add(static_cast<uint64_t>(steps), std::memory_order_relaxed);
+}
+
+void StepLoop::run_commands() {
+  while (CommandSlot* c = ch_.commands.front()) {
+    switch (c->kind) {
+      case myofem_msg_dds__RESET:
+        sim_.reset();
+        chain_.reset();
+        drop_current();
+        set_mode(RunMode::kWaiting);
+        reply(*c, true, "reset to rest; the next EMG frame starts a new timeline");
+        break;
+      case myofem_msg_dds__SET_MVC:
+        chain_.set_mvc(c->value);  // > 0: checked on reception
+        ch_.counters.mvc.store(c->value, std::memory_order_relaxed);
+        reply(*c, true, "MVC set");
+        break;
+      case myofem_msg_dds__PAUSE:
+        set_mode(RunMode::kPaused);
+        reply(*c, true, "paused: EMG is discarded until resume");
+        break;
+      case myofem_msg_dds__RESUME:
+        if (timing_.mode() == RunMode::kPaused) set_mode(RunMode::kWaiting);
+        reply(*c, true, "resumed: the next EMG frame starts a new timeline");
+        break;
+      case myofem_msg_dds__ACTIVATION_OVERRIDE:
+        sim_.set_activation_override(c->value);
+        reply(*c, true, c->value < 0 ? "activation follows the EMG" : "activation overridden");
+        break;
+    }
+    ch_.commands.pop();
+  }
+}
+
+bool StepLoop::feed_samples() {
+  while (!timing_.step_due()) {
+    if (cur_ == nullptr) {
+      cur_ = ch_.emg.front();
+      if (cur_ == nullptr) return false;
+      pos_ = 0;
+      fill_ = cur_->fill;
+      const RunMode before = timing_.mode();
+      if (timing_.begin_frame(cur_->restart, cur_->t0_ns, cur_->arrival_ns)) {
+        u_ = 0;
+        fill_ = 0;
+        chain_.reset();
+        if (before != RunMode::kStream) set_mode(RunMode::kStream);
+      }
+    }
+    if (fill_ > 0) {
+      u_ = chain_.step(0.0);
+      --fill_;
+    } else if (pos_ < cur_->count) {
+      u_ = chain_.step(cur_->samples[pos_++]);
+    } else {
+      drop_current();
+      continue;
+    }
+    timing_.sample_fed(cur_->arrival_ns);
+  }
+  return true;
+}
+
+void StepLoop::run() {
+  while (!ch_.stop.load(std::memory_order_relaxed)) {
+    const uint32_t ticket = ch_.step_bell.ticket();
+    run_commands();
+    if (timing_.mode() == RunMode::kPaused) {
+      drop_current();
+      while (ch_.emg.front() != nullptr) ch_.emg.pop();
+      ch_.step_bell.wait(ticket, kPausedSleepNs);
+      continue;
+    }
+    if (feed_samples()) {
+      const StepTiming::StreamStep s = timing_.take_stream_step(monotonic_ns(), ch_.emg.size());
+      if (s.skip)
+        skip_steps(1);
+      else
+        take_step(u_, s.arrival_ns, s.source_ns);
+      continue;
+    }
+    const int64_t now = monotonic_ns();
+    const StepTiming::WallStep w = timing_.wall_clock(now);
+    if (w.went_stale) set_mode(RunMode::kStale);
+    if (w.due) {
+      if (w.skipped > 0) skip_steps(w.skipped);
+      take_step(0.0, 0, wall_ns());
+      continue;
+    }
+    ch_.step_bell.wait(ticket, timing_.wait_timeout_ns(now));
+  }
+}
+
+}  // namespace myofem::daemon

@@ -1,0 +1,81 @@
+#include "step_timing.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/emg_step_schedule.hpp"
+
+namespace myofem::daemon {
+namespace {
+
+// The longest the loop sleeps without a reason to wake (it still rings on every frame).
+constexpr int64_t kMaxSleepNs = 50'000'000;
+
+}  // namespace
+
+StepTiming::StepTiming(double step_s, double sample_rate_hz, int64_t stale_timeout_ns,
+                       int64_t max_lag_ns)
+    : h_(step_s),
+      fs_(sample_rate_hz),
+      h_ns_(std::llround(step_s * 1e9)),
+      stale_timeout_ns_(stale_timeout_ns),
+      max_lag_ns_(max_lag_ns) {}
+
+bool StepTiming::begin_frame(bool restart, int64_t t0_ns, int64_t arrival_ns) {
+  last_arrival_ = arrival_ns;
+  if (!restart && mode_ == RunMode::kStream) return false;
+  // A new timeline: its first sample belongs to the next step.
+  mode_ = RunMode::kStream;
+  k_ = 0;
+  n_ = 0;
+  t0_ns_ = t0_ns;
+  return true;
+}
+
+void StepTiming::sample_fed(int64_t arrival_ns) {
+  ++n_;
+  step_arrival_ = arrival_ns;
+}
+
+bool StepTiming::step_due() const {
+  return mode_ == RunMode::kStream && !sample_due_before_step_end(n_, k_, fs_, h_);
+}
+
+StepTiming::StreamStep StepTiming::take_stream_step(int64_t now_ns, size_t frames_queued) {
+  StreamStep s;
+  s.source_ns = t0_ns_ + std::llround(static_cast<double>(k_ + 1) * h_ * 1e9);
+  s.arrival_ns = step_arrival_;
+  // Behind real time by more than max_lag: skip up to the newest frame, then step on from it.
+  if (!catching_up_ && now_ns - step_arrival_ > max_lag_ns_) catching_up_ = true;
+  if (catching_up_ && frames_queued <= 1) catching_up_ = false;
+  s.skip = catching_up_;
+  ++k_;
+  return s;
+}
+
+StepTiming::WallStep StepTiming::wall_clock(int64_t now_ns) {
+  WallStep w;
+  if (mode_ == RunMode::kStream && now_ns - last_arrival_ > stale_timeout_ns_) {
+    mode_ = RunMode::kStale;
+    wall_next_ = now_ns;
+    w.went_stale = true;
+  }
+  if (mode_ != RunMode::kStale || now_ns < wall_next_) return w;
+  if (now_ns - wall_next_ > max_lag_ns_) {
+    w.skipped = static_cast<long>((now_ns - wall_next_) / h_ns_);
+    wall_next_ += w.skipped * h_ns_;
+  }
+  w.due = true;
+  wall_next_ += h_ns_;
+  return w;
+}
+
+int64_t StepTiming::wait_timeout_ns(int64_t now_ns) const {
+  int64_t timeout = kMaxSleepNs;
+  if (mode_ == RunMode::kStream)
+    timeout = std::min(timeout, last_arrival_ + stale_timeout_ns_ - now_ns + 1);
+  if (mode_ == RunMode::kStale) timeout = std::min(timeout, wall_next_ - now_ns);
+  return timeout;
+}
+
+}  // namespace myofem::daemon
