@@ -6,6 +6,10 @@ target_compile_definitions(myofem_bench_run PRIVATE MYOFEM_SOURCE_DIR="${PROJECT
 
 add_executable(step_benchmark step_benchmark.cpp)
 target_link_libraries(step_benchmark PRIVATE myofem_bench_run myofem_runtime benchmark::benchmark)
+# Cost against mesh size (bench/scaling.sh runs the sweep).
+add_executable(scaling scaling.cpp)
+target_link_libraries(scaling PRIVATE myofem_bench_run myofem_runtime CLI11::CLI11)
+
 add_executable(kernel_benchmark kernel_benchmark.cpp)
 target_link_libraries(kernel_benchmark PRIVATE myofem_core myofem_runtime benchmark::benchmark)
 

@@ -10,12 +10,13 @@
 
 namespace myofem::bench {
 
-MuscleRun load_muscle_run(const std::string& config_path, int refine) {
+MuscleRun load_muscle_run(const std::string& config_path, int refine, double step_s) {
   const std::filesystem::path source(MYOFEM_SOURCE_DIR);
   MuscleRun run;
   const std::filesystem::path path(config_path);
   run.config = io::load_run_config((path.is_absolute() ? path : source / path).string());
   run.config.muscle.refine = refine;
+  if (step_s > 0) run.config.sim.step = step_s;
   const io::EmgRecording rec = io::read_emg((source / "data/emg/sample_emg.csv").string());
   const std::vector<double>& emg = rec.data[0];
   const double fs = rec.sample_rate_hz;

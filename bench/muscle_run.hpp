@@ -19,8 +19,9 @@ struct MuscleRun {
 };
 
 /// Loads `config_path` (relative to the source tree unless absolute) with mesh.refine set to
-/// `refine`, and the excitation of data/emg/sample_emg.csv through its EMG chain.
-MuscleRun load_muscle_run(const std::string& config_path, int refine);
+/// `refine` (and fem.step_s to `step_s` when > 0), and the excitation of
+/// data/emg/sample_emg.csv through its EMG chain.
+MuscleRun load_muscle_run(const std::string& config_path, int refine, double step_s = 0);
 
 /// Peak resident memory of this process (MB).
 double peak_rss_mb();

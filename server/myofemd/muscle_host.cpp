@@ -25,7 +25,8 @@ MuscleHost::MuscleHost(const io::MuscleHostConfig& muscle, const MuscleDefinitio
                        const io::DaemonConfig& d, const msgs::Participant& participant,
                        Doorbell* refresh_bell)
     : cfg_(muscle),
-      step_threads_(muscle.run.threads > 0 ? muscle.run.threads : StepThreads::machine_default()),
+      step_threads_(muscle.run.threads > 0 ? muscle.run.threads
+                                           : StepThreads::machine_default_beside_one()),
       sim_(definition, live_config(muscle.run.sim)),
       surface_(extract_surface(sim_.model().mesh())),
       channels_(ChannelSizes{

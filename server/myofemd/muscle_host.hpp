@@ -8,7 +8,8 @@
 //              when to step, skip or step on the wall clock
 //   publisher  StatePublisher: queues -> DDS writers; ServerStatus_ at the status rate
 //
-// The step thread has a worker beside it (StepThreads, fem.threads) for the step's halves.
+// The step thread may have a worker beside it (StepThreads, fem.threads) for the step's halves;
+// by default only where the machine has a core left for the refresh thread as well.
 
 #include <memory>
 #include <string>

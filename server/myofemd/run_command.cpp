@@ -30,17 +30,24 @@ struct RunOptions {
 };
 
 // Refactorises the muscles' CG preconditioners beside their step loops (PcgSolver's deferred
-// refresh): the step thread rings, this thread factorises the snapshot on the other core.
+// refresh): the step thread rings, this thread factorises the snapshot on another core. At
+// normal priority: a late factor leaves the step on a stale one, whose extra CG iterations
+// cost more than the share of a core the refresh takes (measured: SCHED_IDLE made 40 of 60
+// swaps late at 2 ms steps, a 0.15 s lag instead pushed the p99 latency from 9 to 66 ms).
 class RefreshWorker {
  public:
-  explicit RefreshWorker(std::vector<std::unique_ptr<daemon::MuscleHost>>* hosts)
-      : hosts_(hosts), thread_([this] { loop(); }) {}
+  explicit RefreshWorker(std::vector<std::unique_ptr<daemon::MuscleHost>>* hosts) : hosts_(hosts) {}
   ~RefreshWorker() {
     stop_ = true;
     bell_.ring();
-    thread_.join();
+    if (thread_.joinable()) thread_.join();
   }
   daemon::Doorbell* bell() { return &bell_; }
+  /// Starts the thread, once every host is built: it reads the list (before, it ran from the
+  /// start and could read the vector while it grew).
+  void start() {
+    thread_ = std::thread([this] { loop(); });
+  }
 
  private:
   void loop() {
@@ -104,6 +111,7 @@ int run_daemon(const RunOptions& o) {
                                              msgs::QosProfile::kLatchedMany);
   if (!info_writer.write(info)) throw msgs::DdsError("publishing rt/myofem/muscles", -1);
 
+  refresh.start();
   for (auto& h : hosts)
     for (const std::string& w : h->start(cfg.realtime)) spdlog::warn("{}", w);
   if (cfg.realtime) {

@@ -8,9 +8,10 @@
 namespace myofem {
 namespace {
 
-// How long an idle worker spins before it sleeps on a futex: a step's parallel parts come
-// tens of microseconds apart, so it stays awake within a step and sleeps between steps.
-constexpr auto kSpinBeforeSleep = std::chrono::microseconds(50);
+// How long an idle worker spins before it sleeps on a futex. Short: the caller never waits for
+// a sleeping worker (it claims the tasks itself), and a spinning worker takes the core from
+// the daemon's refresh thread (50 us: 1.11 ms per paper-muscle step; 5 us: 1.03 ms).
+constexpr auto kSpinBeforeSleep = std::chrono::microseconds(5);
 // Pause instructions between two clock reads while spinning.
 constexpr int kPausesPerClockRead = 64;
 
@@ -50,6 +51,10 @@ StepThreads::~StepThreads() {
 int StepThreads::machine_default() {
   const unsigned hw = std::thread::hardware_concurrency();
   return hw >= 2 ? 2 : 1;
+}
+
+int StepThreads::machine_default_beside_one() {
+  return std::thread::hardware_concurrency() >= 3 ? 2 : 1;
 }
 
 void StepThreads::run(int count, TaskRef task) {

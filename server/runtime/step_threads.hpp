@@ -26,8 +26,11 @@ class StepThreads final : public ParallelTasks {
   /// waiting for the worker's last task (the wait is one task at most). Does not allocate.
   void run(int count, TaskRef task) override;
 
-  /// What `fem.threads` defaults to: the machine's hardware threads, at most 2.
+  /// What `fem.threads` defaults to offline: the machine's hardware threads, at most 2.
   static int machine_default();
+  /// The same for a host that keeps one core for another busy thread (the daemon's
+  /// preconditioner refresh): 2 only where the machine has 3 or more.
+  static int machine_default_beside_one();
 
  private:
   void work();
