@@ -42,6 +42,8 @@ void PcgSolver::prepare(const BlockSparseMatrix& A, SolveReport* report) {
   if (stale_) {
     report->refactored = true;
     ++inline_refactors_;
+    // Never into the pinned factor (reset() returns to it), nor into one a refresh fills.
+    if (active_ == pinned_) active_ = free_factor();
     if (!active().factorize(A)) report->ok = false;
     stale_ = false;
     if (options_.refresh_lag_solves > 0 && !spare_allocated_) {
@@ -174,6 +176,13 @@ void PcgSolver::swap_in_refresh(SolveReport* report) {
 int PcgSolver::spare() const {
   for (int i = 0; i < 3; ++i)
     if (i != active_ && i != pinned_) return i;
+  return 0;  // unreachable: three factors, two excluded at most
+}
+
+int PcgSolver::free_factor() const {
+  const bool in_flight = refresh_.load(std::memory_order_acquire) != kIdle;
+  for (int i = 0; i < 3; ++i)
+    if (i != pinned_ && !(in_flight && i == refresh_target_)) return i;
   return 0;  // unreachable: three factors, two excluded at most
 }
 

@@ -72,6 +72,7 @@ class PcgSolver final : public LinearSolver {
   void swap_in_refresh(SolveReport* report);
   CholmodFactor& active() { return factors_[active_]; }
   int spare() const;
+  int free_factor() const;  // neither pinned nor the target of a refresh in flight
 
   // The active one and, with deferred refresh, a spare and a pinned one (pin_preconditioner).
   CholmodFactor factors_[3];

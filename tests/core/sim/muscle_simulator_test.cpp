@@ -111,6 +111,23 @@ TEST(MuscleSimulator, DeferredRefreshOnAnotherThreadGivesTheSameTrajectoryBitFor
   for (int k = 0; k < 300; ++k) ASSERT_EQ(drive(inline_sim, k).force, first_forces[k]) << k;
 }
 
+// A solve that does not converge on the old factor refactors inline; right after reset() the
+// active factor is the pinned rest-state one, which that refactorisation must leave alone, or
+// every run after the next reset() would start from another factor.
+TEST(MuscleSimulator, AnInlineRefactorisationLeavesThePinnedRestFactorAlone) {
+  SimulatorConfig few_iterations;
+  few_iterations.pcg.max_iterations = 2;  // onsets need more: their solves refactor inline
+  MuscleSimulator sim(make_paper_definition(), few_iterations);
+  const auto run = [&] {
+    std::vector<double> forces;
+    for (int k = 0; k < 150; ++k) forces.push_back(sim.step(k < 75 ? 1.0 : 0.0).force);
+    return forces;
+  };
+  const std::vector<double> first = run();
+  sim.reset();
+  EXPECT_EQ(run(), first);
+}
+
 // When the refresh thread is late, the step does not wait: it keeps the old factor (CG takes
 // more iterations to the same tolerance), counts the swap as late, and takes the new factor at
 // the first step after it is ready.
