@@ -65,6 +65,7 @@ void CholmodFactor::analyze(const BlockSparseMatrix& A) {
   std::memcpy(matrix_->i, rowind.data(), rowind.size() * sizeof(int));
   std::memset(matrix_->x, 0, rowind.size() * sizeof(double));
   cholmod_free_factor(&factor_, common_);
+  single_analysed_ = false;
   factor_ = analyze_two_way(level_set_parts(A));
   if (!factor_) throw std::runtime_error("cholmod_analyze failed");
   for (auto* d : {&rhs_, &sol_, &work_y_, &work_e_}) cholmod_free_dense(d, common_);
@@ -78,6 +79,7 @@ cholmod_factor* CholmodFactor::analyze_two_way(const std::vector<int>& block_par
   // the one with the fewest factor entries. On the paper mesh: natural, 0.87M entries against
   // 0.85M for the best unconstrained ordering (also natural, a chain no thread can split).
   cholmod_factor* best = nullptr;
+  double best_entries = 0;
   for (const int ordering : {CHOLMOD_NATURAL, CHOLMOD_AMD, CHOLMOD_METIS}) {
     common_->method[0].ordering = ordering;
     cholmod_factor* unconstrained = cholmod_analyze(matrix_, common_);
@@ -88,10 +90,10 @@ cholmod_factor* CholmodFactor::analyze_two_way(const std::vector<int>& block_par
     common_->method[0].ordering = CHOLMOD_GIVEN;
     cholmod_factor* candidate = cholmod_analyze_p(matrix_, perm.data(), nullptr, 0, common_);
     if (!candidate) continue;
-    if (!best || common_->lnz < best_entries_) {
+    if (!best || common_->lnz < best_entries) {
       cholmod_free_factor(&best, common_);
       best = candidate;
-      best_entries_ = common_->lnz;
+      best_entries = common_->lnz;
     } else {
       cholmod_free_factor(&candidate, common_);
     }
@@ -119,7 +121,13 @@ void CholmodFactor::solve(const double* b, double* x) {
 
 void CholmodFactor::solve_single(const double* b, double* x, ParallelTasks& tasks) {
   if (!single_current_) {
-    single_.load(factor_);  // once per factorisation
+    // Once per factorisation; the structure and its split once per analysis.
+    if (single_analysed_) {
+      single_.load_values(factor_);
+    } else {
+      single_.load(factor_);
+      single_analysed_ = single_.loaded();
+    }
     single_current_ = true;
   }
   if (!single_.loaded()) {

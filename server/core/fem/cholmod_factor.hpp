@@ -44,16 +44,16 @@ class CholmodFactor {
   cholmod_factor_struct* analyze_two_way(const std::vector<int>& block_parts);
 
   cholmod_common_struct* common_;
-  double best_entries_ = 0;
   cholmod_sparse_struct* matrix_ = nullptr;
   cholmod_factor_struct* factor_ = nullptr;
   cholmod_dense_struct* rhs_ = nullptr;
   cholmod_dense_struct* sol_ = nullptr;
   cholmod_dense_struct* work_y_ = nullptr;
   cholmod_dense_struct* work_e_ = nullptr;
-  std::vector<int> value_of_entry_;
+  std::vector<int> value_of_entry_;  // CSC entry -> index into BlockSparseMatrix::values()
   SupernodalSolve single_;
-  bool single_current_ = false;  // CSC entry -> index into BlockSparseMatrix::values()
+  bool single_current_ = false;   // the float copy holds the last factorisation
+  bool single_analysed_ = false;  // ... or at least its structure, of the current analysis
 };
 
 }  // namespace myofem

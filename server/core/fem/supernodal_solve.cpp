@@ -7,34 +7,18 @@
 namespace myofem {
 
 bool SupernodalSolve::load(const cholmod_factor* L) {
-  if (L == nullptr || !L->is_super || !L->is_ll || L->xtype != CHOLMOD_REAL) {
-    n_ = 0;
-    return false;
-  }
+  n_ = 0;
+  if (L == nullptr || !L->is_super || !L->is_ll || L->xtype != CHOLMOD_REAL) return false;
   const int ns = static_cast<int>(L->nsuper);
   const int* super = static_cast<const int*>(L->super);
   const int* pi = static_cast<const int*>(L->pi);
   const int* px = static_cast<const int*>(L->px);
-  const int* rows = static_cast<const int*>(L->s);
-  const int* perm = static_cast<const int*>(L->Perm);
-  const double* x = static_cast<const double*>(L->x);
-  // A refactorisation of the same analysis: the structure and the split stay, the values are
-  // copied into storage of the same size (no allocation in the step loop).
-  const bool same_structure =
-      n_ == static_cast<int>(L->n) && static_cast<int>(super_.size()) == ns + 1 &&
-      std::equal(super_.begin(), super_.end(), super) && std::equal(pi_.begin(), pi_.end(), pi) &&
-      std::equal(px_.begin(), px_.end(), px) && std::equal(perm_.begin(), perm_.end(), perm) &&
-      std::equal(rows_.begin(), rows_.end(), rows);
-  if (same_structure) {
-    std::copy(x, x + px[ns], values_.begin());
-    return true;
-  }
-  n_ = 0;
   super_.assign(super, super + ns + 1);
   pi_.assign(pi, pi + ns + 1);
   px_.assign(px, px + ns + 1);
-  rows_.assign(rows, rows + pi[ns]);
-  perm_.assign(perm, perm + L->n);
+  rows_.assign(static_cast<const int*>(L->s), static_cast<const int*>(L->s) + pi[ns]);
+  perm_.assign(static_cast<const int*>(L->Perm), static_cast<const int*>(L->Perm) + L->n);
+  const double* x = static_cast<const double*>(L->x);
   values_.assign(x, x + px[ns]);
   n_ = static_cast<int>(L->n);
   split_tree();
@@ -46,6 +30,20 @@ bool SupernodalSolve::load(const cholmod_factor* L) {
     top_updates_[g].assign(n_ - top_column_, 0.0f);
   }
   return true;
+}
+
+void SupernodalSolve::load_values(const cholmod_factor* L) {
+  const double* x = static_cast<const double*>(L->x);
+  std::copy(x, x + values_.size(), values_.begin());
+}
+
+SupernodalSolve::Supernode SupernodalSolve::supernode(int s) const {
+  const int first = super_[s];
+  return {.first_column = first,
+          .columns = super_[s + 1] - first,
+          .rows = pi_[s + 1] - pi_[s],
+          .row_index = rows_.data() + pi_[s],
+          .values = values_.data() + px_[s]};
 }
 
 void SupernodalSolve::split_tree() {
@@ -116,11 +114,11 @@ void SupernodalSolve::split_tree() {
 
 void SupernodalSolve::forward(int s, float* __restrict t, float* top_updates) const {
   float* __restrict y = y_.data();
-  const int k1 = super_[s], nc = super_[s + 1] - k1;
-  const int nr = pi_[s + 1] - pi_[s];
-  const int* rows = rows_.data() + pi_[s];
-  const float* X = values_.data() + px_[s];  // column-major, leading dimension nr
-  float* ys = y + k1;
+  const Supernode sn = supernode(s);
+  const int nc = sn.columns, nr = sn.rows;
+  const int* rows = sn.row_index;
+  const float* X = sn.values;  // column-major, leading dimension nr
+  float* ys = y + sn.first_column;
   // Dense lower-triangular block, then the rows below it into t.
   for (int j = 0; j < nc; ++j) {
     const float* col = X + j * nr;
@@ -156,11 +154,11 @@ void SupernodalSolve::forward(int s, float* __restrict t, float* top_updates) co
 
 void SupernodalSolve::backward(int s, float* __restrict t) const {
   float* __restrict y = y_.data();
-  const int k1 = super_[s], nc = super_[s + 1] - k1;
-  const int nr = pi_[s + 1] - pi_[s];
-  const int* rows = rows_.data() + pi_[s];
-  const float* X = values_.data() + px_[s];
-  float* ys = y + k1;
+  const Supernode sn = supernode(s);
+  const int nc = sn.columns, nr = sn.rows;
+  const int* rows = sn.row_index;
+  const float* X = sn.values;
+  float* ys = y + sn.first_column;
   const int below = nr - nc;
   for (int i = 0; i < below; ++i) t[i] = y[rows[nc + i]];
   // ys -= X_below^T t, four dot products per pass over t (independent accumulators).

@@ -27,6 +27,9 @@ class SupernodalSolve {
   /// Copies the numeric factor L (L L^T = P A P^T) of a supernodal CHOLMOD factor.
   /// Returns false (and keeps nothing) if the factor is not supernodal LL^T.
   bool load(const cholmod_factor_struct* L);
+  /// Copies the values of a refactorisation of the factor last loaded (the same analysis:
+  /// structure and split stay). Does not allocate. @pre load(L') succeeded for L's analysis.
+  void load_values(const cholmod_factor_struct* L);
   /// x = A^-1 b through the float factor (b, x of size n, may not alias); the subtrees as two
   /// `tasks`.
   void solve(const double* b, double* x, ParallelTasks& tasks = inline_tasks()) const;
@@ -38,6 +41,14 @@ class SupernodalSolve {
 
  private:
   void split_tree();
+  // One supernode: its columns [first_column, first_column + columns), its `rows` row indices
+  // (the triangle's, then those below) and its values, column-major with leading dimension rows.
+  struct Supernode {
+    int first_column, columns, rows;
+    const int* row_index;
+    const float* values;
+  };
+  Supernode supernode(int s) const;
   // One supernode's forward step: its triangle, then its updates of the rows below, those at or
   // past top_column_ into `top_updates` (nullptr: into y).
   void forward(int s, float* work, float* top_updates) const;
