@@ -86,7 +86,11 @@ void StepThreads::run_claimed(std::uint32_t generation) {
 }
 
 void StepThreads::work() {
-  std::uint32_t seen = posted_.load(std::memory_order_acquire);
+  // Generation 0, the one before any job, not posted_'s value when this thread starts: a
+  // thread that starts late may find jobs and even the destructor's stop posted, and must not
+  // then wait for a change that has already happened (the destructor's join hung so, in
+  // StepThreads.RunsEveryTaskExactlyOnceJobAfterJob, whose caller ran all 20000 jobs alone).
+  std::uint32_t seen = 0;
   while (true) {
     auto spin_until = std::chrono::steady_clock::now() + kSpinBeforeSleep;
     std::uint32_t now = seen;
