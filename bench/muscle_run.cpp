@@ -10,13 +10,20 @@
 
 namespace myofem::bench {
 
-MuscleRun load_muscle_run(const std::string& config_path, int refine, double step_s) {
+MuscleRun load_muscle_run(const std::string& config_path, int refine, double step_s,
+                          const MuscleOverrides& overrides) {
   const std::filesystem::path source(MYOFEM_SOURCE_DIR);
   MuscleRun run;
   const std::filesystem::path path(config_path);
   run.config = io::load_run_config((path.is_absolute() ? path : source / path).string());
   run.config.muscle.refine = refine;
   if (step_s > 0) run.config.sim.step = step_s;
+  PcgOptions& pcg = run.config.sim.pcg;
+  if (!overrides.solver.empty()) run.config.sim.solver = solver_kind_from_string(overrides.solver);
+  if (overrides.refresh_iterations > 0) pcg.refresh_iterations = overrides.refresh_iterations;
+  if (overrides.amg_strength >= 0) pcg.amg.strength = overrides.amg_strength;
+  if (overrides.amg_hops > 0) pcg.amg.hops = overrides.amg_hops;
+  if (overrides.amg_smooth) pcg.amg.smooth = true;
   const io::EmgRecording rec = io::read_emg((source / "data/emg/sample_emg.csv").string());
   const std::vector<double>& emg = rec.data[0];
   const double fs = rec.sample_rate_hz;

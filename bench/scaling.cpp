@@ -4,7 +4,8 @@
 // --header, the header first); bench/scaling.sh runs refine 1, 2 and 4 into one file.
 //
 //   build/bench/scaling --refine 2 [--step 0.01] [--seconds 4] [--threads 2] [--header]
-//                       [--config config/paper.yaml]
+//                       [--config config/paper.yaml] [--solver pcg-amg] [--refresh-iterations N]
+//                       [--amg-strength 0.3] [--amg-hops 2] [--amg-smooth]
 
 #include <CLI/CLI.hpp>
 
@@ -31,10 +32,26 @@ int main(int argc, char** argv) {
   app.add_flag("--header", header, "Print the CSV header first");
   app.add_option("--config", config, "Simulation config (relative to the source tree)")
       ->capture_default_str();
+  std::string solver;
+  int refresh_iterations = 0;
+  app.add_option("--solver", solver, "Override fem.solver (pcg-factor, pcg-amg, ...)");
+  double amg_strength = -1;
+  bool amg_smooth = false;
+  app.add_option("--amg-strength", amg_strength, "pcg-amg: aggregation strength threshold");
+  int amg_hops = 0;
+  app.add_option("--amg-hops", amg_hops, "pcg-amg: an aggregate's reach in strong connections");
+  app.add_flag("--amg-smooth", amg_smooth, "pcg-amg: smoothed aggregation");
+  app.add_option("--refresh-iterations", refresh_iterations,
+                 "Override fem.refresh_iterations (refresh past this many CG iterations)");
   CLI11_PARSE(app, argc, argv);
 
   const auto t0 = std::chrono::steady_clock::now();
-  bench::MuscleRun run = bench::load_muscle_run(config, refine, step_s);
+  bench::MuscleOverrides overrides{.solver = solver,
+                                   .refresh_iterations = refresh_iterations,
+                                   .amg_strength = amg_strength,
+                                   .amg_hops = amg_hops,
+                                   .amg_smooth = amg_smooth};
+  bench::MuscleRun run = bench::load_muscle_run(config, refine, step_s, overrides);
   StepThreads pool(threads);
   MuscleSimulator& sim = *run.simulator;
   sim.set_tasks(pool);
@@ -62,12 +79,12 @@ int main(int argc, char** argv) {
     std::printf(
         "refine,tets,free_dofs,threads,step_s,steps,startup_s,ms_per_step_mean,ms_per_step_median,"
         "steps_per_s,cg_iterations_per_step,refreshes_per_s,peak_rss_mb,peak_force_n,"
-        "failed_steps\n");
-  std::printf("%d,%d,%d,%d,%g,%ld,%.2f,%.3f,%.3f,%.1f,%.2f,%.2f,%.0f,%.1f,%ld\n", refine,
+        "failed_steps,solver\n");
+  std::printf("%d,%d,%d,%d,%g,%ld,%.2f,%.3f,%.3f,%.1f,%.2f,%.2f,%.0f,%.1f,%ld,%s\n", refine,
               sim.model().element_count(), sim.model().free_dof_count(), pool.threads(), step_s,
               steps, startup_s, total_ms / steps, sorted[steps / 2], 1e3 * steps / total_ms,
               iterations / steps,
               (sim.preconditioner_counts().refreshes - refreshes_before) / (steps * step_s),
-              bench::peak_rss_mb(), peak_force, failed);
+              bench::peak_rss_mb(), peak_force, failed, to_string(run.config.sim.solver).c_str());
   return failed == 0 ? 0 : 1;
 }

@@ -35,6 +35,7 @@ myofem_test(fem_tests
   core/fem/bar_test.cpp
   core/fem/implicit_euler_test.cpp
   core/fem/linear_solver_test.cpp
+  core/fem/two_level_test.cpp
   core/fem/two_thread_step_test.cpp
   runtime/step_threads_test.cpp)
 target_link_libraries(fem_tests PRIVATE myofem_runtime)

@@ -26,6 +26,8 @@ add_library(myofem_fem
   fem/cholmod_factor.cpp
   fem/recycling_allocator.cpp
   fem/supernodal_solve.cpp
+  fem/rigid_body_aggregation.cpp
+  fem/two_level_cycle.cpp
   fem/cholmod_solver.cpp
   fem/pcg_solver.cpp
   fem/linear_solver.cpp

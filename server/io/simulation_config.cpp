@@ -60,8 +60,8 @@ RunConfig load_run_config(const std::string& path) {
     }
   }
   if (fem && fem["solver"])
-    sim.solver = solver_kind_from_string(
-        r.choice(fem, "solver", "fem", "pcg-factor", {"cholmod", "pcg-factor", "pcg-jacobi"}));
+    sim.solver = solver_kind_from_string(r.choice(
+        fem, "solver", "fem", "pcg-factor", {"cholmod", "pcg-factor", "pcg-jacobi", "pcg-amg"}));
   r.integer(fem, "newton_iterations", "fem", &sim.stepper.newton_iterations);
   r.integer(fem, "refresh_iterations", "fem", &sim.pcg.refresh_iterations);
   r.number(fem, "refresh_lag_s", "fem", &sim.refresh_lag_s);

@@ -97,7 +97,7 @@ void add_contract_command(CLI::App& app) {
       ->check(CLI::Range(1e-5, 0.05))
       ->capture_default_str();
   c->add_option("--refine", opt->refine, "Mesh refinement factor")->check(CLI::Range(1, 8));
-  c->add_option("--solver", opt->solver, "cholmod, pcg-jacobi or pcg-factor")
+  c->add_option("--solver", opt->solver, "cholmod, pcg-jacobi, pcg-factor or pcg-amg")
       ->capture_default_str();
   c->callback([opt] { run_contract(*opt); });
 }

@@ -184,4 +184,10 @@ void FemModel::add_element_mass_times(int e, const Eigen::Matrix<double, 3, 4>& 
   }
 }
 
+Eigen::Matrix3Xd FemModel::free_rest_positions() const {
+  Eigen::Matrix3Xd x(3, static_cast<Eigen::Index>(free_nodes_.size()));
+  for (size_t I = 0; I < free_nodes_.size(); ++I) x.col(I) = mesh_.rest.col(free_nodes_[I]);
+  return x;
+}
+
 }  // namespace myofem

@@ -78,6 +78,8 @@ class FemModel {
   const std::vector<int>& fixed_nodes() const { return fixed_nodes_; }
   int free_index(int node) const { return free_index_[node]; }
   const std::vector<int>& free_nodes() const { return free_nodes_; }
+  /// Rest positions (m) of the free nodes in free-index order: one per system block row.
+  Eigen::Matrix3Xd free_rest_positions() const;
   int free_dof_count() const { return 3 * static_cast<int>(free_nodes_.size()); }
   /// Position of `node` in fixed_nodes(), or -1.
   int fixed_slot(int node) const { return fixed_slot_[node]; }

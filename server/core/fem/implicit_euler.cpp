@@ -27,6 +27,7 @@ ImplicitEulerStepper::ImplicitEulerStepper(const FemModel& model,
   w_.setZero(3, n);
   reactions_.setZero(3, static_cast<int>(model.fixed_nodes().size()));
   field_forces_.setZero(3, n);
+  solver_->set_node_positions(model.free_rest_positions());
   solver_->analyze(model.pattern());
 }
 

@@ -12,6 +12,9 @@ std::unique_ptr<LinearSolver> make_linear_solver(SolverKind kind, const PcgOptio
   if (options.max_iterations < 1) throw std::invalid_argument("solver.max_iterations must be >= 1");
   if (options.refresh_iterations < 1)
     throw std::invalid_argument("solver.refresh_iterations must be >= 1");
+  if (!(options.amg.strength >= 0) || options.amg.hops < 1 || !(options.amg.refresh_growth >= 1))
+    throw std::invalid_argument(
+        "pcg-amg: strength must be >= 0, hops >= 1 and refresh_growth >= 1");
   switch (kind) {
     case SolverKind::kCholmod:
       return std::make_unique<CholmodSolver>();
@@ -19,6 +22,8 @@ std::unique_ptr<LinearSolver> make_linear_solver(SolverKind kind, const PcgOptio
       return std::make_unique<PcgSolver>(Preconditioner::kBlockJacobi, options);
     case SolverKind::kPcgFactor:
       return std::make_unique<PcgSolver>(Preconditioner::kFactor, options);
+    case SolverKind::kPcgAmg:
+      return std::make_unique<PcgSolver>(Preconditioner::kTwoLevel, options);
   }
   throw std::invalid_argument("unknown solver kind");
 }
@@ -31,16 +36,19 @@ std::string to_string(SolverKind kind) {
       return "pcg-jacobi";
     case SolverKind::kPcgFactor:
       return "pcg-factor";
+    case SolverKind::kPcgAmg:
+      return "pcg-amg";
   }
   return "?";
 }
 
 SolverKind solver_kind_from_string(const std::string& name) {
-  for (SolverKind k : {SolverKind::kCholmod, SolverKind::kPcgJacobi, SolverKind::kPcgFactor}) {
+  for (SolverKind k : {SolverKind::kCholmod, SolverKind::kPcgJacobi, SolverKind::kPcgFactor,
+                       SolverKind::kPcgAmg}) {
     if (to_string(k) == name) return k;
   }
   throw std::invalid_argument("unknown solver '" + name +
-                              "': accepted are cholmod, pcg-jacobi, pcg-factor");
+                              "': accepted are cholmod, pcg-jacobi, pcg-factor, pcg-amg");
 }
 
 }  // namespace myofem

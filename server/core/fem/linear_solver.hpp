@@ -5,6 +5,8 @@
 #include <memory>
 #include <string>
 
+#include <Eigen/Core>
+
 #include "fem/block_sparse_matrix.hpp"
 #include "fem/parallel_tasks.hpp"
 
@@ -34,6 +36,10 @@ class LinearSolver {
   /// Threads for the solve's parallel parts (default: the caller's alone); the result is the
   /// same bits whatever `tasks` has. @pre `tasks` outlives the solver.
   virtual void set_tasks(ParallelTasks& tasks) { (void)tasks; }
+  /// The rest position (m) of each block row's node, one column per block row, for solvers
+  /// that build a coarse space from the geometry (pcg-amg); others ignore it. Call before
+  /// analyze().
+  virtual void set_node_positions(const Eigen::Matrix3Xd& positions) { (void)positions; }
 };
 
 enum class SolverKind {
@@ -41,6 +47,33 @@ enum class SolverKind {
   kPcgJacobi,  ///< CG with 3x3 block-Jacobi preconditioner
   kPcgFactor,  ///< CG preconditioned by a CHOLMOD factor of an earlier matrix, refreshed
                ///< when the iteration count says it has gone stale
+  kPcgAmg,     ///< CG preconditioned by a two-level cycle (Gauss-Seidel and a rigid-body
+               ///< aggregation coarse space, its factor refreshed like pcg-factor's)
+};
+
+/// The two-level preconditioner's coarse space (pcg-amg; rigid_body_aggregation.hpp). The
+/// defaults are the best measured on the paper muscle and its refine-2 mesh at 10 ms steps
+/// with fibers (bench/scaling --solver pcg-amg, README Performance).
+struct TwoLevelOptions {
+  /// Aggregate along the connections with ||A_IJ|| > strength sqrt(||A_II|| ||A_JJ||) (0:
+  /// all): the tendons' flat elements couple far more strongly across their thickness than
+  /// along the muscle, and aggregates blind to that leave CG at 74 iterations per step (at
+  /// 0.2: 26).
+  double strength = 0.3;
+  /// A root's aggregate reaches this many strong connections: 2 makes the coarse level about
+  /// 5 times smaller (refine 2: 351 -> 192 MB, 135 -> 75 ms per step) for a few more
+  /// iterations.
+  int hops = 2;
+  /// Smooth the prolongation (smoothed aggregation): at strength 0.2, 26 -> 24 iterations
+  /// but a coarse matrix coupling aggregates three apart, its factor larger than the fine
+  /// level's.
+  bool smooth = false;
+  /// Ask for a refreshed coarse factor once a solve needs more than this many times the
+  /// iterations of the first solve with the current one (and more than refresh_iterations).
+  /// The smoother follows the matrix every step, so a stale coarse factor costs little
+  /// (refine 1, 2 s of the recording: 25.7 CG iterations per step never refreshed, 23.1
+  /// refreshed past 3): only a drift this large is worth a refactorisation.
+  double refresh_growth = 2.0;
 };
 
 /// Settings of the iterative solvers.
@@ -61,12 +94,14 @@ struct PcgOptions {
   /// thread factorises): the step keeps the old factor and swaps the new one in at the first
   /// solve after it is ready, counting the swap as late (the run then differs from offline).
   bool refresh_never_waits = false;
+  /// pcg-amg's coarse space.
+  TwoLevelOptions amg{};
 };
 
 /// Builds a solver. @throws std::invalid_argument for non-positive tolerance or iteration limits.
 std::unique_ptr<LinearSolver> make_linear_solver(SolverKind kind, const PcgOptions& options = {});
 
-/// "cholmod", "pcg-jacobi", "pcg-factor".
+/// "cholmod", "pcg-jacobi", "pcg-factor", "pcg-amg".
 std::string to_string(SolverKind kind);
 /// Inverse of to_string. @throws std::invalid_argument listing the accepted names.
 SolverKind solver_kind_from_string(const std::string& name);

@@ -10,7 +10,15 @@ PcgSolver::PcgSolver(Preconditioner preconditioner, const PcgOptions& options)
     : kind_(preconditioner), options_(options) {}
 
 std::string PcgSolver::name() const {
-  return kind_ == Preconditioner::kFactor ? "pcg-factor" : "pcg-jacobi";
+  switch (kind_) {
+    case Preconditioner::kFactor:
+      return "pcg-factor";
+    case Preconditioner::kTwoLevel:
+      return "pcg-amg";
+    case Preconditioner::kBlockJacobi:
+      break;
+  }
+  return "pcg-jacobi";
 }
 
 void PcgSolver::analyze(const BlockSparseMatrix& A) {
@@ -20,21 +28,31 @@ void PcgSolver::analyze(const BlockSparseMatrix& A) {
   p_.resize(n);
   ap_.resize(n);
   block_inverse_.resize(A.block_rows());
-  if (kind_ == Preconditioner::kFactor) {
-    active().analyze(A);
-    if (options_.refresh_lag_solves > 0) {
-      for (int i = 0; i < 3; ++i)
-        if (i != active_) factors_[i].analyze(A);
-      snapshot_ = std::make_unique<BlockSparseMatrix>(A);
-    }
+  if (uses_factor()) {
+    if (kind_ == Preconditioner::kTwoLevel)
+      cycle_.analyze(A, positions_);  // its coarse pattern, to analyse, comes with A's values
+    else
+      analyze_factors(A);
+    if (options_.refresh_lag_solves > 0) snapshot_ = std::make_unique<BlockSparseMatrix>(A);
   }
   refresh_.store(kIdle, std::memory_order_release);
   stale_ = true;
 }
 
+void PcgSolver::analyze_factors(const BlockSparseMatrix& A) {
+  active().analyze(A);
+  if (options_.refresh_lag_solves > 0)
+    for (int i = 0; i < 3; ++i)
+      if (i != active_) factors_[i].analyze(A);
+}
+
 void PcgSolver::prepare(const BlockSparseMatrix& A, SolveReport* report) {
   if (kind_ == Preconditioner::kBlockJacobi) {
     for (int I = 0; I < A.block_rows(); ++I) block_inverse_[I] = A.block(A.diagonal(I)).inverse();
+    return;
+  }
+  if (kind_ == Preconditioner::kTwoLevel && !cycle_.update_smoother(A)) {
+    report->ok = false;
     return;
   }
   if (refresh_.load(std::memory_order_acquire) != kIdle && solves_ >= swap_at_)
@@ -44,7 +62,15 @@ void PcgSolver::prepare(const BlockSparseMatrix& A, SolveReport* report) {
     ++inline_refactors_;
     // Never into the pinned factor (reset() returns to it), nor into one a refresh fills.
     if (active_ == pinned_) active_ = free_factor();
-    if (!active().factorize(A)) report->ok = false;
+    // The first factorisation builds the two-level coarse space, once (before any refresh
+    // thread can read it: a refresh is only requested after a solve).
+    if (kind_ == Preconditioner::kTwoLevel && !cycle_.built()) {
+      cycle_.build(A, options_.amg);
+      coarse_step_ = cycle_.coarse_space().coarse_pattern();
+      coarse_refresh_ = coarse_step_;
+      analyze_factors(coarse_step_);
+    }
+    if (!factorize_into(active_, A, coarse_step_)) report->ok = false;
     stale_ = false;
     if (options_.refresh_lag_solves > 0 && !spare_allocated_) {
       // The spare's first factorisation allocates its numeric storage: do it here, at start-up,
@@ -53,16 +79,26 @@ void PcgSolver::prepare(const BlockSparseMatrix& A, SolveReport* report) {
       spare_allocated_ = true;
       r_.setZero();
       for (int i = 0; i < 3; ++i) {
-        if (i == active_ || !factors_[i].factorize(A)) continue;
+        if (i == active_ || !factorize_into(i, A, coarse_step_)) continue;
         factors_[i].solve_single(r_.data(), z_.data());
       }
     }
   }
 }
 
-void PcgSolver::apply_preconditioner(const double* r, double* z) {
+bool PcgSolver::factorize_into(int target, const BlockSparseMatrix& A, BlockSparseMatrix& coarse) {
+  if (kind_ != Preconditioner::kTwoLevel) return factors_[target].factorize(A);
+  cycle_.coarse_space().galerkin(A, &coarse);
+  return factors_[target].factorize(coarse);
+}
+
+void PcgSolver::apply_preconditioner(const BlockSparseMatrix& A, const double* r, double* z) {
   if (kind_ == Preconditioner::kFactor) {
     active().solve_single(r, z, *tasks_);
+    return;
+  }
+  if (kind_ == Preconditioner::kTwoLevel) {
+    cycle_.apply(A, active(), r, z, *tasks_);
     return;
   }
   for (size_t I = 0; I < block_inverse_.size(); ++I) {
@@ -85,7 +121,7 @@ int PcgSolver::iterate(const BlockSparseMatrix& A, const Eigen::Map<const Eigen:
   double rn = r_.norm();
   int it = 0;
   if (rn > stop) {
-    apply_preconditioner(r_.data(), z_.data());
+    apply_preconditioner(A, r_.data(), z_.data());
     p_ = z_;
     double rz = r_.dot(z_);
     while (it < options_.max_iterations) {
@@ -96,7 +132,7 @@ int PcgSolver::iterate(const BlockSparseMatrix& A, const Eigen::Map<const Eigen:
       ++it;
       rn = r_.norm();
       if (rn <= stop) break;
-      apply_preconditioner(r_.data(), z_.data());
+      apply_preconditioner(A, r_.data(), z_.data());
       const double rz_next = r_.dot(z_);
       p_ = z_ + (rz_next / rz) * p_;
       rz = rz_next;
@@ -115,15 +151,16 @@ SolveReport PcgSolver::solve(const BlockSparseMatrix& A, const double* b, double
   prepare(A, &report);
   if (!report.ok) return report;
   report.iterations = iterate(A, bv, xv, &report.relative_residual);
-  if (report.relative_residual > options_.tolerance && kind_ == Preconditioner::kFactor &&
-      !report.refactored) {
+  if (report.relative_residual > options_.tolerance && uses_factor() && !report.refactored) {
     // The preconditioner went stale mid-run: refresh it and finish from where CG stopped.
     stale_ = true;
     prepare(A, &report);
     if (!report.ok) return report;
     report.iterations += iterate(A, bv, xv, &report.relative_residual);
   }
-  if (kind_ == Preconditioner::kFactor && report.iterations > options_.refresh_iterations) {
+  if (kind_ == Preconditioner::kTwoLevel && (report.refactored || baseline_iterations_ < 0))
+    baseline_iterations_ = report.iterations;
+  if (uses_factor() && report.iterations > refresh_threshold()) {
     if (options_.refresh_lag_solves <= 0) {
       stale_ = true;
     } else if (refresh_.load(std::memory_order_acquire) == kIdle) {
@@ -144,7 +181,7 @@ bool PcgSolver::factorize_pending() {
   if (!refresh_.compare_exchange_strong(expected, kWorking, std::memory_order_acq_rel))
     return false;
   // The target was chosen with the request; it is this thread's until it publishes it.
-  const bool ok = factors_[refresh_target_].factorize(*snapshot_);
+  const bool ok = factorize_into(refresh_target_, *snapshot_, coarse_refresh_);
   refresh_.store(ok ? kReady : kIdle, std::memory_order_release);
   return true;
 }
@@ -173,6 +210,12 @@ void PcgSolver::swap_in_refresh(SolveReport* report) {
   refresh_.store(kIdle, std::memory_order_release);
 }
 
+int PcgSolver::refresh_threshold() const {
+  if (kind_ != Preconditioner::kTwoLevel) return options_.refresh_iterations;
+  return std::max(options_.refresh_iterations,
+                  static_cast<int>(options_.amg.refresh_growth * baseline_iterations_));
+}
+
 int PcgSolver::spare() const {
   for (int i = 0; i < 3; ++i)
     if (i != active_ && i != pinned_) return i;
@@ -187,8 +230,7 @@ int PcgSolver::free_factor() const {
 }
 
 void PcgSolver::pin_preconditioner() {
-  if (kind_ == Preconditioner::kFactor && options_.refresh_lag_solves > 0 && !stale_)
-    pinned_ = active_;
+  if (uses_factor() && options_.refresh_lag_solves > 0 && !stale_) pinned_ = active_;
 }
 
 void PcgSolver::reset() {
@@ -200,6 +242,7 @@ void PcgSolver::reset() {
   }
   swap_late_ = false;
   solves_ = swap_at_ = 0;
+  baseline_iterations_ = -1;
   if (pinned_ >= 0) {
     active_ = pinned_;
     stale_ = false;

@@ -9,6 +9,7 @@
 
 #include "fem/cholmod_factor.hpp"
 #include "fem/linear_solver.hpp"
+#include "fem/two_level_cycle.hpp"
 
 namespace myofem {
 
@@ -16,6 +17,9 @@ namespace myofem {
 enum class Preconditioner {
   kBlockJacobi,  ///< inverse of each node's 3x3 diagonal block
   kFactor,       ///< CHOLMOD factor of an earlier matrix, refreshed when CG slows down
+  /// Two-level: Gauss-Seidel on the current matrix around a rigid-body aggregation coarse space
+  /// whose Galerkin matrix's factor is refreshed as kFactor's is (two_level_cycle.hpp).
+  kTwoLevel,
 };
 
 class PcgSolver final : public LinearSolver {
@@ -25,6 +29,7 @@ class PcgSolver final : public LinearSolver {
   SolveReport solve(const BlockSparseMatrix& A, const double* b, double* x) override;
   std::string name() const override;
   void set_tasks(ParallelTasks& tasks) override { tasks_ = &tasks; }
+  void set_node_positions(const Eigen::Matrix3Xd& positions) override { positions_ = positions; }
 
   /// Forces a refactorisation of the kFactor preconditioner on the next solve.
   void invalidate_preconditioner() { stale_ = true; }
@@ -61,7 +66,17 @@ class PcgSolver final : public LinearSolver {
 
  private:
   void prepare(const BlockSparseMatrix& A, SolveReport* report);
-  void apply_preconditioner(const double* r, double* z);
+  /// Symbolic analysis of the factors (the active one, and the refresh's with a lag) for A.
+  void analyze_factors(const BlockSparseMatrix& A);
+  void apply_preconditioner(const BlockSparseMatrix& A, const double* r, double* z);
+  /// Factorises what the preconditioner keeps of `A` into factors_[target]: A itself, or
+  /// (kTwoLevel) its Galerkin matrix, formed in `coarse` (the calling thread's own).
+  bool factorize_into(int target, const BlockSparseMatrix& A, BlockSparseMatrix& coarse);
+  bool uses_factor() const { return kind_ != Preconditioner::kBlockJacobi; }
+  /// Iterations past which a solve asks for a fresh factor: PcgOptions::refresh_iterations,
+  /// and for kTwoLevel at least TwoLevelOptions::refresh_growth times those of the first solve
+  /// with the current factor.
+  int refresh_threshold() const;
   /// One CG run from x; returns iterations, sets *rel to the final relative residual.
   int iterate(const BlockSparseMatrix& A, const Eigen::Map<const Eigen::VectorXd>& b,
               Eigen::Map<Eigen::VectorXd>& x, double* rel);
@@ -85,8 +100,12 @@ class PcgSolver final : public LinearSolver {
   long solves_ = 0, swap_at_ = 0;
   long deferred_swaps_ = 0, inline_refactors_ = 0, late_swaps_ = 0;
   bool swap_late_ = false;        // the due swap was late: take the factor once it is ready
+  int baseline_iterations_ = -1;  // kTwoLevel: the first solve's with this factor (-1: none)
   bool discard_refresh_ = false;  // reset() during a refresh: drop its factor when it is done
   std::vector<Eigen::Matrix3d> block_inverse_;
+  Eigen::Matrix3Xd positions_;  // kTwoLevel: the block rows' rest positions (m)
+  TwoLevelCycle cycle_;
+  BlockSparseMatrix coarse_step_, coarse_refresh_;  // Galerkin matrices: solving, refresh thread
   Eigen::VectorXd r_, z_, p_, ap_;
   ParallelTasks* tasks_ = &inline_tasks();
 };

@@ -13,6 +13,7 @@ StaticSolver::StaticSolver(const FemModel& model, std::unique_ptr<LinearSolver> 
   rhs_.setZero(model.free_dof_count());
   dx_.setZero(model.free_dof_count());
   reactions_.setZero(3, static_cast<int>(model.fixed_nodes().size()));
+  solver_->set_node_positions(model.free_rest_positions());
   solver_->analyze(model.pattern());
 }
 

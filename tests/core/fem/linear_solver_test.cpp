@@ -50,8 +50,10 @@ TEST(LinearSolver, AllSolversAgreeWithinTheirTolerances) {
     direct->solve(A, sys.b.data(), exact.data());
     ASSERT_LT((dense * exact - sys.b).norm(), 1e-12 * sys.b.norm());
   }
-  for (SolverKind kind : {SolverKind::kCholmod, SolverKind::kPcgFactor, SolverKind::kPcgJacobi}) {
+  for (SolverKind kind : {SolverKind::kCholmod, SolverKind::kPcgFactor, SolverKind::kPcgJacobi,
+                          SolverKind::kPcgAmg}) {
     auto solver = make_linear_solver(kind, {.tolerance = 1e-10, .max_iterations = 20000});
+    solver->set_node_positions(sys.p.model->free_rest_positions());
     solver->analyze(A);
     Eigen::VectorXd x = Eigen::VectorXd::Zero(A.rows());
     const SolveReport r = solver->solve(A, sys.b.data(), x.data());
@@ -94,7 +96,8 @@ TEST(LinearSolver, SinglePrecisionFactorSolveApproximatesTheDoubleSolve) {
 }
 
 TEST(LinearSolver, NamesRoundTripAndUnknownNamesAreRejected) {
-  for (SolverKind k : {SolverKind::kCholmod, SolverKind::kPcgJacobi, SolverKind::kPcgFactor})
+  for (SolverKind k :
+       {SolverKind::kCholmod, SolverKind::kPcgJacobi, SolverKind::kPcgFactor, SolverKind::kPcgAmg})
     EXPECT_EQ(solver_kind_from_string(to_string(k)), k);
   try {
     solver_kind_from_string("lu");
@@ -104,13 +107,18 @@ TEST(LinearSolver, NamesRoundTripAndUnknownNamesAreRejected) {
               std::string::npos);
   }
   EXPECT_THROW(make_linear_solver(SolverKind::kPcgJacobi, {.tolerance = 0}), std::invalid_argument);
+  EXPECT_THROW(make_linear_solver(SolverKind::kPcgAmg, {.amg = {.hops = 0}}),
+               std::invalid_argument);
+  EXPECT_THROW(make_linear_solver(SolverKind::kPcgAmg, {.amg = {.refresh_growth = 0.5}}),
+               std::invalid_argument);
 }
 
 TEST(LinearSolver, CholmodAndPcgGiveTheSameStep) {
   // One full implicit step of the paper muscle under contraction with each solver at the
   // default tolerance: the resulting states agree to the accuracy the tolerance implies.
   std::vector<Eigen::Matrix3Xd> results;
-  for (SolverKind kind : {SolverKind::kCholmod, SolverKind::kPcgFactor, SolverKind::kPcgJacobi}) {
+  for (SolverKind kind : {SolverKind::kCholmod, SolverKind::kPcgFactor, SolverKind::kPcgJacobi,
+                          SolverKind::kPcgAmg}) {
     PaperMuscle p = make_paper_muscle();
     ImplicitEulerStepper stepper(*p.model, make_linear_solver(kind, {.max_iterations = 20000}));
     FemState s = FemState::at_rest(*p.model);
@@ -126,6 +134,37 @@ TEST(LinearSolver, CholmodAndPcgGiveTheSameStep) {
   ASSERT_GT(scale, 0);
   EXPECT_LT((results[1] - results[0]).norm(), 1e-4 * scale);
   EXPECT_LT((results[2] - results[0]).norm(), 1e-4 * scale);
+  EXPECT_LT((results[3] - results[0]).norm(), 1e-4 * scale);
+}
+
+TEST(LinearSolver, TwoLevelNeedsTheNodePositions) {
+  PaperSystem sys;
+  auto solver = make_linear_solver(SolverKind::kPcgAmg);
+  try {
+    solver->analyze(sys.a.matrix());
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("set_node_positions"), std::string::npos) << e.what();
+  }
+}
+
+TEST(LinearSolver, TwoLevelCutsJacobisIterationsTenfold) {
+  // The paper muscle's 1 ms system from rest: the two-level cycle against block Jacobi, both
+  // to 1e-8. Measured: 1125 -> 24 iterations at 10 ms steps (bench/scaling).
+  PaperSystem sys;
+  const BlockSparseMatrix& A = sys.a.matrix();
+  int iterations[2];
+  int i = 0;
+  for (SolverKind kind : {SolverKind::kPcgJacobi, SolverKind::kPcgAmg}) {
+    auto solver = make_linear_solver(kind, {.tolerance = 1e-8, .max_iterations = 20000});
+    solver->set_node_positions(sys.p.model->free_rest_positions());
+    solver->analyze(A);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(A.rows());
+    const SolveReport r = solver->solve(A, sys.b.data(), x.data());
+    ASSERT_TRUE(r.ok) << solver->name();
+    iterations[i++] = r.iterations;
+  }
+  EXPECT_LT(10 * iterations[1], iterations[0]) << iterations[0] << " vs " << iterations[1];
 }
 
 }  // namespace

@@ -48,6 +48,11 @@ TEST(StepAllocation, ThousandStepsWithFactorPreconditionedCgAllocateNothing) {
   EXPECT_EQ(allocations_over_steps(SolverKind::kPcgFactor, 1000), 0);
 }
 
+TEST(StepAllocation, TwoLevelCgAllocatesNothing) {
+  // Its refreshes (the Galerkin product and the coarse factor) run inline here.
+  EXPECT_EQ(allocations_over_steps(SolverKind::kPcgAmg, 300), 0);
+}
+
 TEST(StepAllocation, RefactoringEveryStepAllocatesNothing) {
   EXPECT_EQ(allocations_over_steps(SolverKind::kCholmod, 20), 0);
 }
@@ -58,6 +63,20 @@ TEST(StepAllocation, MuscleSimulatorStepWithFibersAllocatesNothing) {
   test::MallocCounter counter;
   for (int k = 0; k < 300; ++k) sim.step(k % 100 < 50 ? 1.0 : 0.0);
   EXPECT_EQ(counter.count(), 0);
+}
+
+// pcg-amg through the simulator: the deferred refresh's snapshot and its Galerkin product.
+TEST(StepAllocation, MuscleSimulatorStepWithTheTwoLevelSolverAllocatesNothing) {
+  SimulatorConfig config;
+  config.solver = SolverKind::kPcgAmg;
+  config.pcg.amg.refresh_growth = 1;  // refresh whenever a solve needs more than the first
+  MuscleSimulator sim(make_paper_definition(), config);
+  for (int k = 0; k < 5; ++k) sim.step(0.5);
+  const long refreshes = sim.preconditioner_counts().refreshes;
+  test::MallocCounter counter;
+  for (int k = 0; k < 300; ++k) sim.step(k % 100 < 50 ? 1.0 : 0.0);
+  EXPECT_EQ(counter.count(), 0);
+  EXPECT_GT(sim.preconditioner_counts().refreshes, refreshes);  // the refresh path ran
 }
 
 // Two threads: neither the caller nor the worker touches the heap in a step.

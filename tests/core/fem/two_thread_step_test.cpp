@@ -110,8 +110,8 @@ TEST(TwoThreadStep, FloatFactorSolveSplitsAndGivesTheSameBitsOnTwoThreads) {
   EXPECT_LT((ax - b).norm(), 1e-9 * b.norm());
 }
 
-TEST(TwoThreadStep, MuscleWithFibersStepsTheSameBitsOnOneThreadAndTwo) {
-  MuscleSimulator one(make_paper_definition(), {}), two(make_paper_definition(), {});
+void expect_same_bits_on_one_thread_and_two(const SimulatorConfig& config) {
+  MuscleSimulator one(make_paper_definition(), config), two(make_paper_definition(), config);
   StepThreads threads(2);
   two.set_tasks(threads);
   for (int k = 0; k < 400; ++k) {
@@ -125,6 +125,18 @@ TEST(TwoThreadStep, MuscleWithFibersStepsTheSameBitsOnOneThreadAndTwo) {
   EXPECT_EQ(one.state().x, two.state().x);
   EXPECT_EQ(one.state().v, two.state().v);
   EXPECT_GT(one.outputs().force, 0.0);
+  EXPECT_GT(one.preconditioner_counts().refreshes, 1);  // refreshed after the first factor
+}
+
+TEST(TwoThreadStep, MuscleWithFibersStepsTheSameBitsOnOneThreadAndTwo) {
+  expect_same_bits_on_one_thread_and_two({});
+}
+
+TEST(TwoThreadStep, TwoLevelSolverStepsTheSameBitsOnOneThreadAndTwo) {
+  SimulatorConfig config;
+  config.solver = SolverKind::kPcgAmg;
+  config.pcg.amg.refresh_growth = 1;  // its coarse factor refreshed too
+  expect_same_bits_on_one_thread_and_two(config);
 }
 
 }  // namespace
