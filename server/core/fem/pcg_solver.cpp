@@ -66,9 +66,9 @@ void PcgSolver::prepare(const BlockSparseMatrix& A, SolveReport* report) {
     // thread can read it: a refresh is only requested after a solve).
     if (kind_ == Preconditioner::kTwoLevel && !cycle_.built()) {
       cycle_.build(A, options_.amg);
-      coarse_step_ = cycle_.coarse_space().coarse_pattern();
-      coarse_refresh_ = coarse_step_;
-      analyze_factors(coarse_step_);
+      for (CoarseScratch* c : {&coarse_step_, &coarse_refresh_})
+        *c = {cycle_.coarse_space().coarse_pattern(), cycle_.coarse_space().make_workspace()};
+      analyze_factors(coarse_step_.matrix);
     }
     if (!factorize_into(active_, A, coarse_step_)) report->ok = false;
     stale_ = false;
@@ -86,10 +86,10 @@ void PcgSolver::prepare(const BlockSparseMatrix& A, SolveReport* report) {
   }
 }
 
-bool PcgSolver::factorize_into(int target, const BlockSparseMatrix& A, BlockSparseMatrix& coarse) {
+bool PcgSolver::factorize_into(int target, const BlockSparseMatrix& A, CoarseScratch& scratch) {
   if (kind_ != Preconditioner::kTwoLevel) return factors_[target].factorize(A);
-  cycle_.coarse_space().galerkin(A, &coarse);
-  return factors_[target].factorize(coarse);
+  cycle_.coarse_space().galerkin(A, &scratch.matrix, scratch.work);
+  return factors_[target].factorize(scratch.matrix);
 }
 
 void PcgSolver::apply_preconditioner(const BlockSparseMatrix& A, const double* r, double* z) {

@@ -69,9 +69,15 @@ class PcgSolver final : public LinearSolver {
   /// Symbolic analysis of the factors (the active one, and the refresh's with a lag) for A.
   void analyze_factors(const BlockSparseMatrix& A);
   void apply_preconditioner(const BlockSparseMatrix& A, const double* r, double* z);
+  /// kTwoLevel: where one thread forms Galerkin matrices (the solving thread and the
+  /// refresh thread each have one).
+  struct CoarseScratch {
+    BlockSparseMatrix matrix;
+    RigidBodyAggregation::Workspace work;
+  };
   /// Factorises what the preconditioner keeps of `A` into factors_[target]: A itself, or
-  /// (kTwoLevel) its Galerkin matrix, formed in `coarse` (the calling thread's own).
-  bool factorize_into(int target, const BlockSparseMatrix& A, BlockSparseMatrix& coarse);
+  /// (kTwoLevel) its Galerkin matrix, formed in `scratch` (the calling thread's own).
+  bool factorize_into(int target, const BlockSparseMatrix& A, CoarseScratch& scratch);
   bool uses_factor() const { return kind_ != Preconditioner::kBlockJacobi; }
   /// Iterations past which a solve asks for a fresh factor: PcgOptions::refresh_iterations,
   /// and for kTwoLevel at least TwoLevelOptions::refresh_growth times those of the first solve
@@ -105,7 +111,7 @@ class PcgSolver final : public LinearSolver {
   std::vector<Eigen::Matrix3d> block_inverse_;
   Eigen::Matrix3Xd positions_;  // kTwoLevel: the block rows' rest positions (m)
   TwoLevelCycle cycle_;
-  BlockSparseMatrix coarse_step_, coarse_refresh_;  // Galerkin matrices: solving, refresh thread
+  CoarseScratch coarse_step_, coarse_refresh_;  // the solving thread's, the refresh thread's
   Eigen::VectorXd r_, z_, p_, ap_;
   ParallelTasks* tasks_ = &inline_tasks();
 };

@@ -240,13 +240,17 @@ void RigidBodyAggregation::build_patterns(const BlockSparseMatrix& pattern,
               2 * a + p <= 2 * b + q ? coarse_pattern_.find(2 * a + p, 2 * b + q) : -1;
     }
   }
-  coarse_.assign(coarse_column_.size(), Block66::Zero());
-  row_product_.assign(count, Block36::Zero());
-  row_slot_.assign(count, -1);
-  row_touched_.assign(count, 0);
   power_x_.setZero(pattern.rows());
   power_y_.setZero(pattern.rows());
   diagonal_inverse_.assign(n, Eigen::Matrix3d::Identity());
+}
+
+RigidBodyAggregation::Workspace RigidBodyAggregation::make_workspace() const {
+  const int count = aggregate_count();
+  return {.coarse = std::vector<Block66>(coarse_column_.size(), Block66::Zero()),
+          .row = std::vector<Block36>(count, Block36::Zero()),
+          .slot = std::vector<int>(count, -1),
+          .touched = std::vector<int>(count, 0)};
 }
 
 int RigidBodyAggregation::coarse_index(int a, int b) const {
@@ -318,22 +322,23 @@ void RigidBodyAggregation::smooth(const BlockSparseMatrix& A) {
   smoothed_ = true;
 }
 
-void RigidBodyAggregation::galerkin(const BlockSparseMatrix& A, BlockSparseMatrix* Ac) const {
-  for (Block66& c : coarse_) c.setZero();
+void RigidBodyAggregation::galerkin(const BlockSparseMatrix& A, BlockSparseMatrix* Ac,
+                                    Workspace& work) const {
+  for (Block66& c : work.coarse) c.setZero();
   const auto& rs = A.row_start();
   const auto& col = A.columns();
   int touched = 0;
-  // Row I of A P, gathered by aggregate into row_product_ (row_slot_: where, -1 if untouched).
+  // Row I of A P, gathered by aggregate into work.row (work.slot: where, -1 if untouched).
   auto gather = [&](const Eigen::Matrix3d& a_il, int L) {
     for (int e = p_start_[L]; e < p_start_[L + 1]; ++e) {
       const int b = p_aggregate_[e];
-      int& slot = row_slot_[b];
+      int& slot = work.slot[b];
       if (slot < 0) {
         slot = touched;
-        row_touched_[touched++] = b;
-        row_product_[slot].setZero();
+        work.touched[touched++] = b;
+        work.row[slot].setZero();
       }
-      row_product_[slot].noalias() += a_il * p_block_[e];
+      work.row[slot].noalias() += a_il * p_block_[e];
     }
   };
   for (int I = 0; I < A.block_rows(); ++I) {
@@ -344,18 +349,18 @@ void RigidBodyAggregation::galerkin(const BlockSparseMatrix& A, BlockSparseMatri
     for (int e = p_start_[I]; e < p_start_[I + 1]; ++e) {
       const int a = p_aggregate_[e];
       for (int t = 0; t < touched; ++t) {
-        const int b = row_touched_[t];
+        const int b = work.touched[t];
         if (a <= b)
-          coarse_[coarse_index(a, b)].noalias() += p_block_[e].transpose() * row_product_[t];
+          work.coarse[coarse_index(a, b)].noalias() += p_block_[e].transpose() * work.row[t];
       }
     }
-    for (int t = 0; t < touched; ++t) row_slot_[row_touched_[t]] = -1;
+    for (int t = 0; t < touched; ++t) work.slot[work.touched[t]] = -1;
   }
   for (size_t e = 0; e < coarse_blocks_.size(); ++e) {
     for (int p = 0; p < 2; ++p)
       for (int q = 0; q < 2; ++q)
         if (coarse_blocks_[e][2 * p + q] >= 0)
-          Ac->block(coarse_blocks_[e][2 * p + q]) = coarse_[e].block<3, 3>(3 * p, 3 * q);
+          Ac->block(coarse_blocks_[e][2 * p + q]) = work.coarse[e].block<3, 3>(3 * p, 3 * q);
   }
 }
 

@@ -53,9 +53,20 @@ class RigidBodyAggregation {
   void smooth(const BlockSparseMatrix& A);
   bool smoothed() const { return smoothed_; }
 
-  /// Ac = P^T A P for A of the fine pattern's values. Does not allocate.
-  /// @pre Ac has coarse_pattern()'s pattern.
-  void galerkin(const BlockSparseMatrix& A, BlockSparseMatrix* Ac) const;
+  /// What one thread's galerkin() works in: each thread that forms coarse matrices (the
+  /// solving one, a refresh thread) has its own.
+  struct Workspace {
+    std::vector<Eigen::Matrix<double, 6, 6>> coarse;  // Ac by aggregate pair
+    std::vector<Eigen::Matrix<double, 3, 6>> row;     // (A P) of one fine row, by aggregate
+    std::vector<int> slot, touched;                   // where in `row` an aggregate is (-1)
+  };
+  /// A workspace sized for this coarse space. Allocates.
+  Workspace make_workspace() const;
+
+  /// Ac = P^T A P for A of the fine pattern's values. Does not allocate; threads may call it
+  /// at once, each with its own `work` and `Ac`.
+  /// @pre Ac has coarse_pattern()'s pattern; `work` from make_workspace().
+  void galerkin(const BlockSparseMatrix& A, BlockSparseMatrix* Ac, Workspace& work) const;
   /// rc = P^T r (rc of size 6 x aggregate_count()). Does not allocate.
   void restrict_to(const double* r, double* rc) const;
   /// x += P ec. Does not allocate.
@@ -89,10 +100,7 @@ class RigidBodyAggregation {
   std::vector<std::array<int, 4>> coarse_blocks_;
   BlockSparseMatrix coarse_pattern_;
   bool smoothable_ = true, smoothed_ = false;
-  // Workspaces of galerkin() (mutable: it is logically const) and smooth().
-  mutable std::vector<Block66> coarse_;
-  mutable std::vector<Block36> row_product_;  // (A P) of one fine row, by aggregate
-  mutable std::vector<int> row_slot_, row_touched_;
+  // smooth()'s workspaces.
   Eigen::VectorXd power_x_, power_y_;
   std::vector<Eigen::Matrix3d> diagonal_inverse_;
 };

@@ -62,7 +62,8 @@ TEST(RigidBodyAggregation, GalerkinMatrixIsPTransposeAP) {
     if (smoothed) c.smooth(m.A());
     const Eigen::MatrixXd P = dense_prolongation(c, m.A().rows());
     BlockSparseMatrix Ac = c.coarse_pattern();
-    c.galerkin(m.A(), &Ac);
+    auto work = c.make_workspace();
+    c.galerkin(m.A(), &Ac, work);
     const Eigen::MatrixXd ref = P.transpose() * m.A().to_dense() * P;
     EXPECT_LT((Ac.to_dense() - ref).norm(), 1e-12 * ref.norm()) << "smoothed " << smoothed;
     // Restriction is P^T.
@@ -93,7 +94,8 @@ TEST(TwoLevelCycle, IsSymmetricPositiveDefinite) {
   cycle.analyze(m.A(), m.positions());
   cycle.build(m.A(), {.strength = 0.2, .hops = 1, .smooth = true});
   BlockSparseMatrix Ac = cycle.coarse_space().coarse_pattern();
-  cycle.coarse_space().galerkin(m.A(), &Ac);
+  auto work = cycle.coarse_space().make_workspace();
+  cycle.coarse_space().galerkin(m.A(), &Ac, work);
   CholmodFactor coarse;
   coarse.analyze(Ac);
   ASSERT_TRUE(coarse.factorize(Ac));

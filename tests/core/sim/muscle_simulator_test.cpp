@@ -73,13 +73,13 @@ TEST(MuscleSimulator, FiberJacobianKeepsFastFullContractionPhysicalAtLargeSteps)
 // second thread factorises (the daemon) or the solver does at the swap (the offline runner),
 // as long as the factor is ready in time; and after reset() a simulator repeats its first
 // steps exactly.
-TEST(MuscleSimulator, DeferredRefreshOnAnotherThreadGivesTheSameTrajectoryBitForBit) {
+void expect_deferred_refresh_on_another_thread_gives_the_same_bits(const SimulatorConfig& config) {
   const auto drive = [](MuscleSimulator& sim, int k) {
     return sim.step(k % 200 < 100 ? 0.9 : 0.05);  // bursts: the CG slows, refreshes follow
   };
-  SimulatorConfig never_waits;
+  SimulatorConfig never_waits = config;
   never_waits.pcg.refresh_never_waits = true;
-  MuscleSimulator inline_sim(make_paper_definition(), {}),
+  MuscleSimulator inline_sim(make_paper_definition(), config),
       threaded_sim(make_paper_definition(), never_waits);
   std::atomic<bool> stop{false};
   std::thread worker([&] {
@@ -109,6 +109,19 @@ TEST(MuscleSimulator, DeferredRefreshOnAnotherThreadGivesTheSameTrajectoryBitFor
 
   inline_sim.reset();
   for (int k = 0; k < 300; ++k) ASSERT_EQ(drive(inline_sim, k).force, first_forces[k]) << k;
+}
+
+TEST(MuscleSimulator, DeferredRefreshOnAnotherThreadGivesTheSameTrajectoryBitForBit) {
+  expect_deferred_refresh_on_another_thread_gives_the_same_bits({});
+}
+
+// The two-level solver's coarse factor takes the same path (its Galerkin product formed on the
+// refresh thread, in that thread's own workspace).
+TEST(MuscleSimulator, TwoLevelDeferredRefreshOnAnotherThreadGivesTheSameTrajectoryBitForBit) {
+  SimulatorConfig config;
+  config.solver = SolverKind::kPcgAmg;
+  config.pcg.amg.refresh_growth = 1;  // refresh whenever a solve needs more than the first
+  expect_deferred_refresh_on_another_thread_gives_the_same_bits(config);
 }
 
 // A solve that does not converge on the old factor refactors inline; right after reset() the
