@@ -5,6 +5,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
+#include <filesystem>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -79,9 +81,59 @@ class YamlReader {
   std::map<std::string, int>* lines_;
 };
 
-/// Loads `path` as a YAML map. @throws std::runtime_error "FILE: cannot open", "FILE:LINE:
-/// YAML syntax: ...", or "FILE:1: the config must be a map of sections".
+/// A config larger than this is refused before it is parsed: the largest real one (a muscle
+/// with its regions and attachments inline) is a few KB, and yaml-cpp took 1.5 GB and more
+/// than 10 s over a 50 MB file before anything could look at it.
+inline constexpr std::uintmax_t kMaxConfigBytes = 1 << 20;
+/// ... and one holding more values than this (keys, scalars, aliases each counted once per
+/// use): aliases to aliases can make a small file expand without bound.
+inline constexpr long kMaxConfigValues = 100000;
+
+/// Refuses a key given twice in one map (yaml-cpp keeps both, and a lookup silently takes the
+/// first), anywhere below `node`, and more than kMaxConfigValues values in all. `where` is
+/// the node's key path ("" at the root), `seen` the values counted so far.
+/// @throws std::runtime_error "FILE:LINE: 'a.b' given twice (first at line N)" or
+///   "FILE:LINE: more than 100000 values".
+inline void refuse_duplicate_keys(const std::string& path, const YAML::Node& node,
+                                  const std::string& where, long* seen) {
+  if (++*seen > kMaxConfigValues) {
+    throw std::runtime_error(path + ":" + std::to_string(node.Mark().line + 1) + ": more than " +
+                             std::to_string(kMaxConfigValues) +
+                             " values (aliases counted at each use): not a config");
+  }
+  if (node.IsMap()) {
+    std::map<std::string, int> first_line;
+    for (const auto& kv : node) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "?";
+      const std::string key_path = where.empty() ? key : where + "." + key;
+      const int line = kv.first.Mark().line + 1;
+      const auto [first, fresh] = first_line.emplace(key, line);
+      if (!fresh) {
+        throw std::runtime_error(path + ":" + std::to_string(line) + ": '" + key_path +
+                                 "' given twice (first at line " + std::to_string(first->second) +
+                                 ")");
+      }
+      refuse_duplicate_keys(path, kv.second, key_path, seen);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i)
+      refuse_duplicate_keys(path, node[i], where + "[" + std::to_string(i) + "]", seen);
+  }
+}
+
+/// Loads `path` as a YAML map. @throws std::runtime_error "FILE: cannot open", "FILE: N bytes:
+/// larger than any config (at most 1048576)", "FILE:LINE: YAML syntax: ...", "FILE:1: the
+/// config must be a map of sections", or refuse_duplicate_keys's errors.
 inline YAML::Node load_yaml_map(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw std::runtime_error(path + ": not a regular file");
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > kMaxConfigBytes) {
+    throw std::runtime_error(path + ": " + std::to_string(bytes) +
+                             " bytes: larger than any config (at most " +
+                             std::to_string(kMaxConfigBytes) + ")");
+  }
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -92,6 +144,8 @@ inline YAML::Node load_yaml_map(const std::string& path) {
                              ": YAML syntax: " + e.msg);
   }
   if (!root.IsMap()) throw std::runtime_error(path + ":1: the config must be a map of sections");
+  long values = 0;
+  refuse_duplicate_keys(path, root, "", &values);
   return root;
 }
 

@@ -77,6 +77,10 @@ TEST(DaemonConfig, BadValuesNameFileLineAndWhatIsAccepted) {
                 .find(":2: daemon.max_lag_s"),
             std::string::npos)
       << error_of(write("r.yaml", "daemon:\n  max_lag_s: -1\n" + m + "    mvc: 1\n"));
+  const std::string key_twice = write("kt.yaml", m + "    emg_stream: t\n");
+  EXPECT_NE(error_of(key_twice).find(":5: 'muscles[0].emg_stream' given twice (first at line 4)"),
+            std::string::npos)
+      << error_of(key_twice);
   const std::string noname = write("n.yaml", "muscles:\n  - name: a/b\n    emg_stream: s\n");
   EXPECT_NE(error_of(noname).find(":2: 'muscles[0].name' = 'a/b': accepted"), std::string::npos)
       << error_of(noname);

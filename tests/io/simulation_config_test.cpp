@@ -48,6 +48,41 @@ TEST(SimulationConfig, UnknownKeysAreErrorsWithTheirLine) {
   EXPECT_NE(error_of(s).find(":3: unknown section 'fibre'"), std::string::npos) << error_of(s);
 }
 
+TEST(SimulationConfig, AKeyGivenTwiceIsRefusedWithBothLines) {
+  const std::string p = write("twice.yaml", "fem:\n  step_s: 0.001\n  step_s: 0.002\n");
+  EXPECT_NE(error_of(p).find(p + ":3: 'fem.step_s' given twice (first at line 2)"),
+            std::string::npos)
+      << error_of(p);
+  const std::string s = write("twice_section.yaml", "fem:\n  step_s: 0.001\nfem:\n  x: 1\n");
+  EXPECT_NE(error_of(s).find(":3: 'fem' given twice (first at line 1)"), std::string::npos)
+      << error_of(s);
+  // In a list of maps too (the regions).
+  const std::string r = write("twice_region.yaml", "materials:\n  - name: a\n    name: b\n");
+  EXPECT_NE(error_of(r).find(":3: 'materials[0].name' given twice (first at line 2)"),
+            std::string::npos)
+      << error_of(r);
+}
+
+TEST(SimulationConfig, AFileFarBeyondAnyConfigIsRefusedUnread) {
+  // 2 MB of comments: a valid YAML map, refused by its size alone, naming it and the cap.
+  std::string text = "fem:\n  step_s: 0.001\n";
+  while (text.size() < (2u << 20)) text += "# " + std::string(78, 'x') + "\n";
+  const std::string p = write("huge.yaml", text);
+  EXPECT_NE(error_of(p).find(p + ": " + std::to_string(text.size()) +
+                             " bytes: larger than any config (at most 1048576)"),
+            std::string::npos)
+      << error_of(p).substr(0, 200);
+  // A small file whose aliases expand past any config's values.
+  std::string laughs = "a: &a [x, x, x, x, x, x, x, x, x, x]\n";
+  for (char c = 'b'; c <= 'g'; ++c) {
+    laughs += std::string(1, c) + ": &" + c + " [";
+    for (int i = 0; i < 10; ++i) laughs += std::string(i ? ", *" : "*") + char(c - 1);
+    laughs += "]\n";
+  }
+  const std::string l = write("laughs.yaml", laughs);
+  EXPECT_NE(error_of(l).find("more than 100000 values"), std::string::npos) << error_of(l);
+}
+
 TEST(SimulationConfig, WrongTypesAreErrorsWithTheirLine) {
   const std::string p = write("type.yaml", "fiber:\n  max_isometric_force: strong\n");
   EXPECT_NE(error_of(p).find(":2: 'fiber.max_isometric_force' must be a number"), std::string::npos)
