@@ -24,6 +24,7 @@ MuscleRun load_muscle_run(const std::string& config_path, int refine, double ste
   if (overrides.amg_strength >= 0) pcg.amg.strength = overrides.amg_strength;
   if (overrides.amg_hops > 0) pcg.amg.hops = overrides.amg_hops;
   if (overrides.amg_smooth) pcg.amg.smooth = true;
+  if (overrides.amg_refresh_growth >= 0) pcg.amg.refresh_growth = overrides.amg_refresh_growth;
   const io::EmgRecording rec = io::read_emg((source / "data/emg/sample_emg.csv").string());
   const std::vector<double>& emg = rec.data[0];
   const double fs = rec.sample_rate_hz;

@@ -6,6 +6,7 @@
 //   build/bench/scaling --refine 2 [--step 0.01] [--seconds 4] [--threads 2] [--header]
 //                       [--config config/paper.yaml] [--solver pcg-amg] [--refresh-iterations N]
 //                       [--amg-strength 0.3] [--amg-hops 2] [--amg-smooth]
+//                       [--amg-refresh-growth 2]
 
 #include <CLI/CLI.hpp>
 
@@ -41,6 +42,10 @@ int main(int argc, char** argv) {
   int amg_hops = 0;
   app.add_option("--amg-hops", amg_hops, "pcg-amg: an aggregate's reach in strong connections");
   app.add_flag("--amg-smooth", amg_smooth, "pcg-amg: smoothed aggregation");
+  double amg_refresh_growth = -1;
+  app.add_option("--amg-refresh-growth", amg_refresh_growth,
+                 "pcg-amg: refresh once CG needs this many times its first count (0: past "
+                 "--refresh-iterations alone)");
   app.add_option("--refresh-iterations", refresh_iterations,
                  "Override fem.refresh_iterations (refresh past this many CG iterations)");
   CLI11_PARSE(app, argc, argv);
@@ -50,7 +55,8 @@ int main(int argc, char** argv) {
                                    .refresh_iterations = refresh_iterations,
                                    .amg_strength = amg_strength,
                                    .amg_hops = amg_hops,
-                                   .amg_smooth = amg_smooth};
+                                   .amg_smooth = amg_smooth,
+                                   .amg_refresh_growth = amg_refresh_growth};
   bench::MuscleRun run = bench::load_muscle_run(config, refine, step_s, overrides);
   StepThreads pool(threads);
   MuscleSimulator& sim = *run.simulator;

@@ -1,5 +1,7 @@
 #include "fem/block_sparse_matrix.hpp"
 
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -51,6 +53,16 @@ void BlockSparseMatrix::multiply(const double* x, double* y) const {
     y[3 * I + 1] += y1;
     y[3 * I + 2] += y2;
   }
+}
+
+bool BlockSparseMatrix::invert_diagonal_blocks(std::vector<Eigen::Matrix3d>* out) const {
+  out->resize(block_rows());
+  bool finite = true;
+  for (int I = 0; I < block_rows(); ++I) {
+    (*out)[I] = block(diagonal(I)).inverse();
+    finite = finite && (*out)[I].allFinite();
+  }
+  return finite;
 }
 
 Eigen::VectorXd BlockSparseMatrix::diagonal_entries() const {

@@ -41,6 +41,10 @@ class BlockSparseMatrix {
   /// y = A x for the full symmetric matrix. @pre x, y of size rows(), not aliased.
   void multiply(const double* x, double* y) const;
 
+  /// The inverse of each 3x3 diagonal block into `out` (resized to block_rows(): no allocation
+  /// once it has that size). @return false if one is not finite (a singular block).
+  bool invert_diagonal_blocks(std::vector<Eigen::Matrix3d>* out) const;
+
   /// The diagonal of the full matrix (size rows()).
   Eigen::VectorXd diagonal_entries() const;
 

@@ -12,9 +12,10 @@ std::unique_ptr<LinearSolver> make_linear_solver(SolverKind kind, const PcgOptio
   if (options.max_iterations < 1) throw std::invalid_argument("solver.max_iterations must be >= 1");
   if (options.refresh_iterations < 1)
     throw std::invalid_argument("solver.refresh_iterations must be >= 1");
-  if (!(options.amg.strength >= 0) || options.amg.hops < 1 || !(options.amg.refresh_growth >= 1))
+  const double growth = options.amg.refresh_growth;
+  if (!(options.amg.strength >= 0) || options.amg.hops < 1 || !(growth == 0 || growth >= 1))
     throw std::invalid_argument(
-        "pcg-amg: strength must be >= 0, hops >= 1 and refresh_growth >= 1");
+        "pcg-amg: strength must be >= 0, hops >= 1 and refresh_growth 0 or >= 1");
   switch (kind) {
     case SolverKind::kCholmod:
       return std::make_unique<CholmodSolver>();

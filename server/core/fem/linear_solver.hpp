@@ -57,22 +57,23 @@ enum class SolverKind {
 struct TwoLevelOptions {
   /// Aggregate along the connections with ||A_IJ|| > strength sqrt(||A_II|| ||A_JJ||) (0:
   /// all): the tendons' flat elements couple far more strongly across their thickness than
-  /// along the muscle, and aggregates blind to that leave CG at 74 iterations per step (at
-  /// 0.2: 26).
+  /// along the muscle, and aggregates blind to that leave CG at 94 iterations per step (at
+  /// 0.2: 26; one-hop aggregates, README Performance).
   double strength = 0.3;
-  /// A root's aggregate reaches this many strong connections: 2 makes the coarse level about
-  /// 5 times smaller (refine 2: 351 -> 192 MB, 135 -> 75 ms per step) for a few more
-  /// iterations.
+  /// A root's aggregate reaches this many strong connections: 2 makes the coarse level far
+  /// smaller (refine 2: 351 -> 192 MB, 135 -> 75 ms per step) for a few more iterations.
   int hops = 2;
-  /// Smooth the prolongation (smoothed aggregation): at strength 0.2, 26 -> 24 iterations
-  /// but a coarse matrix coupling aggregates three apart, its factor larger than the fine
-  /// level's.
+  /// Smooth the prolongation (smoothed aggregation): at strength 0.1, 54 -> 39 iterations,
+  /// but a coarse matrix coupling aggregates three apart, whose factor outgrows the fine
+  /// level's (refine 2: 871 MB).
   bool smooth = false;
   /// Ask for a refreshed coarse factor once a solve needs more than this many times the
-  /// iterations of the first solve with the current one (and more than refresh_iterations).
+  /// iterations of the first solve with the current one (and more than refresh_iterations;
+  /// 0: past refresh_iterations alone, as pcg-factor).
   /// The smoother follows the matrix every step, so a stale coarse factor costs little
-  /// (refine 1, 2 s of the recording: 25.7 CG iterations per step never refreshed, 23.1
-  /// refreshed past 3): only a drift this large is worth a refactorisation.
+  /// (refine 1, 2 s of the recording, one-hop aggregates: 25.7 CG iterations per step and no
+  /// refresh at 2; 23.1 at 0, refreshing 16.5 times a second): only a drift this large is
+  /// worth a refactorisation.
   double refresh_growth = 2.0;
 };
 

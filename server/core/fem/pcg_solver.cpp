@@ -48,7 +48,7 @@ void PcgSolver::analyze_factors(const BlockSparseMatrix& A) {
 
 void PcgSolver::prepare(const BlockSparseMatrix& A, SolveReport* report) {
   if (kind_ == Preconditioner::kBlockJacobi) {
-    for (int I = 0; I < A.block_rows(); ++I) block_inverse_[I] = A.block(A.diagonal(I)).inverse();
+    A.invert_diagonal_blocks(&block_inverse_);
     return;
   }
   if (kind_ == Preconditioner::kTwoLevel && !cycle_.update_smoother(A)) {

@@ -6,7 +6,6 @@
 #include <string>
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/LU>
 
 namespace myofem {
 namespace {
@@ -113,14 +112,13 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& d) {
 
 RigidBodyAggregation::RigidBodyAggregation(const BlockSparseMatrix& pattern,
                                            const Eigen::Matrix3Xd& positions, double strength,
-                                           int hops, bool smoothable) {
+                                           int hops, bool smooth) {
   const int n = pattern.block_rows();
   if (hops < 1) throw std::invalid_argument("RigidBodyAggregation: hops must be >= 1");
   if (positions.cols() != n) {
     throw std::invalid_argument("RigidBodyAggregation: " + std::to_string(positions.cols()) +
                                 " positions for " + std::to_string(n) + " block rows");
   }
-  smoothable_ = smoothable;
   const auto nb = neighbours(pattern, 0.0);
   int count = 0;
   {
@@ -156,7 +154,8 @@ RigidBodyAggregation::RigidBodyAggregation(const BlockSparseMatrix& pattern,
     }
   }
 
-  build_patterns(pattern, smoothable ? nb : std::vector<std::vector<int>>(n), nb);
+  build_patterns(pattern, smooth ? nb : std::vector<std::vector<int>>(n), nb);
+  if (smooth) this->smooth(pattern);
 }
 
 void RigidBodyAggregation::build_patterns(const BlockSparseMatrix& pattern,
@@ -240,9 +239,6 @@ void RigidBodyAggregation::build_patterns(const BlockSparseMatrix& pattern,
               2 * a + p <= 2 * b + q ? coarse_pattern_.find(2 * a + p, 2 * b + q) : -1;
     }
   }
-  power_x_.setZero(pattern.rows());
-  power_y_.setZero(pattern.rows());
-  diagonal_inverse_.assign(n, Eigen::Matrix3d::Identity());
 }
 
 RigidBodyAggregation::Workspace RigidBodyAggregation::make_workspace() const {
@@ -287,18 +283,18 @@ void RigidBodyAggregation::build_modes(const Eigen::Matrix3Xd& positions) {
 }
 
 void RigidBodyAggregation::smooth(const BlockSparseMatrix& A) {
-  if (!smoothable_) throw std::logic_error("RigidBodyAggregation::smooth: not built smoothable");
   const int n = A.block_rows();
-  for (int I = 0; I < n; ++I) diagonal_inverse_[I] = A.block(A.diagonal(I)).inverse();
+  std::vector<Eigen::Matrix3d> diagonal_inverse;
+  A.invert_diagonal_blocks(&diagonal_inverse);
   // lambda_max(D^-1 A) by power iteration from a fixed, non-symmetric start (deterministic).
-  for (int i = 0; i < A.rows(); ++i) power_x_[i] = 1.0 + (i % kPowerStartPeriod);
+  Eigen::VectorXd x(A.rows()), y(A.rows());
+  for (int i = 0; i < A.rows(); ++i) x[i] = 1.0 + (i % kPowerStartPeriod);
   double lambda = 1;
   for (int it = 0; it < kPowerIterations; ++it) {
-    power_x_ /= power_x_.norm();
-    A.multiply(power_x_.data(), power_y_.data());
-    for (int I = 0; I < n; ++I)
-      power_x_.segment<3>(3 * I) = diagonal_inverse_[I] * power_y_.segment<3>(3 * I);
-    lambda = power_x_.norm();
+    x /= x.norm();
+    A.multiply(x.data(), y.data());
+    for (int I = 0; I < n; ++I) x.segment<3>(3 * I) = diagonal_inverse[I] * y.segment<3>(3 * I);
+    lambda = x.norm();
   }
   const double omega = kJacobiWeight / lambda;
   const auto& rs = A.row_start();
@@ -311,7 +307,7 @@ void RigidBodyAggregation::smooth(const BlockSparseMatrix& A) {
   for (int I = 0; I < n; ++I) {
     for (int e = p_start_[I]; e < p_start_[I + 1]; ++e)
       p_block_[e] = p_aggregate_[e] == aggregate_of_[I] ? mode_[I] : Block36::Zero();
-    const Eigen::Matrix3d w = omega * diagonal_inverse_[I];
+    const Eigen::Matrix3d w = omega * diagonal_inverse[I];
     for (int k = rs[I]; k < rs[I + 1]; ++k)
       p_block_[entry(I, aggregate_of_[col[k]])] -= w * A.block(k) * mode_[col[k]];
     for (int e = lower_start_[I]; e < lower_start_[I + 1]; ++e) {
@@ -319,7 +315,6 @@ void RigidBodyAggregation::smooth(const BlockSparseMatrix& A) {
       p_block_[entry(I, aggregate_of_[J])] -= w * A.block(lower_block_[e]).transpose() * mode_[J];
     }
   }
-  smoothed_ = true;
 }
 
 void RigidBodyAggregation::galerkin(const BlockSparseMatrix& A, BlockSparseMatrix* Ac,

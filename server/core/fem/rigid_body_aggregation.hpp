@@ -1,16 +1,14 @@
 #pragma once
-// The coarse space of a two-level preconditioner for elasticity, built from the matrix graph
-// alone (so it serves any imported mesh): the nodes are grouped into aggregates (a root and its
-// neighbours, Vanek, Mandel & Brezina 1996), and each aggregate carries the six rigid-body
-// modes of its nodes (three translations, three rotations about its centroid), the near-null
-// space of an elastic solid. The tentative prolongation T maps an aggregate's 6 mode amplitudes
-// to the displacements of its nodes (a 3x6 block per node); the prolongation is T smoothed by
-// one damped Jacobi step, P = (I - omega D^-1 A) T (smoothed aggregation: without it, CG took
-// 94 iterations per step on the paper muscle, the coarse functions' jumps between aggregates
-// costing energy that no smoother removes). P has a 3x6 block for each aggregate next to a
-// node. The coarse matrix is the Galerkin product P^T A P, 6 x 6 per aggregate pair, stored as a
-// BlockSparseMatrix of 3x3 blocks (two block rows per aggregate) so the CHOLMOD factor and its
-// two-thread float solve serve it unchanged.
+// The coarse space of a two-level preconditioner for elasticity, built from the matrix alone (so
+// it serves any imported mesh): the nodes are grouped into aggregates (a root and the nodes
+// within a few strong connections of it, after Vanek, Mandel & Brezina 1996), and each
+// aggregate carries the six rigid-body modes of its nodes (three translations, three rotations
+// about its centroid), the near-null space of an elastic solid. The prolongation P maps an
+// aggregate's 6 mode amplitudes to the displacements of its nodes: T, one 3x6 block per node,
+// or optionally T smoothed by one damped Jacobi step (more blocks per node). The coarse matrix
+// is the Galerkin product P^T A P, 6 x 6 per aggregate pair, stored as a BlockSparseMatrix of
+// 3x3 blocks (two block rows per aggregate) so the CHOLMOD factor and its two-thread float
+// solve serve it unchanged.
 
 #include <array>
 #include <vector>
@@ -34,24 +32,19 @@ class RigidBodyAggregation {
   /// ||A_IJ|| > strength sqrt(||A_II|| ||A_JJ||) (Frobenius norms), which needs A's values; 0
   /// aggregates by the pattern alone. An aggregate is a root and the nodes within `hops` strong
   /// connections of it (1: its neighbours; 2: theirs too, about 5 times fewer aggregates).
-  /// `smoothable`: P gets the pattern smooth() fills (a block for each aggregate next to a node,
-  /// and a coarse matrix coupling aggregates up to three apart); without it P = T, one block
-  /// per node, the coarse matrix as sparse as the aggregates' adjacency.
+  /// `smooth`: P = (I - omega D^-1 A) T with A's values, omega = 4 / (3 lambda_max(D^-1 A))
+  /// (lambda_max by power iteration): a block for each aggregate next to a node, and a coarse
+  /// matrix coupling aggregates up to three apart; without it P = T, one block per node, the
+  /// coarse matrix as sparse as the aggregates' adjacency.
   /// @throws std::invalid_argument also for hops < 1.
   RigidBodyAggregation(const BlockSparseMatrix& pattern, const Eigen::Matrix3Xd& positions,
-                       double strength = 0.0, int hops = 1, bool smoothable = true);
+                       double strength = 0.0, int hops = 1, bool smooth = false);
 
   int aggregate_count() const { return static_cast<int>(aggregate_size_.size()); }
   /// Aggregate of block row I.
   int aggregate_of(int I) const { return aggregate_of_[I]; }
   /// The coarse matrix's pattern (2 block rows per aggregate, values zero).
   const BlockSparseMatrix& coarse_pattern() const { return coarse_pattern_; }
-
-  /// Smooths the prolongation with `A` (of the pattern given at construction; positive
-  /// definite): omega = 4 / (3 lambda_max(D^-1 A)), lambda_max by power iteration. Until this
-  /// is called, P = T. Does not allocate. @pre constructed smoothable.
-  void smooth(const BlockSparseMatrix& A);
-  bool smoothed() const { return smoothed_; }
 
   /// What one thread's galerkin() works in: each thread that forms coarse matrices (the
   /// solving one, a refresh thread) has its own.
@@ -77,6 +70,8 @@ class RigidBodyAggregation {
   using Block66 = Eigen::Matrix<double, 6, 6>;
 
   void build_modes(const Eigen::Matrix3Xd& positions);
+  /// P = (I - omega D^-1 A) T (the constructor's `smooth`). @pre P's pattern is smoothable.
+  void smooth(const BlockSparseMatrix& A);
   /// P's pattern from `neighbours` (the rows each node's P row reaches beyond its own
   /// aggregate), A P's from the full graph `full`, and the coarse pattern from both.
   void build_patterns(const BlockSparseMatrix& pattern,
@@ -99,10 +94,6 @@ class RigidBodyAggregation {
   std::vector<int> coarse_start_, coarse_column_;
   std::vector<std::array<int, 4>> coarse_blocks_;
   BlockSparseMatrix coarse_pattern_;
-  bool smoothable_ = true, smoothed_ = false;
-  // smooth()'s workspaces.
-  Eigen::VectorXd power_x_, power_y_;
-  std::vector<Eigen::Matrix3d> diagonal_inverse_;
 };
 
 }  // namespace myofem

@@ -4,8 +4,6 @@
 #include <stdexcept>
 #include <string>
 
-#include <Eigen/LU>
-
 namespace myofem {
 
 void TwoLevelCycle::analyze(const BlockSparseMatrix& A, const Eigen::Matrix3Xd& positions) {
@@ -24,21 +22,13 @@ void TwoLevelCycle::analyze(const BlockSparseMatrix& A, const Eigen::Matrix3Xd& 
 void TwoLevelCycle::build(const BlockSparseMatrix& A, const TwoLevelOptions& options) {
   coarse_space_ =
       RigidBodyAggregation(A, positions_, options.strength, options.hops, options.smooth);
-  const bool smooth = options.smooth;
-  if (smooth) coarse_space_.smooth(A);
   coarse_rhs_.setZero(coarse_space_.coarse_pattern().rows());
   coarse_solution_.setZero(coarse_space_.coarse_pattern().rows());
   built_ = true;
 }
 
 bool TwoLevelCycle::update_smoother(const BlockSparseMatrix& A) {
-  bool ok = true;
-  for (int I = 0; I < A.block_rows(); ++I) {
-    const Eigen::Matrix3d d = A.block(A.diagonal(I));
-    diagonal_inverse_[I] = d.inverse();
-    ok = ok && diagonal_inverse_[I].allFinite();
-  }
-  return ok;
+  return A.invert_diagonal_blocks(&diagonal_inverse_);
 }
 
 void TwoLevelCycle::apply(const BlockSparseMatrix& A, CholmodFactor& coarse, const double* r,

@@ -29,6 +29,16 @@ struct PaperSystem {
   }
 };
 
+// One solve of `sys` from x = 0 by a fresh solver of `kind`, given the node positions.
+SolveReport solve_from_rest(const PaperSystem& sys, SolverKind kind, double tolerance,
+                            Eigen::VectorXd* x) {
+  auto solver = make_linear_solver(kind, {.tolerance = tolerance, .max_iterations = 20000});
+  solver->set_node_positions(sys.p.model->free_rest_positions());
+  solver->analyze(sys.a.matrix());
+  *x = Eigen::VectorXd::Zero(sys.a.matrix().rows());
+  return solver->solve(sys.a.matrix(), sys.b.data(), x->data());
+}
+
 TEST(LinearSolver, BlockMultiplyMatchesTheDenseMatrix) {
   PaperSystem sys;
   const BlockSparseMatrix& A = sys.a.matrix();
@@ -52,15 +62,12 @@ TEST(LinearSolver, AllSolversAgreeWithinTheirTolerances) {
   }
   for (SolverKind kind : {SolverKind::kCholmod, SolverKind::kPcgFactor, SolverKind::kPcgJacobi,
                           SolverKind::kPcgAmg}) {
-    auto solver = make_linear_solver(kind, {.tolerance = 1e-10, .max_iterations = 20000});
-    solver->set_node_positions(sys.p.model->free_rest_positions());
-    solver->analyze(A);
-    Eigen::VectorXd x = Eigen::VectorXd::Zero(A.rows());
-    const SolveReport r = solver->solve(A, sys.b.data(), x.data());
-    ASSERT_TRUE(r.ok) << solver->name();
+    Eigen::VectorXd x;
+    const SolveReport r = solve_from_rest(sys, kind, /*tolerance=*/1e-10, &x);
+    ASSERT_TRUE(r.ok) << to_string(kind);
     const double true_residual = (dense * x - sys.b).norm() / sys.b.norm();
-    EXPECT_LT(true_residual, 2e-10) << solver->name();
-    EXPECT_LT((x - exact).norm(), 1e-6 * exact.norm()) << solver->name();
+    EXPECT_LT(true_residual, 2e-10) << to_string(kind);
+    EXPECT_LT((x - exact).norm(), 1e-6 * exact.norm()) << to_string(kind);
     EXPECT_GE(r.iterations, 1);
   }
 }
@@ -111,6 +118,7 @@ TEST(LinearSolver, NamesRoundTripAndUnknownNamesAreRejected) {
                std::invalid_argument);
   EXPECT_THROW(make_linear_solver(SolverKind::kPcgAmg, {.amg = {.refresh_growth = 0.5}}),
                std::invalid_argument);
+  EXPECT_NO_THROW(make_linear_solver(SolverKind::kPcgAmg, {.amg = {.refresh_growth = 0}}));
 }
 
 TEST(LinearSolver, CholmodAndPcgGiveTheSameStep) {
@@ -150,21 +158,15 @@ TEST(LinearSolver, TwoLevelNeedsTheNodePositions) {
 
 TEST(LinearSolver, TwoLevelCutsJacobisIterationsTenfold) {
   // The paper muscle's 1 ms system from rest: the two-level cycle against block Jacobi, both
-  // to 1e-8. Measured: 1125 -> 24 iterations at 10 ms steps (bench/scaling).
+  // to 1e-8. With fibers at 10 ms steps, `bench/scaling --solver pcg-jacobi` and `--solver
+  // pcg-amg` took 1126 and 29.6 iterations per step.
   PaperSystem sys;
-  const BlockSparseMatrix& A = sys.a.matrix();
-  int iterations[2];
-  int i = 0;
-  for (SolverKind kind : {SolverKind::kPcgJacobi, SolverKind::kPcgAmg}) {
-    auto solver = make_linear_solver(kind, {.tolerance = 1e-8, .max_iterations = 20000});
-    solver->set_node_positions(sys.p.model->free_rest_positions());
-    solver->analyze(A);
-    Eigen::VectorXd x = Eigen::VectorXd::Zero(A.rows());
-    const SolveReport r = solver->solve(A, sys.b.data(), x.data());
-    ASSERT_TRUE(r.ok) << solver->name();
-    iterations[i++] = r.iterations;
-  }
-  EXPECT_LT(10 * iterations[1], iterations[0]) << iterations[0] << " vs " << iterations[1];
+  Eigen::VectorXd x;
+  const SolveReport jacobi = solve_from_rest(sys, SolverKind::kPcgJacobi, 1e-8, &x);
+  const SolveReport two_level = solve_from_rest(sys, SolverKind::kPcgAmg, 1e-8, &x);
+  ASSERT_TRUE(jacobi.ok && two_level.ok);
+  EXPECT_LT(10 * two_level.iterations, jacobi.iterations)
+      << jacobi.iterations << " vs " << two_level.iterations;
 }
 
 }  // namespace

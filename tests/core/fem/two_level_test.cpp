@@ -57,9 +57,8 @@ TEST(RigidBodyAggregation, AggregatesCoverTheNodesAndNoneIsEmpty) {
 
 TEST(RigidBodyAggregation, GalerkinMatrixIsPTransposeAP) {
   PaperMatrix m;
-  RigidBodyAggregation c(m.A(), m.positions());
   for (bool smoothed : {false, true}) {
-    if (smoothed) c.smooth(m.A());
+    const RigidBodyAggregation c(m.A(), m.positions(), /*strength=*/0.0, /*hops=*/1, smoothed);
     const Eigen::MatrixXd P = dense_prolongation(c, m.A().rows());
     BlockSparseMatrix Ac = c.coarse_pattern();
     auto work = c.make_workspace();
