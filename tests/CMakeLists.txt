@@ -43,6 +43,8 @@ myofem_test(io_tests
   io/gmsh_mesh_test.cpp
   io/tetgen_mesh_test.cpp
   io/emg_recording_test.cpp
+  io/biosig_header_test.cpp
+  io/file_limits_test.cpp
   io/simulation_config_test.cpp
   io/muscle_loader_test.cpp
   io/vtu_mesh_test.cpp

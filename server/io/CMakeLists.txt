@@ -4,6 +4,8 @@ add_library(myofem_io
   tetgen_mesh.cpp
   vtk_writer.cpp
   emg_recording.cpp
+  biosig_header.cpp
+  file_limits.cpp
   edf_writer.cpp
   synthetic_emg.cpp
   simulation_config.cpp

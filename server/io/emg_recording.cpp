@@ -10,6 +10,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/biosig_header.hpp"
+#include "io/file_limits.hpp"
+
 namespace myofem::io {
 
 int EmgRecording::channel(const std::string& name) const {
@@ -34,9 +37,16 @@ std::vector<std::string> split(const std::string& line) {
   return cells;
 }
 
+std::string sample_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 }  // namespace
 
 EmgRecording read_emg_csv(const std::string& path) {
+  checked_file_size(path, kMaxRecordingFileBytes, "EMG recording");
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open for reading");
   auto fail = [&](int line, const std::string& what) -> void {
@@ -51,11 +61,15 @@ EmgRecording read_emg_csv(const std::string& path) {
   const auto header = split(line);
   if (header.size() < 2 || header[0] != "time_s")
     fail(1, "header must be 'time_s,<channel>...' (got '" + line.substr(0, 80) + "')");
+  if (header.size() - 1 > static_cast<size_t>(kMaxRecordingChannels))
+    fail(1, std::to_string(header.size() - 1) + " channels: accepted are at most " +
+                std::to_string(kMaxRecordingChannels));
   rec.channels.assign(header.begin() + 1, header.end());
   for (const auto& c : rec.channels)
     if (c.empty()) fail(1, "empty channel name in the header");
   rec.data.assign(rec.channels.size(), {});
   std::vector<double> times;
+  std::int64_t samples = 0;
   while (std::getline(in, line)) {
     ++n;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
@@ -78,10 +92,21 @@ EmgRecording read_emg_csv(const std::string& path) {
       } else if (std::isnan(v)) {
         ++rec.nan_samples;
         rec.data[c - 1].push_back(0.0);
+      } else if (!(std::abs(v) <= kMaxSampleCounts)) {
+        fail(n, "sample " + cells[c] + " (column " + header[c] + ") " +
+                    (std::isinf(v) ? "is not finite" : "is beyond any amplifier's range") +
+                    ": accepted are |x| <= " + sample_text(kMaxSampleCounts) +
+                    " (a 32-bit converter's full scale in counts; in volts no amplifier "
+                    "passes " +
+                    sample_text(kMaxSampleVolts) + " V), or nan for a dropout");
       } else {
         rec.data[c - 1].push_back(v);
       }
     }
+    samples += static_cast<std::int64_t>(rec.channels.size());
+    if (samples > kMaxRecordingSamples)
+      fail(n, "more than " + std::to_string(kMaxRecordingSamples) +
+                  " samples: more than a recording may hold; split it");
   }
   if (times.size() < 2) fail(n, "fewer than 2 samples");
   const double dt = (times.back() - times.front()) / (times.size() - 1);
@@ -97,7 +122,7 @@ EmgRecording read_emg_csv(const std::string& path) {
 }
 
 EmgRecording read_emg_biosig(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": cannot open for reading");
+  const BiosigHeader header = read_biosig_header(path);
   HDRTYPE* hdr = sopen(path.c_str(), "r", nullptr);
   struct Close {
     HDRTYPE* h;
@@ -118,6 +143,10 @@ EmgRecording read_emg_biosig(const std::string& path) {
     throw std::runtime_error(path + ": no channels or no sample rate in the header");
   hdr->FLAG.ROW_BASED_CHANNELS = 0;
   const size_t records = biosig_get_number_of_records(hdr);
+  if (records != static_cast<size_t>(header.records))
+    throw std::runtime_error(path + ": libbiosig counts " + std::to_string(records) +
+                             " data records, the header check " + std::to_string(header.records) +
+                             ": inconsistent header");
   if (sread(nullptr, 0, records, hdr) != records || serror2(hdr))
     throw std::runtime_error(path + ": truncated or unreadable data records");
   const size_t rows = hdr->data.size[0], cols = hdr->data.size[1];
@@ -129,7 +158,9 @@ EmgRecording read_emg_biosig(const std::string& path) {
     const char* label = biosig_channel_get_label(channel);
     // Voltages (V with any prefix: uV, mV) come out in V; other units (ADC counts) unchanged.
     const uint16_t code = biosig_channel_get_physdimcode(channel);
-    const double scale = (code & 0xFFE0) == volt ? PhysDimScale(code) : 1.0;
+    const bool in_volts = (code & 0xFFE0) == volt;
+    const double scale = in_volts ? PhysDimScale(code) : 1.0;
+    const double limit = in_volts ? kMaxSampleVolts : kMaxSampleCounts;
     rec.channels.emplace_back(label && *label ? label : "ch" + std::to_string(c + 1));
     std::vector<double> ch(rows);
     for (size_t i = 0; i < rows; ++i) {
@@ -137,6 +168,16 @@ EmgRecording read_emg_biosig(const std::string& path) {
       if (std::isnan(v)) {
         ++rec.nan_samples;
         ch[i] = 0.0;
+      } else if (!(std::abs(v * scale) <= limit)) {
+        const size_t per_record = static_cast<size_t>(header.samples_per_record[c]);
+        throw std::runtime_error(
+            path + ": record " + std::to_string(i / per_record + 1) + ", channel " +
+            std::to_string(c + 1) + " '" + rec.channels.back() + "', sample " +
+            std::to_string(i % per_record + 1) + ": " + sample_text(v * scale) +
+            (in_volts ? " V" : "") +
+            " is beyond any amplifier's range (accepted: |x| <= " + sample_text(limit) +
+            (in_volts ? " V, no biopotential amplifier's input range reaches it)"
+                      : ", a 32-bit converter's full scale in counts)"));
       } else {
         ch[i] = v * scale;
       }

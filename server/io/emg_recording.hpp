@@ -1,12 +1,22 @@
 #pragma once
 // EMG recordings from files: CSV with a `time_s,<channel...>` header, or EDF, BDF and GDF
-// through libbiosig. Uniformly sampled; NaN samples are counted and replaced by zero, never
-// passed on.
+// through libbiosig (after the project's own header check, biosig_header.hpp). Uniformly
+// sampled; NaN samples (a dropout marker, or libbiosig's mark of a saturated sample) are counted
+// and replaced by zero, never passed on; infinite and physically impossible samples are refused.
 
 #include <string>
 #include <vector>
 
 namespace myofem::io {
+
+/// A sample in a voltage unit beyond this (V) is refused: no biopotential amplifier's input
+/// range reaches it (surface-EMG amplifiers span a few mV to 0.5 V, BioSemi's ActiveTwo
+/// +-262 mV; general-purpose DAQ inputs +-10 V), so such a value is a unit or scale error.
+inline constexpr double kMaxSampleVolts = 10.0;
+/// A sample in another unit (ADC counts; a CSV, whose unit is not stated) beyond this is
+/// refused: the full scale of a 32-bit converter, 2^31 counts. Any real recording in volts or
+/// in counts passes; 1e30 does not.
+inline constexpr double kMaxSampleCounts = 2147483648.0;
 
 struct EmgRecording {
   std::string source;                     ///< file it came from
@@ -24,13 +34,19 @@ struct EmgRecording {
 /// Reads a CSV recording: header `time_s,<names>`, then one row per sample with a number in
 /// every cell ("nan" allowed: counted, set to 0). Times must increase strictly and evenly
 /// (within 1% of the mean interval).
-/// @throws std::runtime_error "FILE:LINE: what" for a missing or malformed header, a
-/// non-numeric cell, a wrong cell count, non-monotonic, duplicate or uneven times, or no data.
+/// @throws std::runtime_error "FILE:LINE: what" for a missing or malformed header, more than
+/// kMaxRecordingChannels channels, a non-numeric cell, an infinite sample or one beyond
+/// kMaxSampleCounts, a wrong cell count, non-monotonic, duplicate or uneven times, no data or
+/// more than kMaxRecordingSamples; "FILE: N bytes: larger than any EMG recording" past
+/// kMaxRecordingFileBytes (file_limits.hpp).
 EmgRecording read_emg_csv(const std::string& path);
 
-/// Reads EDF, BDF or GDF through libbiosig (all channels at the file's sample rate). Channels
-/// in a voltage unit (uV, mV, V) are returned in V; other units (e.g. ADC counts) as they are.
-/// @throws std::runtime_error naming the file for unreadable or inconsistent files.
+/// Reads EDF, BDF or GDF through libbiosig (all channels at the file's sample rate) once
+/// read_biosig_header has checked the header against the file. Channels in a voltage unit (uV,
+/// mV, V) are returned in V; other units (e.g. ADC counts) as they are.
+/// @throws std::runtime_error naming the file: the header check's errors, unreadable data, or
+/// "FILE: record R, channel C 'label': sample X V beyond any amplifier's range" (beyond
+/// kMaxSampleVolts, or kMaxSampleCounts for other units).
 EmgRecording read_emg_biosig(const std::string& path);
 
 /// By extension: .csv, else libbiosig (.edf, .bdf, .gdf).

@@ -8,9 +8,13 @@
 #include <stdexcept>
 #include <vector>
 
+#include "io/file_limits.hpp"
+
 namespace myofem::io {
 
 FiberLayout read_fiber_csv(const std::string& path, double scale) {
+  // A fiber file is a mesh's companion: the mesh's cap bounds it too.
+  checked_file_size(path, kMaxMeshFileBytes, "fiber file");
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open for reading");
   auto fail = [&](int line, const std::string& what) -> void {

@@ -1,5 +1,6 @@
 #include "io/gmsh_mesh.hpp"
 
+#include "io/file_limits.hpp"
 #include "mesh/surface_extraction.hpp"
 
 #include <algorithm>
@@ -19,7 +20,8 @@ namespace {
 // Line-oriented reader that remembers where it is, for error messages.
 class LineReader {
  public:
-  explicit LineReader(const std::string& path) : path_(path), in_(path) {
+  explicit LineReader(const std::string& path)
+      : path_(path), file_bytes_(checked_file_size(path, kMaxMeshFileBytes, "mesh")), in_(path) {
     if (!in_) throw std::runtime_error(path + ": cannot open for reading");
   }
   bool next() {
@@ -40,9 +42,12 @@ class LineReader {
   }
   const std::string& text() const { return text_; }
   int line() const { return line_; }
+  std::uintmax_t file_bytes() const { return file_bytes_; }
+  std::string where() const { return path_ + ":" + std::to_string(line_); }
 
  private:
   std::string path_;
+  std::uintmax_t file_bytes_;
   std::ifstream in_;
   std::string text_;
   int line_ = 0;
@@ -62,6 +67,21 @@ T read_field(std::istringstream& s, const LineReader& r, const char* what) {
     r.fail(std::string("expected ") + what + " in '" + r.text() + "'");
   }
   return v;
+}
+
+// Shortest lines of each entry a count counts, in bytes with the newline: what bounds a count
+// by the file's size before the count sizes a loop or an allocation.
+constexpr int kMinNodeLineBytes = 8;          // "1 0 0 0\n" (v2); v4: "1\n" + "0 0 0\n"
+constexpr int kMinElementLineBytes = 4;       // "1 1\n": a tag and one node tag at least
+constexpr int kMinPhysicalNameLineBytes = 6;  // "2 1 a\n"
+constexpr int kMinEntityLineBytes = 10;       // "1 0 0 0 0\n": a point entity
+constexpr int kMinBlockLineBytes = 8;         // "0 1 0 0\n"
+
+// A count read from `s`, refused unless the file's bytes could hold that many entries.
+long read_count(std::istringstream& s, const LineReader& r, const char* what, int min_entry_bytes) {
+  const long n = read_field<long>(s, r, what);
+  check_count_fits(n, what, r.file_bytes(), min_entry_bytes, r.where());
+  return n;
 }
 
 void skip_section(LineReader& r, const std::string& name) {
@@ -124,8 +144,8 @@ void add_node(Parsed& p, LineReader& r, long tag, const Eigen::Vector3d& x) {
 
 void read_physical_names(LineReader& r, Parsed& p) {
   auto s = r.expect("the number of physical names");
-  const int n = read_field<int>(s, r, "the number of physical names");
-  for (int i = 0; i < n; ++i) {
+  const long n = read_count(s, r, "the number of physical names", kMinPhysicalNameLineBytes);
+  for (long i = 0; i < n; ++i) {
     auto l = r.expect("a physical name");
     const int dim = read_field<int>(l, r, "a dimension");
     const int tag = read_field<int>(l, r, "a physical tag");
@@ -146,7 +166,7 @@ void read_v2(LineReader& r, Parsed& p) {
       read_physical_names(r, p);
     } else if (head == "$Nodes") {
       auto s = r.expect("the node count");
-      const long n = read_field<long>(s, r, "the node count");
+      const long n = read_count(s, r, "the node count", kMinNodeLineBytes);
       for (long i = 0; i < n; ++i) {
         auto l = r.expect("a node");
         const long tag = read_field<long>(l, r, "a node tag");
@@ -157,7 +177,7 @@ void read_v2(LineReader& r, Parsed& p) {
       skip_section(r, "$Nodes");
     } else if (head == "$Elements") {
       auto s = r.expect("the element count");
-      const long n = read_field<long>(s, r, "the element count");
+      const long n = read_count(s, r, "the element count", kMinElementLineBytes);
       for (long i = 0; i < n; ++i) {
         auto l = r.expect("an element");
         const long tag = read_field<long>(l, r, "an element tag");
@@ -199,10 +219,10 @@ void read_v4(LineReader& r, Parsed& p) {
       read_physical_names(r, p);
     } else if (head == "$Entities") {
       auto s = r.expect("entity counts");
-      int counts[4];
-      for (int& c : counts) c = read_field<int>(s, r, "an entity count");
+      long counts[4];
+      for (long& c : counts) c = read_count(s, r, "an entity count", kMinEntityLineBytes);
       for (int dim = 0; dim < 4; ++dim) {
-        for (int i = 0; i < counts[dim]; ++i) {
+        for (long i = 0; i < counts[dim]; ++i) {
           auto l = r.expect("an entity");
           const int tag = read_field<int>(l, r, "an entity tag");
           const int nbox = dim == 0 ? 3 : 6;
@@ -222,13 +242,13 @@ void read_v4(LineReader& r, Parsed& p) {
       skip_section(r, "$Entities");
     } else if (head == "$Nodes") {
       auto s = r.expect("the node header");
-      const long blocks = read_field<long>(s, r, "the entity block count");
+      const long blocks = read_count(s, r, "the entity block count", kMinBlockLineBytes);
       for (long b = 0; b < blocks; ++b) {
         auto l = r.expect("a node block header");
         read_field<int>(l, r, "an entity dimension");
         read_field<int>(l, r, "an entity tag");
         const int parametric = read_field<int>(l, r, "the parametric flag");
-        const long n = read_field<long>(l, r, "the block's node count");
+        const long n = read_count(l, r, "the block's node count", kMinNodeLineBytes);
         std::vector<long> tags(n);
         for (long i = 0; i < n; ++i) {
           auto t = r.expect("a node tag");
@@ -245,13 +265,13 @@ void read_v4(LineReader& r, Parsed& p) {
       skip_section(r, "$Nodes");
     } else if (head == "$Elements") {
       auto s = r.expect("the element header");
-      const long blocks = read_field<long>(s, r, "the entity block count");
+      const long blocks = read_count(s, r, "the entity block count", kMinBlockLineBytes);
       for (long b = 0; b < blocks; ++b) {
         auto l = r.expect("an element block header");
         const int dim = read_field<int>(l, r, "an entity dimension");
         const int entity = read_field<int>(l, r, "an entity tag");
         const int type = read_field<int>(l, r, "an element type");
-        const long n = read_field<long>(l, r, "the block's element count");
+        const long n = read_count(l, r, "the block's element count", kMinElementLineBytes);
         const bool skip = is_lower_dimensional(type);
         if (!skip && type != kTet4)
           r.fail("element block of type " + std::to_string(type) +

@@ -5,13 +5,22 @@
 #include <stdexcept>
 #include <vector>
 
+#include "io/file_limits.hpp"
+
 namespace myofem::io {
 namespace {
+
+// Shortest data lines, with the newline: "0 0 0 0\n" (index, x, y, z), "0 0 1 2 3\n".
+constexpr int kMinNodeLineBytes = 8;
+constexpr int kMinTetLineBytes = 10;
 
 // Data lines of a TetGen file: '#' starts a comment, blank lines are skipped.
 class TetgenFile {
  public:
-  explicit TetgenFile(std::string path) : path_(std::move(path)), in_(path_) {
+  explicit TetgenFile(std::string path)
+      : path_(std::move(path)),
+        file_bytes_(checked_file_size(path_, kMaxMeshFileBytes, "mesh")),
+        in_(path_) {
     if (!in_) throw std::runtime_error(path_ + ": cannot open for reading");
   }
   std::istringstream next() {
@@ -34,9 +43,14 @@ class TetgenFile {
     return v;
   }
   int line() const { return line_; }
+  // A count from the header, refused unless the file's bytes could hold that many lines.
+  void check_count(long count, const char* what, int min_line_bytes) const {
+    check_count_fits(count, what, file_bytes_, min_line_bytes, path_ + ":" + std::to_string(line_));
+  }
 
  private:
   std::string path_;
+  std::uintmax_t file_bytes_;
   std::ifstream in_;
   int line_ = 0;
 };
@@ -51,6 +65,7 @@ TetMesh read_tetgen(const std::string& base) {
   const int dim = nodes.field<int>(h, "the dimension");
   if (dim != 3) nodes.fail("dimension " + std::to_string(dim) + ": only 3 is supported");
   if (n < 1) nodes.fail("no nodes");
+  nodes.check_count(n, "the node count", kMinNodeLineBytes);
   mesh.rest.resize(3, n);
   int first = 0;
   for (int i = 0; i < n; ++i) {
@@ -71,6 +86,7 @@ TetMesh read_tetgen(const std::string& base) {
   const int per = ele.field<int>(eh, "the nodes per tetrahedron");
   const int attrs = ele.field<int>(eh, "the attribute count");
   if (per != 4 && per != 10) ele.fail("nodes per tetrahedron must be 4 or 10");
+  ele.check_count(m, "the tetrahedron count", kMinTetLineBytes);
   std::vector<int> line_of(m);
   for (int e = 0; e < m; ++e) {
     auto s = ele.next();

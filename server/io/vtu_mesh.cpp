@@ -11,8 +11,15 @@
 #include <stdexcept>
 #include <vector>
 
+#include "io/file_limits.hpp"
+
 namespace myofem::io {
 namespace {
+
+// Shortest text each counted entry takes: a point's three numbers "0 0 0 ", a cell's offset,
+// type and four node indices.
+constexpr int kMinPointBytes = 6;
+constexpr int kMinCellBytes = 12;
 
 constexpr int kVtkTetra = 10;
 // Cells that bound volumes or mark points: skipped (vertex, poly-vertex, line, poly-line,
@@ -22,6 +29,7 @@ bool is_lower_dimensional(long type) { return type >= 1 && type <= 9; }
 class VtuText {
  public:
   explicit VtuText(const std::string& path) : path_(path) {
+    checked_file_size(path, kMaxMeshFileBytes, "mesh");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw std::runtime_error(path + ": cannot open for reading");
     std::stringstream s;
@@ -88,12 +96,18 @@ class VtuText {
   std::string text_;
 };
 
-long count_attribute(const VtuText& f, size_t piece, const char* name) {
+// A count attribute of <Piece>, refused unless the file could hold that many entries of at
+// least `min_entry_bytes` each.
+long count_attribute(const VtuText& f, size_t piece, const char* name, int min_entry_bytes) {
   const std::string v = f.attribute(piece, name);
   char* end = nullptr;
   const long n = std::strtol(v.c_str(), &end, 10);
   if (v.empty() || *end != '\0' || n < 0)
     f.fail(piece, std::string("<Piece> ") + name + " = '" + v + "': a count is required");
+  if (static_cast<std::uintmax_t>(n) > f.text().size() / min_entry_bytes)
+    f.fail(piece, std::string("<Piece> ") + name + " = " + v + " cannot be: the file's " +
+                      std::to_string(f.text().size()) + " bytes hold at most " +
+                      std::to_string(f.text().size() / min_entry_bytes));
   return n;
 }
 
@@ -108,8 +122,8 @@ LabelledMesh read_vtu(const std::string& path) {
   if (piece == std::string::npos) f.fail(grid, "no <Piece>");
   if (f.find_tag("Piece", piece + 1) != std::string::npos)
     f.fail(f.find_tag("Piece", piece + 1), "more than one <Piece>: save one block");
-  const long points = count_attribute(f, piece, "NumberOfPoints");
-  const long cells = count_attribute(f, piece, "NumberOfCells");
+  const long points = count_attribute(f, piece, "NumberOfPoints", kMinPointBytes);
+  const long cells = count_attribute(f, piece, "NumberOfCells", kMinCellBytes);
 
   const size_t pts = f.find_tag("Points", piece);
   if (pts == std::string::npos) f.fail(piece, "no <Points>");

@@ -6,12 +6,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
-#include <filesystem>
 #include <map>
 #include <set>
 #include <stdexcept>
 #include <string>
 #include <utility>
+
+#include "io/file_limits.hpp"
 
 namespace myofem::io {
 
@@ -125,15 +126,7 @@ inline void refuse_duplicate_keys(const std::string& path, const YAML::Node& nod
 /// larger than any config (at most 1048576)", "FILE:LINE: YAML syntax: ...", "FILE:1: the
 /// config must be a map of sections", or refuse_duplicate_keys's errors.
 inline YAML::Node load_yaml_map(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
-    throw std::runtime_error(path + ": not a regular file");
-  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
-  if (!ec && bytes > kMaxConfigBytes) {
-    throw std::runtime_error(path + ": " + std::to_string(bytes) +
-                             " bytes: larger than any config (at most " +
-                             std::to_string(kMaxConfigBytes) + ")");
-  }
+  checked_file_size(path, kMaxConfigBytes, "config");
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);

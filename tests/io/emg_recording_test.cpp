@@ -102,6 +102,28 @@ TEST(EmgRecording, BadCsvFilesGetErrorsNamingFileAndLine) {
   EXPECT_NE(error_of(uneven).find("uneven sampling"), std::string::npos);
 }
 
+TEST(EmgRecording, InfiniteAndImpossibleCsvSamplesAreRefusedNamingTheLine) {
+  // The 1e30 V sample calibrated the MVC to 2e28; inf made it infinite.
+  const std::string huge = write("huge.csv", "time_s,emg\n0,1e-3\n0.001,1e30\n0.002,0\n");
+  EXPECT_NE(error_of(huge).find(huge + ":3: sample 1e30 (column emg) is beyond any amplifier's "
+                                       "range: accepted are |x| <= 2.14748e+09"),
+            std::string::npos)
+      << error_of(huge);
+  const std::string inf = write("inf.csv", "time_s,emg\n0,1e-3\n0.001,0\n0.002,-inf\n");
+  EXPECT_NE(error_of(inf).find(inf + ":4: sample -inf (column emg) is not finite"),
+            std::string::npos)
+      << error_of(inf);
+  // Counts of a 24-bit converter are real samples, not impossible ones.
+  const std::string counts = write("counts.csv", "time_s,emg\n0,8388607\n0.001,-8388608\n");
+  EXPECT_EQ(error_of(counts), "");
+  std::string wide = "time_s";
+  for (int c = 0; c < 1025; ++c) wide += ",c" + std::to_string(c);
+  const std::string many = write("many.csv", wide + "\n");
+  EXPECT_NE(error_of(many).find(many + ":1: 1025 channels: accepted are at most 1024"),
+            std::string::npos)
+      << error_of(many);
+}
+
 TEST(EmgRecording, UnreadableEdfIsAnError) {
   const std::string real = std::string(MYOFEM_SOURCE_DIR) + "/data/emg/real/biosppy_emg_1.edf";
   std::ifstream in(real, std::ios::binary);
@@ -109,7 +131,8 @@ TEST(EmgRecording, UnreadableEdfIsAnError) {
   in.read(head.data(), 300);
   const std::string trunc = temp("trunc.edf").string();
   std::ofstream(trunc, std::ios::binary) << head;
-  EXPECT_NE(error_of(trunc).find(trunc + ": not a readable EDF, BDF or GDF file"),
+  EXPECT_NE(error_of(trunc).find(trunc + ": EDF header: 1 signals need a 512-byte header; the "
+                                         "file has 300 bytes"),
             std::string::npos)
       << error_of(trunc);
   EXPECT_NE(error_of(temp("missing.edf").string()).find("cannot open"), std::string::npos);

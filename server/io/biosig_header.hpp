@@ -1,0 +1,47 @@
+#pragma once
+// The header of an EDF, BDF or GDF recording, parsed and checked here before libbiosig reads
+// the file: libbiosig believes what a header says (an EDF claiming more signals than it holds
+// crashed it), so every field it would walk by is checked against the bytes actually present
+// first. Specs: EDF, Kemp et al. 1992 (https://www.edfplus.info/specs/edf.html); BDF, BioSemi's
+// 24-bit variant of it; GDF 1 and 2, Schloegl 2006 (arXiv cs/0608052).
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace myofem::io {
+
+struct BiosigHeader {
+  enum class Format { kEdf, kBdf, kGdf1, kGdf2 };
+  Format format = Format::kEdf;
+  int signals = 0;
+  std::int64_t records = 0;                      ///< whole data records the file holds
+  std::uintmax_t header_bytes = 0;               ///< where the first data record starts
+  std::uintmax_t record_bytes = 0;               ///< one data record, all signals
+  std::vector<std::string> labels;               ///< per signal, trimmed
+  std::vector<std::int64_t> samples_per_record;  ///< per signal
+};
+
+/// Bytes of a file's start that parse_biosig_header needs to see: its fixed header and 256
+/// per signal. At least 256; more once the fixed header names the signal count.
+std::uintmax_t biosig_header_span(std::string_view first_256_bytes);
+
+/// Parses and checks the header in `head` (the file's first bytes: all of them, or at least
+/// biosig_header_span's) of a file of `file_bytes` bytes at `path`. Checks: the format's magic;
+/// numeric fields that are numbers (finite) or integers in range; the header size the format
+/// implies; 1..kMaxRecordingChannels signals; per signal a physical range that is not empty and
+/// a digital range inside the format's sample width, minimum below maximum; the same number of
+/// samples per record in every signal (one sample rate); a known GDF sample type; data records
+/// the file's bytes hold (a header with -1, "unknown", gets the whole records present); at most
+/// kMaxRecordingSamples samples.
+/// @throws std::runtime_error naming `path` and the field ("PATH: EDF header field 'number of
+///   data records' (bytes 236-243) = 'many': not an integer").
+BiosigHeader parse_biosig_header(std::string_view head, std::uintmax_t file_bytes,
+                                 const std::string& path);
+
+/// Reads the header of `path` (after checked_file_size with kMaxRecordingFileBytes) and
+/// parses it. @throws std::runtime_error as parse_biosig_header, or "cannot open".
+BiosigHeader read_biosig_header(const std::string& path);
+
+}  // namespace myofem::io
