@@ -28,7 +28,8 @@ target_link_libraries(myofem-synth PRIVATE myofem_client myofem_io)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LWS REQUIRED IMPORTED_TARGET libwebsockets)
 add_library(myofem_dashboard STATIC dashboard/hub.cpp dashboard/json_text.cpp
-                                    dashboard/dds_feed.cpp dashboard/ws_server.cpp)
+                                    dashboard/dds_feed.cpp dashboard/ws_server.cpp
+                                    dashboard/admission.cpp)
 target_include_directories(myofem_dashboard PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dashboard)
 target_link_libraries(myofem_dashboard PUBLIC myofem_client PRIVATE PkgConfig::LWS)
 add_executable(myofem-dashboard dashboard/dashboard_main.cpp)

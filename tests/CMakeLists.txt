@@ -77,6 +77,8 @@ target_compile_definitions(validation_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJECT
 # The daemon's parts, driven directly.
 myofem_test(daemon_unit_tests
   myofemd/emg_frame_check_test.cpp
+  myofemd/frame_intake_test.cpp
+  myofemd/command_check_test.cpp
   myofemd/spsc_queue_test.cpp
   myofemd/step_timing_test.cpp
   io/daemon_config_test.cpp
@@ -104,7 +106,8 @@ gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 60
 
 # The dashboard bridge's parts, and the page in a real browser (Debian's chromium through
 # playwright-core) against a daemon fed by replay.
-add_executable(dashboard_tests dashboard/hub_test.cpp dashboard/dds_feed_test.cpp)
+add_executable(dashboard_tests dashboard/hub_test.cpp dashboard/dds_feed_test.cpp
+  dashboard/admission_test.cpp)
 target_link_libraries(dashboard_tests PRIVATE myofem_dashboard GTest::gtest GTest::gtest_main)
 target_compile_definitions(dashboard_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(dashboard_tests DISCOVERY_TIMEOUT 60)

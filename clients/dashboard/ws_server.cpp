@@ -2,13 +2,10 @@
 
 #include <libwebsockets.h>
 
-#include <arpa/inet.h>
 #include <netdb.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include <algorithm>
-#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -35,25 +32,12 @@ struct SessionData {
   Connection* c;
 };
 
-bool equal_constant_time(const std::string& a, const std::string& b) {
-  if (a.size() != b.size()) return false;
-  unsigned char diff = 0;
-  for (size_t i = 0; i < a.size(); ++i) diff |= static_cast<unsigned char>(a[i] ^ b[i]);
-  return diff == 0;
-}
-
 std::string header(lws* wsi, lws_token_indexes h) {
   const int n = lws_hdr_total_length(wsi, h);
   if (n <= 0) return {};
   std::string s(static_cast<size_t>(n) + 1, '\0');
   if (lws_hdr_copy(wsi, s.data(), n + 1, h) < 0) return {};
   s.resize(static_cast<size_t>(n));
-  return s;
-}
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
 }
 
@@ -84,25 +68,6 @@ void check_bindable(const std::string& bind, int port, bool any) {
 
 }  // namespace
 
-bool host_is_loopback(const std::string& host_header) {
-  std::string h = host_header;
-  if (!h.empty() && h[0] == '[') {
-    h = h.substr(1, h.find(']') == std::string::npos ? std::string::npos : h.find(']') - 1);
-  } else if (const size_t colon = h.find(':'); colon != std::string::npos) {
-    h = h.substr(0, colon);
-  }
-  return !h.empty() && !needs_token(h);
-}
-
-bool needs_token(const std::string& bind) {
-  // Literal addresses only ("127.0.0.1.evil.example" starts like one and is not).
-  in_addr v4{};
-  if (inet_pton(AF_INET, bind.c_str(), &v4) == 1) return (ntohl(v4.s_addr) >> 24) != 127;
-  in6_addr v6{};
-  if (inet_pton(AF_INET6, bind.c_str(), &v6) == 1) return !IN6_IS_ADDR_LOOPBACK(&v6);
-  return bind != "localhost";
-}
-
 struct WsServer::Impl {
   Impl(Hub& h, std::string t, std::atomic<int>* n) : hub(h), token(std::move(t)), connections(n) {}
   Hub& hub;
@@ -116,34 +81,12 @@ struct WsServer::Impl {
 
   // Whether this upgrade request may become a connection (see the header's "Access").
   bool admit(lws* wsi) const {
-    const std::string origin = lower(header(wsi, WSI_TOKEN_ORIGIN));
-    if (!origin.empty()) {
-      const std::string host = lower(header(wsi, WSI_TOKEN_HOST));
-      std::string o = origin;
-      for (const char* scheme : {"http://", "https://"})
-        if (o.rfind(scheme, 0) == 0) o = o.substr(std::strlen(scheme));
-      if (host.empty() || o != host) {
-        lwsl_warn("myofem-dashboard: refused a WebSocket from origin %s (host %s)\n",
-                  origin.c_str(), host.c_str());
-        return false;
-      }
-    }
-    if (token.empty()) {
-      // No token (a loopback bind): the Host must name this machine too, or a page of a
-      // DNS-rebinding site (evil.example resolving to 127.0.0.1) would pass the Origin check.
-      if (!host_is_loopback(lower(header(wsi, WSI_TOKEN_HOST)))) {
-        lwsl_warn("myofem-dashboard: refused a WebSocket for a host that is not this machine\n");
-        return false;
-      }
-      return true;
-    }
     char buf[256];
-    const char* got = lws_get_urlarg_by_name(wsi, "token=", buf, sizeof buf);
-    if (got == nullptr || !equal_constant_time(got, token)) {
-      lwsl_warn("myofem-dashboard: refused a WebSocket without the right token\n");
-      return false;
-    }
-    return true;
+    const UpgradeRequest r{header(wsi, WSI_TOKEN_ORIGIN), header(wsi, WSI_TOKEN_HOST),
+                           lws_get_urlarg_by_name(wsi, "token=", buf, sizeof buf)};
+    const std::string why = admission_refusal(r, token);
+    if (!why.empty()) lwsl_warn("myofem-dashboard: refused a WebSocket: %s\n", why.c_str());
+    return why.empty();
   }
 
   // Sends the next message the connection lacks; asks to be called again while there is one.

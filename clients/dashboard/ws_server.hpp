@@ -2,9 +2,9 @@
 // The dashboard bridge's browser side: one libwebsockets event loop serving the page's static
 // files over HTTP and the Hub's messages over WebSocket (subprotocol "myofem-dashboard.v1").
 //
-// Access: a connection is admitted when its Origin (if the browser sent one) names the host it
-// connected to, so a page of another site cannot read the muscles; then, when a token is set,
-// when its URL carries ?token=<token>, and without one, when its Host is a loopback address
+// Access (admission.hpp): a connection is admitted when its Origin (if the browser sent one) names
+// the host it connected to, so a page of another site cannot read the muscles; then, when a token
+// is set, when its URL carries ?token=<token>, and without one, when its Host is a loopback address
 // (against DNS rebinding). Off loopback a token is required (see needs_token).
 
 #include <atomic>
@@ -12,6 +12,7 @@
 #include <memory>
 #include <string>
 
+#include "admission.hpp"
 #include "hub.hpp"
 
 struct lws;
@@ -27,12 +28,6 @@ struct WsServerOptions {
   std::string three_dir;  // node_modules/three (build/, examples/jsm/)
   std::string uplot_dir;  // node_modules/uplot/dist
 };
-
-/// True unless `bind` is a loopback address (127.0.0.0/8, ::1, "localhost").
-bool needs_token(const std::string& bind);
-/// Whether an HTTP Host header ("127.0.0.1:8080", "[::1]:8080", "localhost") names a loopback
-/// address: without a token, only those are admitted.
-bool host_is_loopback(const std::string& host_header);
 
 class WsServer {
  public:

@@ -1,6 +1,8 @@
 # The daemon's pieces that tests drive directly: frame checking, queues, step timing.
 add_library(myofemd_service STATIC
   emg_frame_check.cpp
+  frame_intake.cpp
+  command_check.cpp
   realtime.cpp
   step_timing.cpp
   emg_reception.cpp

@@ -5,7 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "emg_frame_check.hpp"
+#include "command_check.hpp"
+#include "frame_intake.hpp"
 #include "host_channels.hpp"
 #include "io/daemon_config.hpp"
 #include "msgs/dds.hpp"
@@ -31,12 +32,12 @@ class EmgReception {
 
   const io::MuscleHostConfig& cfg_;
   HostChannels& ch_;
-  EmgFrameCheck check_;
+  FrameIntake intake_;
+  CommandScope scope_;  // its labels: from the stream's info
   msgs::Reader<msgs::EmgFrame> emg_reader_;
   msgs::Reader<msgs::EmgStreamInfo> info_reader_;
   msgs::Reader<msgs::Command> cmd_reader_;
   msgs::WaitSet waitset_;
-  std::vector<std::string> channel_labels_;  // from the stream's info
 };
 
 }  // namespace myofem::daemon

@@ -1,0 +1,42 @@
+#include "frame_intake.hpp"
+
+namespace myofem::daemon {
+
+bool FrameIntake::offer(const FrameView& f, int64_t arrival_ns, SpscQueue<EmgSlot>& emg,
+                        HostCounters& counters) {
+  const FrameVerdict verdict = check_.check(f, arrival_ns);
+  auto& rejected = counters.rejected;
+  if (!verdict.accept) {
+    rejected[static_cast<int>(verdict.reason)].fetch_add(1, std::memory_order_relaxed);
+    return false;
+  }
+  // The check has made sample_count a whole multiple of channel_count, at most the frame cap
+  // the slots are sized by; a slot smaller than the frame is refused, never overrun.
+  const size_t per_channel = f.sample_count / f.channel_count;
+  EmgSlot* s = emg.begin_push();
+  if (s == nullptr || per_channel > s->samples.size()) {
+    const RejectReason why = s == nullptr ? RejectReason::kQueueFull : RejectReason::kTooLarge;
+    rejected[static_cast<int>(why)].fetch_add(1, std::memory_order_relaxed);
+    return false;  // not committed: the next frame is repaired as a gap
+  }
+  s->restart = verdict.restart;
+  s->fill = verdict.fill_samples;
+  s->t0_ns = f.t0_ns;
+  s->arrival_ns = arrival_ns;
+  s->count = per_channel;
+  for (size_t i = 0; i < per_channel; ++i)
+    s->samples[i] = f.samples[i * f.channel_count + static_cast<size_t>(channel_)];
+  emg.end_push();
+  check_.commit(f, arrival_ns);
+  counters.frames_accepted.fetch_add(1, std::memory_order_relaxed);
+  counters.samples_accepted.fetch_add(per_channel, std::memory_order_relaxed);
+  if (verdict.restart) counters.stream_restarts.fetch_add(1, std::memory_order_relaxed);
+  if (verdict.fill_samples > 0) {
+    counters.gaps_filled.fetch_add(1, std::memory_order_relaxed);
+    counters.samples_filled.fetch_add(static_cast<uint64_t>(verdict.fill_samples),
+                                      std::memory_order_relaxed);
+  }
+  return true;
+}
+
+}  // namespace myofem::daemon

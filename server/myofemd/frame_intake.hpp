@@ -1,0 +1,31 @@
+#pragma once
+// The reception thread's handling of one EMG frame, without DDS: checked (EmgFrameCheck), its
+// muscle's channel copied into the step loop's queue, and counted by outcome. Its own piece so
+// that the path every frame off the network takes can be driven (and fuzzed) byte by byte.
+
+#include <cstdint>
+
+#include "emg_frame_check.hpp"
+#include "host_channels.hpp"
+
+namespace myofem::daemon {
+
+class FrameIntake {
+ public:
+  /// `channel`: the muscle's channel in each frame's interleaved samples, < limits.channel_count.
+  FrameIntake(const FrameCheckLimits& limits, int channel) : check_(limits), channel_(channel) {}
+
+  /// Checks `f` (arrived at `arrival_ns`, monotonic) and queues its channel's samples on `emg`,
+  /// or counts why not in `counters.rejected` (a full queue as kQueueFull, the timeline not
+  /// advanced, so the next frame repairs the gap). Accepted frames, samples, gaps and restarts
+  /// are counted too. Allocates nothing. Called by one thread, the queue's producer.
+  /// @returns whether the frame was queued.
+  bool offer(const FrameView& f, int64_t arrival_ns, SpscQueue<EmgSlot>& emg,
+             HostCounters& counters);
+
+ private:
+  EmgFrameCheck check_;
+  int channel_;
+};
+
+}  // namespace myofem::daemon

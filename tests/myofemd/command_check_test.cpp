@@ -1,0 +1,44 @@
+// Every rule a command meets on arrival (README: "Commands").
+#include "command_check.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "msgs/topics.hpp"
+
+namespace myofem::daemon {
+namespace {
+
+const CommandScope kScope{"biceps", "emg0", 1, {"left", "right"}};
+
+TEST(CommandCheck, AcceptsEachKindWithinItsRange) {
+  EXPECT_EQ(command_refusal({myofem_msg_dds__RESET, 0, nullptr}, kScope), "");
+  EXPECT_EQ(command_refusal({myofem_msg_dds__PAUSE, 0, nullptr}, kScope), "");
+  EXPECT_EQ(command_refusal({myofem_msg_dds__RESUME, 0, nullptr}, kScope), "");
+  EXPECT_EQ(command_refusal({myofem_msg_dds__SET_MVC, 1e-3, nullptr}, kScope), "");
+  EXPECT_EQ(command_refusal({myofem_msg_dds__SET_MVC, 1e-3, "1"}, kScope), "");
+  EXPECT_EQ(command_refusal({myofem_msg_dds__SET_MVC, 1e-3, "right"}, kScope), "");
+  EXPECT_EQ(command_refusal({myofem_msg_dds__ACTIVATION_OVERRIDE, 1.0, nullptr}, kScope), "");
+  EXPECT_EQ(command_refusal({myofem_msg_dds__ACTIVATION_OVERRIDE, -1.0, nullptr}, kScope), "");
+}
+
+TEST(CommandCheck, RefusesWithAReasonTheClientCanActOn) {
+  EXPECT_EQ(command_refusal({99, 0, nullptr}, kScope),
+            "kind 99: accepted RESET, SET_MVC, PAUSE, RESUME, ACTIVATION_OVERRIDE");
+  EXPECT_EQ(command_refusal({-1, 0, nullptr}, kScope).rfind("kind -1:", 0), 0u);
+  EXPECT_EQ(command_refusal({myofem_msg_dds__RESET, NAN, nullptr}, kScope), "value must be finite");
+  EXPECT_EQ(command_refusal({myofem_msg_dds__SET_MVC, 0, nullptr}, kScope),
+            "SET_MVC value (V) must be > 0");
+  EXPECT_EQ(command_refusal({myofem_msg_dds__SET_MVC, 1e-3, "left"}, kScope),
+            "muscle 'biceps' is driven by channel 1 of stream 'emg0', not 'left'");
+  EXPECT_EQ(command_refusal({myofem_msg_dds__ACTIVATION_OVERRIDE, 1.5, nullptr}, kScope),
+            "ACTIVATION_OVERRIDE value must be <= 1 (negative: off)");
+  // A channel index beyond the labels the stream sent names nothing.
+  const CommandScope unlabelled{"biceps", "emg0", 5, {}};
+  EXPECT_EQ(command_refusal({myofem_msg_dds__SET_MVC, 1e-3, "5"}, unlabelled), "");
+  EXPECT_NE(command_refusal({myofem_msg_dds__SET_MVC, 1e-3, "x"}, unlabelled), "");
+}
+
+}  // namespace
+}  // namespace myofem::daemon

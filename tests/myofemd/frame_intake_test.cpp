@@ -1,0 +1,86 @@
+// The reception path of one EMG frame: check, de-interleave, queue, count.
+#include "frame_intake.hpp"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <vector>
+
+namespace myofem::daemon {
+namespace {
+
+constexpr int64_t kFrameNs = 10'000'000;  // 20 samples at 2 kHz
+
+SpscQueue<EmgSlot> queue_of(size_t slots, size_t samples_per_slot) {
+  return SpscQueue<EmgSlot>(slots, [&] {
+    EmgSlot s;
+    s.samples.resize(samples_per_slot);
+    return s;
+  });
+}
+
+// Three channels, 20 samples each, interleaved: channel c of sample i is 100 c + i.
+std::vector<float> interleaved() {
+  std::vector<float> v(60);
+  for (int i = 0; i < 20; ++i)
+    for (int c = 0; c < 3; ++c) v[i * 3 + c] = static_cast<float>(100 * c + i);
+  return v;
+}
+
+const FrameCheckLimits kLimits{3, 2000, 60, 0.05, 500'000'000};
+
+TEST(FrameIntake, QueuesTheMusclesChannelOfAnAcceptedFrame) {
+  auto q = queue_of(4, 20);
+  HostCounters counters;
+  FrameIntake intake(kLimits, /*channel=*/2);
+  const std::vector<float> s = interleaved();
+  ASSERT_TRUE(intake.offer({1, 0, 2000, 3, s.data(), s.size()}, 0, q, counters));
+  EmgSlot* slot = q.front();
+  ASSERT_NE(slot, nullptr);
+  EXPECT_TRUE(slot->restart);
+  ASSERT_EQ(slot->count, 20u);
+  for (int i = 0; i < 20; ++i) EXPECT_EQ(slot->samples[i], 200.0f + i) << i;
+  EXPECT_EQ(counters.frames_accepted.load(), 1u);
+  EXPECT_EQ(counters.samples_accepted.load(), 20u);
+  EXPECT_EQ(counters.stream_restarts.load(), 1u);
+}
+
+TEST(FrameIntake, RejectionsAreCountedByReasonAndQueueNothing) {
+  auto q = queue_of(4, 20);
+  HostCounters counters;
+  FrameIntake intake(kLimits, 0);
+  std::vector<float> s = interleaved();
+  s[7] = std::numeric_limits<float>::infinity();
+  EXPECT_FALSE(intake.offer({1, 0, 2000, 3, s.data(), s.size()}, 0, q, counters));
+  EXPECT_FALSE(intake.offer({2, 0, 2000, 2, s.data(), s.size()}, 0, q, counters));
+  EXPECT_EQ(counters.rejected[static_cast<int>(RejectReason::kNonFinite)].load(), 1u);
+  EXPECT_EQ(counters.rejected[static_cast<int>(RejectReason::kChannelCount)].load(), 1u);
+  EXPECT_EQ(q.front(), nullptr);
+}
+
+TEST(FrameIntake, AFullQueueDropsTheFrameAndTheNextOneRepairsItsGap) {
+  auto q = queue_of(1, 20);
+  HostCounters counters;
+  FrameIntake intake(kLimits, 0);
+  const std::vector<float> s = interleaved();
+  ASSERT_TRUE(intake.offer({1, 0, 2000, 3, s.data(), s.size()}, 0, q, counters));
+  EXPECT_FALSE(intake.offer({2, kFrameNs, 2000, 3, s.data(), s.size()}, 1, q, counters));
+  EXPECT_EQ(counters.rejected[static_cast<int>(RejectReason::kQueueFull)].load(), 1u);
+  q.pop();
+  ASSERT_TRUE(intake.offer({3, 2 * kFrameNs, 2000, 3, s.data(), s.size()}, 2, q, counters));
+  EXPECT_EQ(q.front()->fill, 20);  // frame 2's samples, as zeros
+  EXPECT_EQ(counters.gaps_filled.load(), 1u);
+  EXPECT_EQ(counters.samples_filled.load(), 20u);
+}
+
+TEST(FrameIntake, ASlotSmallerThanTheFrameIsNeverOverrun) {
+  auto q = queue_of(2, 10);  // sized for 10 samples per channel; the frame has 20
+  HostCounters counters;
+  FrameIntake intake(kLimits, 0);
+  const std::vector<float> s = interleaved();
+  EXPECT_FALSE(intake.offer({1, 0, 2000, 3, s.data(), s.size()}, 0, q, counters));
+  EXPECT_EQ(counters.rejected[static_cast<int>(RejectReason::kTooLarge)].load(), 1u);
+}
+
+}  // namespace
+}  // namespace myofem::daemon
