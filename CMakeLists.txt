@@ -30,6 +30,13 @@ endif()
 if(MYOFEM_ARCH)
   add_compile_options(-march=${MYOFEM_ARCH})
 endif()
+# Fuzzing build (clang; bench/fuzz.sh): every library gets libFuzzer's coverage
+# instrumentation, and the fuzz targets link libFuzzer itself (tests/fuzz).
+option(MYOFEM_FUZZ "Build the fuzz targets with libFuzzer (clang)" OFF)
+if(MYOFEM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 if(MYOFEM_SANITIZE)
   add_compile_options(-fsanitize=${MYOFEM_SANITIZE} -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${MYOFEM_SANITIZE})

@@ -123,3 +123,5 @@ if(NODE)
 else()
   message(WARNING "node not found: the dashboard's browser test is not registered")
 endif()
+
+add_subdirectory(fuzz)

@@ -116,7 +116,16 @@ DaemonConfig load_daemon_config(const std::string& path) {
     if (!msgs::valid_name(h.emg_stream))
       r.fail(m["emg_stream"] ? m["emg_stream"] : ms[i],
              "'" + p + ".emg_stream' = '" + h.emg_stream + "': accepted 1..64 of A-Z a-z 0-9 _ -");
-    h.run = load_run_config(resolve(path, sim));
+    // Errors in the files a muscle names (its simulation config, its MVC trial) name that
+    // file and line, and this config's key that brought it in.
+    const auto in_named_file = [&](const char* key, const std::string& value, auto&& read) {
+      try {
+        read();
+      } catch (const std::runtime_error& e) {
+        r.fail(m[key] ? m[key] : ms[i], "'" + p + "." + key + "' = '" + value + "': " + e.what());
+      }
+    };
+    in_named_file("simulation", sim, [&] { h.run = load_run_config(resolve(path, sim)); });
     if (m["step_s"]) {
       r.number(m, "step_s", p, &h.run.sim.step);
       if (!(h.run.sim.step > 0 && h.run.sim.step <= 0.05))
@@ -145,18 +154,21 @@ DaemonConfig load_daemon_config(const std::string& path) {
     } catch (const std::invalid_argument& e) {
       cfg.fail(e);
     }
-    try {
-      validate_emg_params(h.run.emg, h.sample_rate_hz, "emg");
-    } catch (const std::invalid_argument& e) {
-      h.run.fail(e);
-    }
+    in_named_file("simulation", sim, [&] {
+      try {
+        validate_emg_params(h.run.emg, h.sample_rate_hz, "emg");
+      } catch (const std::invalid_argument& e) {
+        h.run.fail(e);
+      }
+    });
     if (!(h.mvc > 0) && !h.run.calibrate_mvc) h.mvc = h.run.emg.mvc;
     if (!(h.mvc > 0)) {
       if (h.mvc_calibration.empty())
         r.fail(ms[i], "'" + p + "': a live stream cannot calibrate MVC from the whole recording (" +
                           h.run.path + " says emg.mvc: calibrate): give " + p + ".mvc (V) or " + p +
                           ".mvc_calibration (a recording of an MVC trial)");
-      h.mvc = calibrate_from(h, h.mvc_calibration);
+      in_named_file("mvc_calibration", h.mvc_calibration,
+                    [&] { h.mvc = calibrate_from(h, h.mvc_calibration); });
     }
     h.run.emg.mvc = h.mvc;
     cfg.muscles.push_back(std::move(h));

@@ -104,5 +104,19 @@ TEST(DaemonConfig, BadValuesNameFileLineAndWhatIsAccepted) {
             std::string::npos);
 }
 
+TEST(DaemonConfig, ErrorsInTheFilesAMuscleNamesNameThisConfigsKeyToo) {
+  const std::string missing =
+      write("ms.yaml", "muscles:\n  - name: a\n    emg_stream: s\n    simulation: nope.yaml\n");
+  EXPECT_NE(error_of(missing).find(missing + ":4: 'muscles[0].simulation' = 'nope.yaml': "),
+            std::string::npos)
+      << error_of(missing);
+  EXPECT_NE(error_of(missing).find("nope.yaml: cannot open for reading"), std::string::npos);
+  const std::string trial =
+      write("mt.yaml", "muscles:\n  - name: a\n    emg_stream: s\n    simulation: " + kPaper +
+                           "\n    mvc_calibration: none.csv\n");
+  EXPECT_NE(error_of(trial).find(trial + ":5: 'muscles[0].mvc_calibration' = '"), std::string::npos)
+      << error_of(trial);
+}
+
 }  // namespace
 }  // namespace myofem::io

@@ -1,0 +1,9 @@
+// EDF, BDF and GDF recordings: the project's header check, then libbiosig.
+#include "fuzz_input.hpp"
+#include "io/emg_recording.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const myofem::fuzz::FuzzFile f(myofem::fuzz::as_text(data, size), "emg", ".edf");
+  myofem::fuzz::expect_clean_refusal(f.path(), [&] { myofem::io::read_emg_biosig(f.path()); });
+  return 0;
+}

@@ -1,0 +1,9 @@
+// VTK XML unstructured grids (ASCII), with region labels.
+#include "fuzz_input.hpp"
+#include "io/vtu_mesh.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const myofem::fuzz::FuzzFile f(myofem::fuzz::as_text(data, size), "mesh", ".vtu");
+  myofem::fuzz::expect_clean_refusal(f.path(), [&] { myofem::io::read_vtu(f.path()); });
+  return 0;
+}
