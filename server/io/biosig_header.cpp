@@ -233,6 +233,31 @@ void read_binary_signals(const HeaderFields& h, BiosigHeader* out, std::uintmax_
   }
 }
 
+// GDF 2's tagged fields (header 3), between the signal headers at `from` and the header's
+// end: each a tag byte and a 24-bit little-endian length, then that many bytes; tag 0 ends
+// the list. libbiosig walks them as they say (a length past the header crashed it).
+void check_gdf_tags(const HeaderFields& h, std::string_view head, std::uintmax_t from,
+                    std::uintmax_t header_bytes) {
+  constexpr std::uintmax_t kTagHeadBytes = 4;
+  if (head.size() < header_bytes)
+    h.fail("header length " + std::to_string(header_bytes) + " bytes, but only " +
+           std::to_string(head.size()) + " were read");
+  std::uintmax_t at = from;
+  while (at + kTagHeadBytes <= header_bytes) {
+    const auto tag = static_cast<unsigned char>(head[at]);
+    if (tag == 0) return;
+    const std::uintmax_t length =
+        static_cast<unsigned char>(head[at + 1]) |
+        static_cast<unsigned>(static_cast<unsigned char>(head[at + 2])) << 8 |
+        static_cast<unsigned>(static_cast<unsigned char>(head[at + 3])) << 16;
+    if (at + kTagHeadBytes + length > header_bytes)
+      h.fail("tagged field " + std::to_string(tag) + " at byte " + std::to_string(at) + " claims " +
+             std::to_string(length) + " bytes, past the header's end at byte " +
+             std::to_string(header_bytes));
+    at += kTagHeadBytes + length;
+  }
+}
+
 }  // namespace
 
 std::uintmax_t biosig_header_span(std::string_view first_256_bytes) {
@@ -240,9 +265,14 @@ std::uintmax_t biosig_header_span(std::string_view first_256_bytes) {
   std::int64_t ns = 0;
   const std::string_view head = first_256_bytes;
   if (head.substr(0, 6) == "GDF 2.") {
-    std::uint16_t v;
+    std::uint16_t v, blocks;
     std::memcpy(&v, head.data() + kSignalsAt, sizeof v);
+    std::memcpy(&blocks, head.data() + kHeaderBytesAt, sizeof blocks);
     ns = v;
+    // GDF 2's tagged fields follow the signal headers, inside the declared header length.
+    if (ns >= 1 && ns <= kMaxRecordingChannels)
+      return std::max<std::uintmax_t>(kFixedHeaderBytes * (1 + static_cast<std::uintmax_t>(ns)),
+                                      std::uintmax_t{blocks} * 256);
   } else if (head.substr(0, 6) == "GDF 1.") {
     std::uint32_t v;
     std::memcpy(&v, head.data() + kSignalsAt, sizeof v);
@@ -290,6 +320,8 @@ BiosigHeader parse_biosig_header(std::string_view head, std::uintmax_t file_byte
              std::to_string(needed) + " (256 per signal and the fixed 256) up to the file's " +
              std::to_string(file_bytes));
     read_binary_signals(h, &out, file_bytes);
+    if (out.format == BiosigHeader::Format::kGdf2)
+      check_gdf_tags(h, head, needed, static_cast<std::uintmax_t>(declared_header));
   } else {
     declared_header = h.ascii_integer("number of bytes in header record", kHeaderBytesAt, 8);
     if (declared_header != static_cast<std::int64_t>(needed))

@@ -91,7 +91,8 @@ inline constexpr std::uintmax_t kMaxConfigBytes = 1 << 20;
 inline constexpr long kMaxConfigValues = 100000;
 
 /// Refuses a key given twice in one map (yaml-cpp keeps both, and a lookup silently takes the
-/// first), anywhere below `node`, and more than kMaxConfigValues values in all. `where` is
+/// first) and a key that is not a scalar, anywhere below `node`, and more than
+/// kMaxConfigValues values in all. `where` is
 /// the node's key path ("" at the root), `seen` the values counted so far.
 /// @throws std::runtime_error "FILE:LINE: 'a.b' given twice (first at line N)" or
 ///   "FILE:LINE: more than 100000 values".
@@ -105,9 +106,16 @@ inline void refuse_duplicate_keys(const std::string& path, const YAML::Node& nod
   if (node.IsMap()) {
     std::map<std::string, int> first_line;
     for (const auto& kv : node) {
-      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "?";
-      const std::string key_path = where.empty() ? key : where + "." + key;
       const int line = kv.first.Mark().line + 1;
+      // A map or list as a key ("? a: 1", "{[1, 2]: x}") is YAML, but no config has one; refused
+      // here, every key the readers look at later is a plain word.
+      if (!kv.first.IsScalar()) {
+        throw std::runtime_error(path + ":" + std::to_string(line) + ": a key under '" +
+                                 (where.empty() ? "(top)" : where) +
+                                 "' is a map or a list: keys are plain words");
+      }
+      const std::string key = kv.first.Scalar();
+      const std::string key_path = where.empty() ? key : where + "." + key;
       const auto [first, fresh] = first_line.emplace(key, line);
       if (!fresh) {
         throw std::runtime_error(path + ":" + std::to_string(line) + ": '" + key_path +

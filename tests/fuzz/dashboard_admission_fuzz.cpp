@@ -24,7 +24,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const myofem::dashboard::UpgradeRequest r{lines[0], lines[1],
                                             lines[2] == "-" ? nullptr : lines[2].c_str()};
   const bool admitted = myofem::dashboard::admission_refusal(r, lines[3]).empty();
-  const bool token_ok = lines[3].empty() || (r.token != nullptr && std::string(r.token) == lines[3]);
+  const bool token_ok =
+      lines[3].empty() || (r.token != nullptr && std::string(r.token) == lines[3]);
   std::string host = lines[1];
   for (char& ch : host) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   const bool loopback_ok = !lines[3].empty() || myofem::dashboard::host_is_loopback(host);

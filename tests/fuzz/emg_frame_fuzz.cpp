@@ -44,10 +44,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     f.seq = in.take<uint64_t>();
     f.t0_ns = in.take<int64_t>();
     f.sample_rate_hz = (in.take<uint8_t>() & 1) ? limits.sample_rate_hz : in.take<double>();
-    f.channel_count = (in.take<uint8_t>() & 1) ? static_cast<uint32_t>(channels)
-                                               : in.take<uint32_t>();
+    f.channel_count =
+        (in.take<uint8_t>() & 1) ? static_cast<uint32_t>(channels) : in.take<uint32_t>();
     samples.resize(in.take<uint16_t>() % 8192);
-    for (float& x : samples) x = (in.take<uint8_t>() & 7) ? in.take<int16_t>() * 1e-6f : in.take<float>();
+    for (float& x : samples)
+      x = (in.take<uint8_t>() & 7) ? in.take<int16_t>() * 1e-6f : in.take<float>();
     f.samples = samples.data();
     f.sample_count = samples.size();
     arrival_ns += in.take<uint32_t>();

@@ -275,6 +275,16 @@ TEST(BiosigHeader, AGdfWrittenByLibbiosigIsCheckedAndReadAsTheEdf) {
   EXPECT_NE(error_of(n).find("9 data records of 2000 bytes claimed, but the file holds 6000"),
             std::string::npos)
       << error_of(n);
+  // A tagged field claiming more bytes than the header has (found by fuzzing: libbiosig
+  // walked past its buffer and crashed).
+  std::string tag = bytes;
+  const char long_tag[4] = {7, '\xe8', '\x07', '\x01'};  // tag 7, 67560 bytes
+  std::memcpy(tag.data() + 512, long_tag, sizeof long_tag);
+  const fs::path g = write("tag.gdf", tag);
+  EXPECT_NE(error_of(g).find("tagged field 7 at byte 512 claims 67560 bytes, past the header's "
+                             "end at byte 768"),
+            std::string::npos)
+      << error_of(g);
   std::string type = bytes;
   const std::uint32_t unknown = 99;
   std::memcpy(type.data() + 256 + 220, &unknown, sizeof unknown);

@@ -63,6 +63,19 @@ TEST(SimulationConfig, AKeyGivenTwiceIsRefusedWithBothLines) {
       << error_of(r);
 }
 
+TEST(SimulationConfig, AKeyThatIsAMapOrAListIsRefusedNamingItsLine) {
+  // Found by fuzzing: yaml-cpp's "bad conversion" escaped without the file or the line.
+  const std::string m = write("mapkey.yaml", "fem:\n  ? {a: 1}\n  : 2\n");
+  EXPECT_NE(error_of(m).find(m + ":2: a key under 'fem' is a map or a list: keys are plain words"),
+            std::string::npos)
+      << error_of(m);
+  const std::string l =
+      write("listkey.yaml", "attachments:\n  origin: {box: {min: ,[0], max: 1}}\n");
+  EXPECT_NE(error_of(l).find(l + ":2: a key under 'attachments.origin.box' is a map or a list"),
+            std::string::npos)
+      << error_of(l);
+}
+
 TEST(SimulationConfig, AFileFarBeyondAnyConfigIsRefusedUnread) {
   // 2 MB of comments: a valid YAML map, refused by its size alone, naming it and the cap.
   std::string text = "fem:\n  step_s: 0.001\n";
