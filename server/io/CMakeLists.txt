@@ -5,6 +5,7 @@ add_library(myofem_io
   vtk_writer.cpp
   emg_recording.cpp
   biosig_header.cpp
+  edf_reader.cpp
   file_limits.cpp
   edf_writer.cpp
   synthetic_emg.cpp

@@ -25,6 +25,7 @@ constexpr size_t kSignalsAt = 252;
 // after the fixed header, in bytes per signal (EDF/BDF ASCII widths; GDF's binary layout has
 // its blocks at the same multiples).
 constexpr size_t kLabelBlock = 0;         // 16 bytes each
+constexpr size_t kPhysDimBlock = 96;      // 8 (EDF/BDF: after the 80-byte transducer)
 constexpr size_t kPhysMinBlock = 104;     // 8
 constexpr size_t kPhysMaxBlock = 112;     // 8
 constexpr size_t kDigMinBlock = 120;      // 8
@@ -194,6 +195,8 @@ void read_ascii_signals(const HeaderFields& h, BiosigHeader* out, std::uintmax_t
     const std::int64_t spr =
         h.ascii_integer("number of samples in each data record", at(kEdfSamplesBlock, 8), 8);
     check_samples_per_record(h, sig, spr, sample_bytes, file_bytes);
+    out->scales.push_back({phys_min, phys_max, static_cast<double>(dig_min),
+                           static_cast<double>(dig_max), h.text(at(kPhysDimBlock, 8), 8)});
     out->samples_per_record.push_back(spr);
     out->record_bytes += static_cast<std::uintmax_t>(spr) * sample_bytes;
   }
@@ -228,6 +231,7 @@ void read_binary_signals(const HeaderFields& h, BiosigHeader* out, std::uintmax_
              ": accepted are 1-8 (integers), 16 and 17 (float32, float64)");
     const std::int64_t spr = h.binary<std::uint32_t>(at(kGdfSamplesBlock, 4));
     check_samples_per_record(h, sig, spr, sample_bytes, file_bytes);
+    out->scales.push_back({phys_min, phys_max, dig_min, dig_max, ""});
     out->samples_per_record.push_back(spr);
     out->record_bytes += static_cast<std::uintmax_t>(spr) * sample_bytes;
   }
@@ -313,6 +317,7 @@ BiosigHeader parse_biosig_header(std::string_view head, std::uintmax_t file_byte
       h.fail(
           "duration of a data record (bytes 244-251): neither a positive rational nor a "
           "positive number of seconds");
+    out.record_seconds = (num != 0 && den != 0) ? static_cast<double>(num) / den : seconds;
     // GDF 2 may append tagged fields after the signal headers.
     if (declared_header < static_cast<std::int64_t>(needed) ||
         static_cast<std::uintmax_t>(declared_header) > file_bytes)
@@ -330,6 +335,7 @@ BiosigHeader parse_biosig_header(std::string_view head, std::uintmax_t file_byte
     records = h.ascii_integer("number of data records", kRecordsAt, 8);
     const double duration = h.ascii_number("duration of a data record", kDurationAt, 8);
     if (!(duration > 0)) h.fail_field("duration of a data record", kDurationAt, 8, "must be > 0 s");
+    out.record_seconds = duration;
     read_ascii_signals(h, &out, file_bytes);
   }
   out.header_bytes = static_cast<std::uintmax_t>(declared_header);

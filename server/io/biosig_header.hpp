@@ -17,10 +17,17 @@ struct BiosigHeader {
   Format format = Format::kEdf;
   int signals = 0;
   std::int64_t records = 0;                      ///< whole data records the file holds
+  double record_seconds = 0;                     ///< duration of one data record (s), > 0
   std::uintmax_t header_bytes = 0;               ///< where the first data record starts
   std::uintmax_t record_bytes = 0;               ///< one data record, all signals
   std::vector<std::string> labels;               ///< per signal, trimmed
   std::vector<std::int64_t> samples_per_record;  ///< per signal
+  /// Per signal: physical = (digital - digital_min) * gain + physical_min, in `unit`.
+  struct Scale {
+    double physical_min = 0, physical_max = 1, digital_min = 0, digital_max = 1;
+    std::string unit;  ///< EDF/BDF's physical dimension, trimmed ("uV"); "" for GDF
+  };
+  std::vector<Scale> scales;
 };
 
 /// Bytes of a file's start that parse_biosig_header needs to see: its fixed header and 256

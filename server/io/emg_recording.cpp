@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "io/biosig_header.hpp"
+#include "io/edf_reader.hpp"
 #include "io/file_limits.hpp"
 
 namespace myofem::io {
@@ -121,9 +122,14 @@ EmgRecording read_emg_csv(const std::string& path) {
   return rec;
 }
 
-EmgRecording read_emg_biosig(const std::string& path) {
-  const BiosigHeader header = read_biosig_header(path);
-  HDRTYPE* hdr = sopen(path.c_str(), "r", nullptr);
+namespace {
+
+// A GDF file through libbiosig, told the format (left to detect it, libbiosig matches other
+// formats' magic anywhere in the first kilobyte).
+SignalBlock read_gdf_signals(const std::string& path, const BiosigHeader& header) {
+  HDRTYPE* hdr = constructHDR(0, 0);
+  hdr->TYPE = GDF;
+  hdr = sopen(path.c_str(), "r", hdr);
   struct Close {
     HDRTYPE* h;
     ~Close() {
@@ -133,14 +139,15 @@ EmgRecording read_emg_biosig(const std::string& path) {
   } close{hdr};
   if (hdr == nullptr || serror2(hdr))
     throw std::runtime_error(path +
-                             ": not a readable EDF, BDF or GDF file (libbiosig could not "
-                             "read its header)");
-  EmgRecording rec;
-  rec.source = path;
-  rec.sample_rate_hz = biosig_get_samplerate(hdr);
+                             ": not a readable GDF file (libbiosig could not read its "
+                             "header)");
+  SignalBlock out;
+  out.sample_rate_hz = biosig_get_samplerate(hdr);
   const long ns = biosig_get_number_of_channels(hdr);
-  if (!(rec.sample_rate_hz > 0) || ns < 1)
-    throw std::runtime_error(path + ": no channels or no sample rate in the header");
+  if (!(out.sample_rate_hz > 0) || ns != header.signals)
+    throw std::runtime_error(path + ": libbiosig reads " + std::to_string(ns) +
+                             " channels, the header check " + std::to_string(header.signals) +
+                             ": inconsistent header");
   hdr->FLAG.ROW_BASED_CHANNELS = 0;
   const size_t records = biosig_get_number_of_records(hdr);
   if (records != static_cast<size_t>(header.records))
@@ -156,30 +163,48 @@ EmgRecording read_emg_biosig(const std::string& path) {
   for (long c = 0; c < ns; ++c) {
     CHANNEL_TYPE* channel = biosig_get_channel(hdr, static_cast<int>(c));
     const char* label = biosig_channel_get_label(channel);
+    out.labels.emplace_back(label ? label : "");
     // Voltages (V with any prefix: uV, mV) come out in V; other units (ADC counts) unchanged.
     const uint16_t code = biosig_channel_get_physdimcode(channel);
-    const bool in_volts = (code & 0xFFE0) == volt;
-    const double scale = in_volts ? PhysDimScale(code) : 1.0;
+    out.volts_per_unit.push_back((code & 0xFFE0) == volt ? PhysDimScale(code) : 0.0);
+    out.samples.emplace_back(hdr->data.block + c * rows, hdr->data.block + (c + 1) * rows);
+  }
+  return out;
+}
+
+}  // namespace
+
+EmgRecording read_emg_biosig(const std::string& path) {
+  const BiosigHeader header = read_biosig_header(path);
+  const bool gdf =
+      header.format == BiosigHeader::Format::kGdf1 || header.format == BiosigHeader::Format::kGdf2;
+  SignalBlock block = gdf ? read_gdf_signals(path, header) : read_edf_signals(path, header);
+  EmgRecording rec;
+  rec.source = path;
+  rec.sample_rate_hz = block.sample_rate_hz;
+  const size_t per_record = static_cast<size_t>(header.samples_per_record[0]);
+  for (size_t c = 0; c < block.samples.size(); ++c) {
+    const std::string& label = block.labels[c];
+    rec.channels.push_back(label.empty() ? "ch" + std::to_string(c + 1) : label);
+    const bool in_volts = block.volts_per_unit[c] > 0;
+    const double scale = in_volts ? block.volts_per_unit[c] : 1.0;
     const double limit = in_volts ? kMaxSampleVolts : kMaxSampleCounts;
-    rec.channels.emplace_back(label && *label ? label : "ch" + std::to_string(c + 1));
-    std::vector<double> ch(rows);
-    for (size_t i = 0; i < rows; ++i) {
-      const double v = hdr->data.block[c * rows + i];
+    std::vector<double>& ch = block.samples[c];
+    for (size_t i = 0; i < ch.size(); ++i) {
+      const double v = ch[i] * scale;
       if (std::isnan(v)) {
         ++rec.nan_samples;
         ch[i] = 0.0;
-      } else if (!(std::abs(v * scale) <= limit)) {
-        const size_t per_record = static_cast<size_t>(header.samples_per_record[c]);
+      } else if (!(std::abs(v) <= limit)) {
         throw std::runtime_error(
             path + ": record " + std::to_string(i / per_record + 1) + ", channel " +
             std::to_string(c + 1) + " '" + rec.channels.back() + "', sample " +
-            std::to_string(i % per_record + 1) + ": " + sample_text(v * scale) +
-            (in_volts ? " V" : "") +
+            std::to_string(i % per_record + 1) + ": " + sample_text(v) + (in_volts ? " V" : "") +
             " is beyond any amplifier's range (accepted: |x| <= " + sample_text(limit) +
             (in_volts ? " V, no biopotential amplifier's input range reaches it)"
                       : ", a 32-bit converter's full scale in counts)"));
       } else {
-        ch[i] = v * scale;
+        ch[i] = v;
       }
     }
     rec.data.push_back(std::move(ch));

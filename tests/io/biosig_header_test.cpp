@@ -230,6 +230,25 @@ TEST(BiosigHeader, ABdfIsCheckedAndReadWith24BitSamples) {
       << error_of(w);
 }
 
+TEST(BiosigHeader, AnEdfIsReadAsAnEdfWhateverItsDataLookLike) {
+  // Found by fuzzing: another format's magic in the data made libbiosig read the file as that
+  // format and crash. The project reads EDF and BDF records itself.
+  const EmgRecording rec = two_channels();
+  std::string edf = valid_edf();
+  const std::string magic = "ALPHA-TRACE-MEDICAL";
+  edf.replace(768 + 200, magic.size(), magic);  // in channel 'b' of record 1
+  // And one sample below the digital minimum (-32767): saturated, read as NaN and counted.
+  edf[768] = '\x00';
+  edf[769] = '\x80';  // -32768
+  const fs::path p = write("magic.edf", edf);
+  const EmgRecording back = read_emg(p.string());
+  ASSERT_EQ(back.sample_count(), 300u);
+  EXPECT_EQ(back.nan_samples, 1);
+  EXPECT_EQ(back.data[0][0], 0.0);
+  for (int i = 1; i < 100; ++i) ASSERT_NEAR(back.data[0][i], rec.data[0][i], 1e-7) << i;
+  for (int i = 10; i < 300; ++i) ASSERT_NEAR(back.data[1][i], rec.data[1][i], 1e-7) << i;
+}
+
 TEST(BiosigHeader, ImpossibleSamplesAreRefusedWithRecordAndChannel) {
   // Channel b's physical range 1e30 uV: its samples come out beyond any amplifier's range.
   std::string edf = patched(valid_edf(), kPhysMinAt + 8, 8, "-1e30");

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# The daemon's threads under ThreadSanitizer, for real: a TSan-built myofemd (reception, step
+# loop, publisher and refresh threads per muscle) and a TSan-built myofem-record, driven by the
+# bundled recording from the Release myofem-replay over loopback DDS. Passes when both exit
+# cleanly with no TSan report and the recording holds the muscle's states. TSan makes a step
+# ~10x slower, so the daemon falls behind real time and skips steps (counted, as designed):
+# what is checked here is the threads' synchronisation, not the timing.
+#
+#   tests/tsan/daemon_smoke.sh TSAN_BUILD RELEASE_BUILD [SECONDS]
+set -euo pipefail
+root="$(cd "$(dirname "$0")/../.." && pwd)"
+tsan="$1" release="$2" seconds="${3:-8}"
+domain="${MYOFEM_TEST_DOMAIN:-61}"
+work="$(mktemp -d)"
+trap 'kill $(jobs -p) 2>/dev/null || true; rm -rf "$work"' EXIT
+export TSAN_OPTIONS="halt_on_error=0 exitcode=66 report_signal_unsafe=0 \
+suppressions=$root/tests/tsan/suppressions.txt log_path=$work/tsan"
+
+"$tsan/server/myofemd/myofemd" run --config "$root/config/myofemd.yaml" --domain-id "$domain" \
+  --log-level warn &
+daemon=$!
+"$tsan/clients/myofem-record" --domain-id "$domain" --out "$work/run.db" --muscle paper \
+  --duration "$((seconds + 4))" &
+recorder=$!
+sleep 2
+"$release/clients/myofem-replay" --domain-id "$domain" --emg "$root/data/emg/sample_emg.csv" \
+  --stream emg0 --duration "$seconds" --wait 10 >/dev/null
+wait "$recorder" || { echo "tsan: myofem-record exited $?"; cat "$work"/tsan* 2>/dev/null; exit 1; }
+kill -TERM "$daemon"
+status=0
+wait "$daemon" || status=$?
+if ls "$work"/tsan* >/dev/null 2>&1; then
+  echo "tsan: ThreadSanitizer reports:"
+  cat "$work"/tsan*
+  exit 1
+fi
+[ "$status" -eq 0 ] || { echo "tsan: myofemd exited $status"; exit 1; }
+states=$(sqlite3 "$work/run.db" "select count(*) from muscle_state;")
+echo "tsan: no reports; the recording holds $states states"
+[ "$states" -gt 0 ]
