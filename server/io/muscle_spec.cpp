@@ -180,6 +180,7 @@ void read_muscle_spec(YamlReader& r, const YAML::Node& root, const std::string& 
 
   // The fiber layout (the section's Hill keys are the config's).
   const YAML::Node fiber = root["fiber"];
+  if (fiber && !fiber.IsMap()) r.fail(fiber, "'fiber' must be a map of keys");
   spec->fiber_source = generated ? FiberSource::kGenerator : FiberSource::kLaplace;
   if (fiber && fiber["source"]) {
     const std::string s =

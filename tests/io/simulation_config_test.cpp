@@ -100,6 +100,11 @@ TEST(SimulationConfig, WrongTypesAreErrorsWithTheirLine) {
   const std::string p = write("type.yaml", "fiber:\n  max_isometric_force: strong\n");
   EXPECT_NE(error_of(p).find(":2: 'fiber.max_isometric_force' must be a number"), std::string::npos)
       << error_of(p);
+  // Found by fuzzing: a section given as a scalar escaped as yaml-cpp's "operator[] call on a
+  // scalar", naming neither file nor line.
+  const std::string f = write("fiber.yaml", "mesh:\n  refine: 1\nfiber: 2.5\n");
+  EXPECT_NE(error_of(f).find(f + ":3: 'fiber' must be a map of keys"), std::string::npos)
+      << error_of(f);
   const std::string g = write("gravity.yaml", "fem:\n  gravity: [0, 1]\n");
   EXPECT_NE(error_of(g).find("'fem.gravity' must be [x, y, z]"), std::string::npos);
   const std::string c = write("choice.yaml", "fem:\n  rotation: euler\n");
