@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
     std::vector<fs::path> files;
     if (fs::is_directory(p)) {
       for (const auto& e : fs::directory_iterator(p))
-        if (e.is_regular_file() && e.path().filename() != "README.md") files.push_back(e.path());
+        if (e.is_regular_file()) files.push_back(e.path());
     } else if (fs::is_regular_file(p)) {
       files.push_back(p);
     } else {
