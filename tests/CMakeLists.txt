@@ -124,4 +124,16 @@ else()
   message(WARNING "node not found: the dashboard's browser test is not registered")
 endif()
 
+# The threaded tests alone, for the ThreadSanitizer build (.ci/run): the worker pool, the
+# two-thread step, the queues and the frame intake, without the rest of their suites' heavy
+# translation units. The daemon's own threads run under TSan in tests/tsan/daemon_smoke.sh.
+if(MYOFEM_SANITIZE MATCHES "thread")
+  myofem_test(threaded_tests
+    runtime/step_threads_test.cpp
+    core/fem/two_thread_step_test.cpp
+    myofemd/spsc_queue_test.cpp
+    myofemd/frame_intake_test.cpp)
+  target_link_libraries(threaded_tests PRIVATE myofem_runtime myofemd_service)
+endif()
+
 add_subdirectory(fuzz)

@@ -9,7 +9,7 @@
 #   tests/tsan/daemon_smoke.sh TSAN_BUILD RELEASE_BUILD [SECONDS]
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
-tsan="$1" release="$2" seconds="${3:-8}"
+tsan="$1" release="$2" seconds="${3:-15}"
 domain="${MYOFEM_TEST_DOMAIN:-61}"
 work="$(mktemp -d)"
 trap 'kill $(jobs -p) 2>/dev/null || true; rm -rf "$work"' EXIT
