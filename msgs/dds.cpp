@@ -2,6 +2,8 @@
 
 #include <filesystem>
 #include <memory>
+#include <mutex>
+#include <vector>
 
 namespace myofem::msgs {
 namespace {
@@ -77,6 +79,31 @@ Entity& Entity::operator=(Entity&& o) noexcept {
   return *this;
 }
 
+namespace {
+
+// The domains Participants created, deleted with the process's last Participant (tests run
+// several in one process, sharing a domain).
+struct CreatedDomains {
+  std::mutex mutex;
+  int live_participants = 0;
+  std::vector<dds_entity_t> domains;
+};
+CreatedDomains& created_domains() {
+  static CreatedDomains d;
+  return d;
+}
+
+}  // namespace
+
+Participant::~Participant() {
+  p_ = Entity();
+  CreatedDomains& c = created_domains();
+  std::lock_guard lock(c.mutex);
+  if (--c.live_participants > 0) return;
+  for (const dds_entity_t d : c.domains) dds_delete(d);
+  c.domains.clear();
+}
+
 Participant::Participant(const DomainSettings& s) {
   if (s.domain_id > 230)
     throw DdsError("dds.domain_id = " + std::to_string(s.domain_id) + ": accepted 0..230",
@@ -87,12 +114,18 @@ Participant::Participant(const DomainSettings& s) {
     const std::string uri = "file://" + std::filesystem::absolute(s.config_file).string();
     // The domain is created once per process; a second participant (tests run peers in one
     // process) finds it there and gets PRECONDITION_NOT_MET, which is fine.
+    CreatedDomains& c = created_domains();
+    std::lock_guard lock(c.mutex);
     const dds_entity_t d = dds_create_domain(s.domain_id, uri.c_str());
     if (d < 0 && d != DDS_RETCODE_PRECONDITION_NOT_MET)
       throw DdsError("DDS domain " + std::to_string(s.domain_id) + " with " + s.config_file, d);
+    if (d > 0) c.domains.push_back(d);
   }
   p_ = Entity(check(dds_create_participant(s.domain_id, nullptr, nullptr),
                     "DDS participant on domain " + std::to_string(s.domain_id)));
+  CreatedDomains& c = created_domains();
+  std::lock_guard lock(c.mutex);
+  ++c.live_participants;
 }
 
 namespace detail {

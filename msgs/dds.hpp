@@ -62,6 +62,12 @@ class Participant {
   /// Creates (once per process and domain) the domain with `settings.config_file` and a
   /// participant on it. @throws DdsError (a missing config file or a bad domain id named).
   explicit Participant(const DomainSettings& settings);
+  /// Deletes the participant and, with the process's last Participant, the domains they
+  /// created: Cyclone's threads are stopped before the process exits (left running, they raced
+  /// OpenSSL's exit-time cleanup with DDS Security on and crashed).
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
   dds_entity_t get() const { return p_.get(); }
 
  private:

@@ -14,6 +14,7 @@ MYOFEM_PACKAGES=(
   gmsh tetgen                                        # real mesh generators the tests use
   gnuplot-nox                                        # figures
   libwebsockets-dev                                  # the dashboard bridge
+  openssl                                            # a lab's PKI for DDS Security
   chromium                                           # the dashboard's browser test
 )
 # Node.js and npm serve the page's packages (three.js, uPlot) and run the browser test; a

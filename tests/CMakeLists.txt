@@ -136,4 +136,11 @@ if(MYOFEM_SANITIZE MATCHES "thread")
   target_link_libraries(threaded_tests PRIVATE myofem_runtime myofemd_service)
 endif()
 
+# DDS Security with a PKI made by scripts/make-lab-pki and real processes (openssl, Release
+# clients). Serial: it runs the paper muscle in real time.
+add_test(NAME security.lab_pki
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/security/lab_pki_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(security.lab_pki PROPERTIES RUN_SERIAL TRUE TIMEOUT 180
+  ENVIRONMENT "MYOFEM_TEST_DOMAIN=74")
+
 add_subdirectory(fuzz)
