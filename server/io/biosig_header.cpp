@@ -117,10 +117,6 @@ BiosigHeader::Format identify(std::string_view head, const std::string& path) {
                            "BDF with 0xFF 'BIOSEMI', GDF with 'GDF 1.' or 'GDF 2.')");
 }
 
-bool is_gdf(BiosigHeader::Format f) {
-  return f == BiosigHeader::Format::kGdf1 || f == BiosigHeader::Format::kGdf2;
-}
-
 // Bytes per sample of a GDF type code (GDF 2, table 3), 0 for a type not read here.
 int gdf_type_bytes(std::uint32_t type) {
   switch (type) {
@@ -303,7 +299,7 @@ BiosigHeader parse_biosig_header(std::string_view head, std::uintmax_t file_byte
 
   std::int64_t declared_header = 0;
   std::int64_t records = 0;
-  if (is_gdf(out.format)) {
+  if (out.is_gdf()) {
     declared_header = out.format == BiosigHeader::Format::kGdf2
                           ? std::int64_t{h.binary<std::uint16_t>(kHeaderBytesAt)} * 256
                           : h.binary<std::int64_t>(kHeaderBytesAt);

@@ -15,6 +15,7 @@ namespace myofem::io {
 struct BiosigHeader {
   enum class Format { kEdf, kBdf, kGdf1, kGdf2 };
   Format format = Format::kEdf;
+  bool is_gdf() const { return format == Format::kGdf1 || format == Format::kGdf2; }
   int signals = 0;
   std::int64_t records = 0;                      ///< whole data records the file holds
   double record_seconds = 0;                     ///< duration of one data record (s), > 0

@@ -176,9 +176,8 @@ SignalBlock read_gdf_signals(const std::string& path, const BiosigHeader& header
 
 EmgRecording read_emg_biosig(const std::string& path) {
   const BiosigHeader header = read_biosig_header(path);
-  const bool gdf =
-      header.format == BiosigHeader::Format::kGdf1 || header.format == BiosigHeader::Format::kGdf2;
-  SignalBlock block = gdf ? read_gdf_signals(path, header) : read_edf_signals(path, header);
+  SignalBlock block =
+      header.is_gdf() ? read_gdf_signals(path, header) : read_edf_signals(path, header);
   EmgRecording rec;
   rec.source = path;
   rec.sample_rate_hz = block.sample_rate_hz;

@@ -37,9 +37,13 @@ class VtuText {
     text_ = s.str();
   }
   [[noreturn]] void fail(size_t at, const std::string& what) const {
+    throw std::runtime_error(where(at) + ": " + what);
+  }
+  // "FILE:LINE" of the byte at `at`.
+  std::string where(size_t at) const {
     const long line =
         1 + std::count(text_.begin(), text_.begin() + std::min(at, text_.size()), '\n');
-    throw std::runtime_error(path_ + ":" + std::to_string(line) + ": " + what);
+    return path_ + ":" + std::to_string(line);
   }
   // The value of attribute `name` in the tag starting at `tag`, or "".
   std::string attribute(size_t tag, const std::string& name) const {
@@ -104,10 +108,8 @@ long count_attribute(const VtuText& f, size_t piece, const char* name, int min_e
   const long n = std::strtol(v.c_str(), &end, 10);
   if (v.empty() || *end != '\0' || n < 0)
     f.fail(piece, std::string("<Piece> ") + name + " = '" + v + "': a count is required");
-  if (static_cast<std::uintmax_t>(n) > f.text().size() / min_entry_bytes)
-    f.fail(piece, std::string("<Piece> ") + name + " = " + v + " cannot be: the file's " +
-                      std::to_string(f.text().size()) + " bytes hold at most " +
-                      std::to_string(f.text().size() / min_entry_bytes));
+  check_count_fits(n, ("<Piece> " + std::string(name) + " =").c_str(), f.text().size(),
+                   min_entry_bytes, f.where(piece));
   return n;
 }
 
