@@ -8,6 +8,8 @@ target_compile_definitions(myofem_client PRIVATE
 
 add_executable(myofem-monitor monitor/monitor_main.cpp)
 target_link_libraries(myofem-monitor PRIVATE myofem_client)
+add_executable(myofem-command command/command_main.cpp)
+target_link_libraries(myofem-command PRIVATE myofem_client)
 
 # Recordings: SQLite.
 find_package(SQLite3 REQUIRED)

@@ -95,10 +95,12 @@ target_include_directories(integration_tests PRIVATE integration)
 target_compile_definitions(integration_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MYOFEM_BIN_PATH="$<TARGET_FILE:myofemd>" MYOFEM_REPLAY_PATH="$<TARGET_FILE:myofem-replay>"
   MYOFEM_RECORD_PATH="$<TARGET_FILE:myofem-record>" MYOFEM_EXPORT_PATH="$<TARGET_FILE:myofem-export>"
-  MYOFEM_MONITOR_PATH="$<TARGET_FILE:myofem-monitor>" MYOFEM_SYNTH_PATH="$<TARGET_FILE:myofem-synth>"
+  MYOFEM_MONITOR_PATH="$<TARGET_FILE:myofem-monitor>" MYOFEM_COMMAND_PATH="$<TARGET_FILE:myofem-command>"
+  MYOFEM_SYNTH_PATH="$<TARGET_FILE:myofem-synth>"
   MYOFEM_EXAMPLE_C="$<TARGET_FILE:myofem_emg_publisher_c>"
   MYOFEM_EXAMPLE_CPP="$<TARGET_FILE:myofem_emg_publisher_cpp>")
 add_dependencies(integration_tests myofemd myofem-replay myofem-record myofem-export myofem-monitor
+  myofem-command
   myofem-synth
   myofem_emg_publisher_c myofem_emg_publisher_cpp)
 gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 60

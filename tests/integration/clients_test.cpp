@@ -259,6 +259,52 @@ namespace {
 
 // The acquisition examples (docs/acquisition.md) drive a real daemon: two channels, the
 // muscle on the second.
+// myofem-command against a running daemon: each answer is the daemon's own (the muscle pauses
+// and resumes), a refusal exits 1 with the daemon's reason, and a muscle no daemon serves 2.
+TEST(Clients, CommandClientPausesResumesAndReportsRefusals) {
+  constexpr int kDomain = 30;
+  const std::string dir = make_temp_dir("command");
+  const std::string cfg = write_daemon_config(dir, kDomain, {{"arm", "s1", "channel_count: 2"}});
+  Process daemon({program("MYOFEM_BIN"), "run", "--config", cfg}, dir + "/myofemd.log");
+  auto p = msgs::Participant({kDomain, loopback_config()});
+  MusclePeer peer(p, "arm");
+  ASSERT_TRUE(eventually(
+      [&] {
+        peer.poll();
+        return peer.have_status;
+      },
+      20s))
+      << slurp(dir + "/myofemd.log");
+  const auto command = [&](const std::vector<std::string>& args, std::string* out) {
+    return run_program(with(with({program("MYOFEM_COMMAND")}, domain_args(kDomain)), args), dir,
+                       out);
+  };
+  const auto state_becomes = [&](myofem_msg_dds__RunState_ want) {
+    return eventually(
+        [&] {
+          peer.poll();
+          return peer.status.state == want;
+        },
+        5s);
+  };
+  std::string out;
+  EXPECT_EQ(command({"arm", "pause"}, &out), 0) << out;
+  EXPECT_NE(out.find("arm pause: done: paused"), std::string::npos) << out;
+  EXPECT_TRUE(state_becomes(myofem_msg_dds__PAUSED));
+  EXPECT_EQ(command({"arm", "resume"}, &out), 0) << out;
+  EXPECT_TRUE(state_becomes(myofem_msg_dds__EMG_STALE));
+
+  EXPECT_EQ(command({"arm", "set-mvc", "0"}, &out), 1) << out;
+  EXPECT_NE(out.find("refused: SET_MVC value (V) must be > 0"), std::string::npos) << out;
+  EXPECT_EQ(command({"arm", "set-mvc", "0.2", "--channel", "7"}, &out), 1) << out;
+  EXPECT_NE(out.find("refused"), std::string::npos) << out;
+  EXPECT_EQ(command({"arm", "override"}, &out), 1) << out;
+  EXPECT_NE(out.find("'override' needs a value"), std::string::npos) << out;
+
+  EXPECT_EQ(command({"leg", "reset", "--wait", "1"}, &out), 2) << out;
+  EXPECT_NE(out.find("no daemon serves muscle 'leg' on DDS domain 30"), std::string::npos) << out;
+}
+
 TEST(Clients, AcquisitionExamplesInCAndCppDriveTheDaemon) {
   setenv("CYCLONEDDS_URI", ("file://" + loopback_config()).c_str(), 1);
   for (const std::string& example :

@@ -60,6 +60,7 @@ std::string program(const char* name) {
   if (std::string(name) == "MYOFEM_RECORD") return MYOFEM_RECORD_PATH;
   if (std::string(name) == "MYOFEM_EXPORT") return MYOFEM_EXPORT_PATH;
   if (std::string(name) == "MYOFEM_MONITOR") return MYOFEM_MONITOR_PATH;
+  if (std::string(name) == "MYOFEM_COMMAND") return MYOFEM_COMMAND_PATH;
   if (std::string(name) == "MYOFEM_SYNTH") return MYOFEM_SYNTH_PATH;
   throw std::runtime_error(std::string("no program ") + name);
 }
