@@ -7,7 +7,11 @@
 // figure carried in the state. Also the daemon's CPU time and peak memory, and its deadline
 // misses. Prints percentiles; not a test (no pass/fail).
 //
+// --secure runs both ends with DDS Security (a PKI made by scripts/make-lab-pki: the daemon as
+// 'daemon', this program as 'bench'), so that its cost is the difference of two runs.
+//
 //   build/bench/rt_latency [--seconds 60] [--frame-samples 2] [--realtime] [--threads 1|2]
+//                          [--secure]
 
 #include <fcntl.h>
 #include <signal.h>
@@ -77,18 +81,32 @@ int main(int argc, char** argv) {
   int threads = 0;
   app.add_option("--threads", threads, "Step threads, 1 or 2 (0: the config's, else the machine's)")
       ->capture_default_str();
+  bool secure = false;
+  app.add_flag("--secure", secure,
+               "DDS Security on both ends (authenticated, access-controlled, encrypted)");
   CLI11_PARSE(app, argc, argv);
 
   const std::string src = MYOFEM_SOURCE_DIR;
   const std::string dir = "/tmp/myofem_rt_latency_" + std::to_string(getpid());
   std::system(("mkdir -p " + dir).c_str());
   const int domain = 42;
+  std::string daemon_dds = src + "/config/cyclonedds-loopback.xml", bench_dds = daemon_dds;
+  if (secure) {
+    const std::string pki = dir + "/pki";
+    const std::string make = src + "/scripts/make-lab-pki " + pki + " daemon:daemon bench:bench";
+    if (std::system((make + " >/dev/null").c_str()) != 0) {
+      std::fprintf(stderr, "rt_latency: '%s' failed\n", make.c_str());
+      return 1;
+    }
+    daemon_dds = pki + "/daemon/cyclonedds.xml";
+    bench_dds = pki + "/bench/cyclonedds.xml";
+  }
   {
     std::ofstream cfg(dir + "/myofemd.yaml");
     cfg << "daemon:\n  realtime: " << (realtime ? "true" : "false")
-        << "\ndds:\n  domain_id: " << domain << "\n  config: " << src
-        << "/config/cyclonedds-loopback.xml\nmuscles:\n  - name: paper\n    simulation: "
-        << simulation << "\n    emg_stream: emg0\n    mvc_calibration: " << src
+        << "\ndds:\n  domain_id: " << domain << "\n  config: " << daemon_dds
+        << "\nmuscles:\n  - name: paper\n    simulation: " << simulation
+        << "\n    emg_stream: emg0\n    mvc_calibration: " << src
         << "/data/emg/sample_emg.csv\n    step_s: " << step_s << "\n";
     if (threads > 0) cfg << "    threads: " << threads << "\n";
   }
@@ -104,7 +122,7 @@ int main(int argc, char** argv) {
 
   const myofem::io::EmgRecording rec = myofem::io::read_emg(src + "/data/emg/sample_emg.csv");
   const std::vector<double>& x = rec.data[0];
-  msgs::Participant p({static_cast<uint32_t>(domain), src + "/config/cyclonedds-loopback.xml"});
+  msgs::Participant p({static_cast<uint32_t>(domain), bench_dds});
   msgs::Writer<msgs::EmgFrame> writer(p, msgs::emg_topic("emg0"), msgs::QosProfile::kEmg);
   msgs::Reader<msgs::MuscleState> states(p, msgs::state_topic("paper"), msgs::QosProfile::kState);
   msgs::Reader<msgs::ServerStatus> status(p, msgs::status_topic("paper"),
@@ -206,9 +224,9 @@ int main(int argc, char** argv) {
   }
   std::printf(
       "rt_latency: %.0f s of EMG in %d-sample frames (%.1f ms) at %.0f Hz, %.1f ms steps, %s, "
-      "threads %s\n",
+      "threads %s, DDS Security %s\n",
       seconds, frame_samples, frame_samples / fs * 1e3, fs, step_s * 1e3, simulation.c_str(),
-      threads > 0 ? std::to_string(threads).c_str() : "default");
+      threads > 0 ? std::to_string(threads).c_str() : "default", secure ? "on" : "off");
   std::printf(
       "  end to end, EmgFrame written -> MuscleState received (us): p50 %.0f  p99 %.0f  max %.0f  "
       "(%zu frames, %ld without state)\n",
