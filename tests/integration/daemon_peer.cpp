@@ -141,6 +141,7 @@ void MusclePeer::poll() {
   });
   status_reader.take([&](const msgs::ServerStatus& s, const dds_sample_info_t&) {
     status = s;
+    last_error = s.last_error ? s.last_error : "";
     status.muscle = nullptr;
     status.last_error = nullptr;
     have_status = true;

@@ -80,6 +80,7 @@ class MusclePeer {
   size_t topology_vertices = 0, topology_triangles = 0;
   bool have_topology = false;
   msgs::ServerStatus status{};  ///< latest (strings not kept)
+  std::string last_error;       ///< the latest status's last_error
   bool have_status = false;
   std::vector<std::pair<uint64_t, std::pair<bool, std::string>>> replies;  ///< id -> ok, text
 

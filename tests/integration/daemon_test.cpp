@@ -502,6 +502,40 @@ TEST(Daemon, KilledPublisherMakesTheDaemonStaleAndANewOneBringsItBack) {
   EXPECT_EQ(peer.status.simulation_resets, 0u);
 }
 
+// A muscle driven to divergence (fibers a million times the paper's, explicit, so that the
+// whole force loads one step): every step that fails is caught, reset to rest and counted, the
+// status reports a fault naming it, and the daemon stays up and answers.
+TEST(Daemon, ADivergingMuscleIsResetToRestAndReportedAsAFault) {
+  const std::string dir = make_temp_dir("diverge_config");  // the Daemon makes its own
+  std::string paper = read_file(std::string(MYOFEM_SOURCE_DIR) + "/config/paper.yaml");
+  const auto set = [&](const std::string& from, const std::string& to) {
+    const size_t at = paper.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    paper.replace(at, from.size(), to);
+  };
+  set("max_isometric_force: 1000", "max_isometric_force: 1.0e9");
+  set("jacobian: true", "jacobian: false");
+  const std::string absurd = dir + "/absurd.yaml";
+  std::ofstream(absurd) << paper;
+  Daemon d("diverge", 19, {{"arm", "s1", "", absurd}});
+  auto p = participant(19);
+  MusclePeer peer(p, "arm");
+  EmgSource emg(p, "s1");
+  ASSERT_TRUE(wait_status(peer, myofem_msg_dds__EMG_STALE, 20s)) << read_file(d.log);
+  ASSERT_TRUE(eventually([&] { return emg.writer.matched_readers() > 0; }, 5s));
+  emg.stream(0, 1.0, 20, 0.002f, [&] { peer.poll(); });  // 2 x MVC: full activation
+  ASSERT_TRUE(wait_status(peer, myofem_msg_dds__FAULT, 3s)) << read_file(d.log);
+  EXPECT_GT(peer.status.simulation_resets, 1u);
+  EXPECT_NE(peer.last_error.find("simulation step failed"), std::string::npos) << peer.last_error;
+  bool at_rest_after_failure = false;
+  for (const msgs::MuscleState& s : peer.states)
+    if (!s.step_ok) at_rest_after_failure = std::abs(s.volume_ratio - 1.0) < 1e-12;
+  EXPECT_TRUE(at_rest_after_failure);
+  EXPECT_TRUE(d.process.running());
+  ASSERT_TRUE(send_command(peer, 7, myofem_msg_dds__RESET, 0));
+  EXPECT_TRUE(reply_to(peer, 7).first);
+}
+
 TEST(Daemon, FallingBehindRealTimeSkipsStepsAndCountsThem) {
   // 2 s of EMG sent at once is 2 s behind real time at once: past 20 ms of lag the daemon
   // skips ahead rather than run late.

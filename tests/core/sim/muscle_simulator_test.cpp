@@ -32,6 +32,30 @@ TEST(MuscleSimulator, IsometricContractionPullsOnTheTendonsAndSwellsTheBelly) {
   EXPECT_NEAR(out.volume_ratio, 1.0, 0.02);
 }
 
+// Fibers a million times the paper's F0 crush the belly: the first step whose result is not a
+// deformation (inverted elements or NaN) reports it and leaves the muscle at rest, at once, and
+// the muscle steps on from there.
+TEST(MuscleSimulator, ADivergedStepIsCaughtWithinTheStepAndLeavesTheMuscleAtRest) {
+  constexpr double kAbsurdForce = 1e9;  // N; the paper's fibers: 1000 N
+  SimulatorConfig config;
+  config.hill.max_isometric_force = kAbsurdForce;
+  // Explicit fibers: their whole force loads the first step (with the Jacobian, the
+  // force-velocity curve would hold the collapse to 10 optimal lengths per second).
+  config.fiber_jacobian = false;
+  MuscleSimulator sim(make_paper_definition(), config);
+  sim.set_activation_override(1.0);
+  int failed_at = -1;
+  for (int k = 0; k < 100 && failed_at < 0; ++k)
+    if (!sim.step(1.0).report.ok) failed_at = k;
+  ASSERT_EQ(failed_at, 0) << kAbsurdForce << " N fibers: not caught in the first step";
+  EXPECT_TRUE(sim.outputs().report.inverted_elements > 0 || !sim.outputs().report.solve.ok);
+  EXPECT_EQ((sim.state().x - sim.model().mesh().rest).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(sim.state().v.cwiseAbs().maxCoeff(), 0.0);
+  sim.set_activation_override(0.0);
+  for (int k = 0; k < 20; ++k) ASSERT_TRUE(sim.step(0.0).report.ok) << k;
+  EXPECT_LT(std::abs(sim.outputs().force), 1.0);  // N: at rest, bar the gravity's sag
+}
+
 TEST(MuscleSimulator, RelaxedMuscleCarriesNoTendonForce) {
   MuscleSimulator sim(make_paper_definition(), {.fem = {.gravity = Eigen::Vector3d::Zero()}});
   for (int k = 0; k < 50; ++k) sim.step(0.0);
