@@ -121,7 +121,7 @@ if(NODE)
   add_test(NAME dashboard_band COMMAND ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/band_test.mjs)
   set_tests_properties(dashboard_browser PROPERTIES RUN_SERIAL TRUE TIMEOUT 300
     LABELS "integration;browser"
-    ENVIRONMENT "MYOFEM_DAEMON=$<TARGET_FILE:myofemd>;MYOFEM_REPLAY=$<TARGET_FILE:myofem-replay>;MYOFEM_DASHBOARD=$<TARGET_FILE:myofem-dashboard>")
+    ENVIRONMENT "MYOFEM_DAEMON=$<TARGET_FILE:myofemd>;MYOFEM_REPLAY=$<TARGET_FILE:myofem-replay>;MYOFEM_DASHBOARD=$<TARGET_FILE:myofem-dashboard>;MYOFEM_RECORD=$<TARGET_FILE:myofem-record>;MYOFEM_MONITOR=$<TARGET_FILE:myofem-monitor>")
 else()
   message(WARNING "node not found: the dashboard's browser test is not registered")
 endif()

@@ -5,7 +5,9 @@
 
 namespace myofem::clients {
 
-inline constexpr int kRecordingSchemaVersion = 1;
+/// 2 added the gap table; readers take 1 and 2 (1 has no gaps noted).
+inline constexpr int kRecordingSchemaVersion = 2;
+inline constexpr int kOldestReadableSchemaVersion = 1;
 
 inline constexpr const char* kRecordingSchema = R"SQL(
 CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
@@ -52,6 +54,14 @@ CREATE TABLE IF NOT EXISTS server_status(
 CREATE TABLE IF NOT EXISTS muscle_info(
   topic_id INTEGER NOT NULL, receive_ns INTEGER NOT NULL, daemon TEXT, version TEXT,
   muscles TEXT);
+-- Where a topic's sequence broke, as the recorder saw it: 'restart', a new publisher (its
+-- seq went back, e.g. the daemon was restarted), or 'lost', samples never received (seq
+-- jumped ahead; noted for EMG frames and states, whose QoS is reliable). receive_ns of the
+-- last sample before the break and of the first after it.
+CREATE TABLE IF NOT EXISTS gap(
+  topic_id INTEGER NOT NULL, kind TEXT NOT NULL, seq_before INTEGER NOT NULL,
+  seq_after INTEGER NOT NULL, receive_before_ns INTEGER NOT NULL,
+  receive_after_ns INTEGER NOT NULL, lost INTEGER NOT NULL);
 CREATE INDEX IF NOT EXISTS emg_frame_time ON emg_frame(topic_id, t0_ns);
 CREATE INDEX IF NOT EXISTS muscle_state_time ON muscle_state(topic_id, sim_time_ns);
 CREATE INDEX IF NOT EXISTS surface_frame_time ON surface_frame(topic_id, sim_time_ns);

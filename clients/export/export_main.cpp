@@ -157,9 +157,14 @@ int run(const std::string& recording, const std::string& out_dir, bool sto_only)
     Statement v(db, "SELECT value FROM meta WHERE key = 'schema_version'");
     if (!v.next())
       throw std::runtime_error(recording + ": not a myofem recording (no meta.schema_version)");
-    if (v.text(0) != std::to_string(kRecordingSchemaVersion))
-      throw std::runtime_error(recording + ": schema version " + v.text(0) +
-                               ", this program reads " + std::to_string(kRecordingSchemaVersion));
+    const std::string version = v.text(0);
+    bool readable = false;
+    for (int k = kOldestReadableSchemaVersion; k <= kRecordingSchemaVersion; ++k)
+      readable |= version == std::to_string(k);
+    if (!readable)
+      throw std::runtime_error(recording + ": schema version " + version + ", this program reads " +
+                               std::to_string(kOldestReadableSchemaVersion) + " to " +
+                               std::to_string(kRecordingSchemaVersion));
   }
   fs::create_directories(out_dir);
   Statement topics(db, "SELECT id, name, type FROM topic ORDER BY name");

@@ -234,13 +234,25 @@ class Recorder {
   }
 
   void print_summary() const {
-    for (const auto& [topic, c] : counts_)
-      std::printf("  %-40s %9llu samples, %llu lost (seq gaps)\n", topic.c_str(),
-                  static_cast<unsigned long long>(c.first),
-                  static_cast<unsigned long long>(c.second));
+    for (const auto& [topic, c] : counts_) {
+      std::printf("  %-40s %9llu samples, %llu lost (seq gaps)", topic.c_str(),
+                  static_cast<unsigned long long>(c.samples),
+                  static_cast<unsigned long long>(c.lost));
+      if (c.restarts)
+        std::printf(", %llu new publisher(s)", static_cast<unsigned long long>(c.restarts));
+      std::printf("\n");
+    }
   }
 
  private:
+  struct TopicCount {
+    uint64_t samples = 0, lost = 0, restarts = 0;
+  };
+  struct SeqSeen {
+    uint64_t seq;
+    int64_t rx;  // receive time, ns
+  };
+
   int topic_id(const std::string& name, const std::string& type) {
     Statement ins(db_, "INSERT OR IGNORE INTO topic(name, type) VALUES (?, ?)");
     ins.bind(1, name).bind(2, type).run();
@@ -255,13 +267,46 @@ class Recorder {
     std::lock_guard lock(pending_mutex_);
     pending_.push_back(std::move(r));
   }
-  // Counts samples and sequence gaps per topic (what proves a recording lost nothing).
-  void count(int topic, uint64_t seq) {
-    auto& [n, lost] = counts_[names_[topic]];
-    auto it = last_seq_.find(topic);
-    if (it != last_seq_.end() && seq > it->second + 1) lost += seq - it->second - 1;
-    last_seq_[topic] = seq;
-    ++n;
+  // Which sequence breaks go into the gap table: a new publisher always; lost samples only
+  // where the QoS is reliable (best-effort, keep-last mesh frames and latched status skip by
+  // design).
+  enum class Losses { kNoted, kExpected };
+  // Counts samples and sequence gaps per topic (what proves a recording lost nothing), and
+  // notes where the sequence broke in the gap table.
+  void count(int topic, uint64_t seq, int64_t rx, Losses losses) {
+    TopicCount& c = counts_[names_[topic]];
+    ++c.samples;
+    const auto it = last_seq_.find(topic);
+    if (it == last_seq_.end()) {
+      last_seq_[topic] = {seq, rx};
+      return;
+    }
+    const SeqSeen before = it->second;
+    it->second = {seq, rx};
+    if (seq <= before.seq) {
+      ++c.restarts;
+      note_gap(topic, "restart", before, seq, rx, 0);
+      std::fprintf(stderr, "myofem-record: %s: a new publisher (seq %llu -> %llu) after %.1f s\n",
+                   names_[topic].c_str(), static_cast<unsigned long long>(before.seq),
+                   static_cast<unsigned long long>(seq),
+                   static_cast<double>(rx - before.rx) * 1e-9);
+    } else if (seq > before.seq + 1) {
+      const uint64_t lost = seq - before.seq - 1;
+      c.lost += lost;
+      if (losses == Losses::kNoted) note_gap(topic, "lost", before, seq, rx, lost);
+    }
+  }
+  void note_gap(int topic, const char* kind, SeqSeen before, uint64_t seq, int64_t rx,
+                uint64_t lost) {
+    stmt("INSERT INTO gap VALUES (?,?,?,?,?,?,?)")
+        .bind(1, int64_t{topic})
+        .bind(2, std::string(kind))
+        .bind(3, static_cast<int64_t>(before.seq))
+        .bind(4, static_cast<int64_t>(seq))
+        .bind(5, before.rx)
+        .bind(6, rx)
+        .bind(7, static_cast<int64_t>(lost))
+        .run();
   }
   Statement& stmt(const char* sql) {
     auto& s = statements_[sql];
@@ -269,7 +314,7 @@ class Recorder {
     return *s;
   }
   void insert(const EmgRow& r) {
-    count(r.topic, r.f.seq);
+    count(r.topic, r.f.seq, r.rx, Losses::kNoted);
     stmt("INSERT INTO emg_frame VALUES (?,?,?,?,?,?,?,?)")
         .bind(1, int64_t{r.topic})
         .bind(2, static_cast<int64_t>(r.f.seq))
@@ -294,7 +339,7 @@ class Recorder {
         .run();
   }
   void insert(const StateRow& r) {
-    count(r.topic, r.s.seq);
+    count(r.topic, r.s.seq, r.rx, Losses::kNoted);
     const msgs::MuscleState& s = r.s;
     stmt("INSERT INTO muscle_state VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)")
         .bind(1, int64_t{r.topic})
@@ -321,7 +366,7 @@ class Recorder {
         .run();
   }
   void insert(const MeshRow& r) {
-    count(r.topic, r.seq);
+    count(r.topic, r.seq, r.rx, Losses::kExpected);
     stmt("INSERT INTO surface_frame VALUES (?,?,?,?,?,?,?)")
         .bind(1, int64_t{r.topic})
         .bind(2, int64_t{r.version})
@@ -344,7 +389,7 @@ class Recorder {
         .run();
   }
   void insert(const StatusRow& r) {
-    count(r.topic, r.s.seq);
+    count(r.topic, r.s.seq, r.rx, Losses::kExpected);
     const msgs::ServerStatus& s = r.s;
     const auto u = [](uint64_t v) { return static_cast<int64_t>(v); };
     stmt("INSERT INTO server_status VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)")
@@ -396,8 +441,8 @@ class Recorder {
   std::mutex subs_mutex_, pending_mutex_;
   std::vector<Row> pending_;
   std::map<int, std::string> names_;
-  std::map<std::string, std::pair<uint64_t, uint64_t>> counts_;
-  std::map<int, uint64_t> last_seq_;
+  std::map<std::string, TopicCount> counts_;
+  std::map<int, SeqSeen> last_seq_;
   std::map<std::string, std::unique_ptr<Statement>> statements_;
   std::atomic<bool> stop_{false};
 };

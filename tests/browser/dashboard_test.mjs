@@ -4,14 +4,15 @@
 //
 // Checks: the force plot and the mesh update (values and pixels change); the stale state shows
 // when the replay stops and clears when it resumes; the target band colours the trace (green
-// inside, red outside); the page reconnects by itself when the bridge restarts; off loopback a
-// token is required and checked. Measures the page's frame rate and the delay from a
+// inside, red outside); the daemon killed with SIGKILL and restarted is picked up by the page,
+// the monitor and the recorder (which notes the gap) without restarting them; the page
+// reconnects by itself when the bridge restarts; off loopback a token is required and checked. Measures the page's frame rate and the delay from a
 // MuscleState's publication to the frame that draws it; saves a screenshot.
 //
 //   node tests/browser/dashboard_test.mjs <build dir> <artifact dir>
 // Environment: MYOFEM_CHROMIUM (default /usr/bin/chromium), MYOFEM_TEST_DOMAIN (default 61).
 
-import { spawn } from 'node:child_process';
+import { execFileSync, spawn } from 'node:child_process';
 import crypto from 'node:crypto';
 import net from 'node:net';
 import { createRequire } from 'node:module';
@@ -34,6 +35,8 @@ const bin = {
   myofemd: process.env.MYOFEM_DAEMON ?? path.join(build, 'server/myofemd/myofemd'),
   replay: process.env.MYOFEM_REPLAY ?? path.join(build, 'clients/myofem-replay'),
   dashboard: process.env.MYOFEM_DASHBOARD ?? path.join(build, 'clients/myofem-dashboard'),
+  record: process.env.MYOFEM_RECORD ?? path.join(build, 'clients/myofem-record'),
+  monitor: process.env.MYOFEM_MONITOR ?? path.join(build, 'clients/myofem-monitor'),
 };
 
 let failures = 0;
@@ -324,10 +327,19 @@ async function main() {
   replay = start('replay2', bin.replay, replayArgs);
   await eventually('the badge says running again when a replay resumes', async () => (await page.textContent(`${panel} .badge.state`)) === 'running', 15000);
 
-  // The daemon restarts: the panel shows it silent, then running again from the new daemon's
-  // first step (its time starts over, and the plot with it).
+  // The daemon is killed (SIGKILL) and started again while the recorder, the monitor and the
+  // dashboard run on: the panel shows it silent, then running again from the new daemon's
+  // first step (its time starts over, and the plot with it); the monitor follows it and the
+  // recorder goes on recording, noting the restart in its gap table.
+  const db = path.join(tmp, 'restart.db');
+  const recorder = start('record', bin.record, ['--all', '--out', db, '--domain-id', String(domain)]);
+  const monitor = start('monitor', bin.monitor, ['--ascii', '--domain-id', String(domain)]);
+  await eventually('the monitor shows the muscle running', () => /paper +running/.test(monitor.output), 10000);
+  await sleep(2000);
   const tOld = (await stat()).panels.paper.lastTime;
-  check((await stop(daemon)) === 0, 'myofemd exits 0 on SIGTERM');
+  daemon.kill('SIGKILL');
+  check((await daemon.exited) === 'SIGKILL', 'myofemd killed with SIGKILL');
+  const monitorBefore = monitor.output.length;
   await eventually('the badge says silent while no daemon answers', async () => (await page.textContent(`${panel} .badge.state`)) === 'silent', 10000);
   daemon = start('myofemd2', bin.myofemd, ['run', '--config', daemonConfig()]);
   await eventually('the badge says running with the restarted daemon', async () => (await page.textContent(`${panel} .badge.state`)) === 'running', 30000);
@@ -337,6 +349,24 @@ async function main() {
     return tNew < tOld - 5;
   }, 15000);
   await eventually('and advance', async () => (await stat()).panels.paper.lastTime > tNew + 0.5, 10000);
+  const stepsSeen = (text) => [...text.matchAll(/ {2}paper: daemon [^\n]*; steps (\d+)/g)].map((m) => Number(m[1]));
+  await eventually('the monitor follows the new daemon (its step count starts over and grows)', () => {
+    const before = stepsSeen(monitor.output.slice(0, monitorBefore));
+    const after = stepsSeen(monitor.output.slice(monitorBefore));
+    const restart = after.findIndex((n) => n < before[before.length - 1]);
+    return restart >= 0 && after[after.length - 1] > after[restart] + 100 &&
+      /paper +running/.test(monitor.output.slice(monitor.output.lastIndexOf('myofem-monitor:')));
+  }, 10000);
+  check((await stop(monitor)) === 0, 'myofem-monitor exits 0 on SIGTERM');
+  check((await stop(recorder)) === 0, 'myofem-record exits 0 on SIGTERM');
+  const sql = (q) => execFileSync('sqlite3', [db, q], { encoding: 'utf8' }).trim();
+  const stateTopic = "(SELECT id FROM topic WHERE name = 'rt/myofem/paper/state')";
+  const restarts = sql(`SELECT count(*) FROM gap WHERE topic_id = ${stateTopic} AND kind = 'restart'`);
+  check(restarts === '1', `the recording notes the daemon's restart in its gap table (${restarts} restart of the state topic)`);
+  const [statesBefore, statesAfter] = sql(`SELECT (SELECT count(*) FROM muscle_state WHERE topic_id = g.topic_id AND receive_ns <= g.receive_before_ns), (SELECT count(*) FROM muscle_state WHERE topic_id = g.topic_id AND receive_ns >= g.receive_after_ns) FROM gap g WHERE topic_id = ${stateTopic} AND kind = 'restart'`).split('|').map(Number);
+  check(statesBefore > 100 && statesAfter > 100, `and holds the states from both daemons (${statesBefore} before the kill, ${statesAfter} after the restart)`);
+  check(fs.readFileSync(path.join(tmp, 'record.log'), 'utf8').includes('rt/myofem/paper/state: a new publisher'),
+    'the recorder says it saw a new publisher of the state');
 
   check(consoleErrors.length === 0, `no errors in the page's console (${consoleErrors.slice(0, 3).join(' | ')})`);
 
