@@ -222,9 +222,20 @@ class Recorder {
       rows.swap(pending_);
     }
     if (rows.empty()) return 0;
+    // The counts say what the file holds: a failed transaction's rows are not counted.
+    const auto counts_before = counts_;
+    const auto seqs_before = last_seq_;
     db_.exec("BEGIN");
-    for (const Row& r : rows) std::visit([this](const auto& x) { insert(x); }, r);
-    db_.exec("COMMIT");
+    try {
+      for (const Row& r : rows) std::visit([this](const auto& x) { insert(x); }, r);
+      db_.exec("COMMIT");
+    } catch (...) {
+      // Leave the file as the last commit left it (a full disk can refuse the commit itself).
+      sqlite3_exec(db_.get(), "ROLLBACK", nullptr, nullptr, nullptr);
+      counts_ = counts_before;
+      last_seq_ = seqs_before;
+      throw;
+    }
     return rows.size();
   }
 
@@ -489,17 +500,37 @@ int main(int argc, char** argv) {
     std::thread taker([&] { rec.take_loop(all); });
     const int64_t start = monotonic_ns();
     size_t rows = 0;
-    while (!g_stop &&
-           (duration <= 0 || static_cast<double>(monotonic_ns() - start) * 1e-9 < duration)) {
-      sleep_until_ns(monotonic_ns() + static_cast<int64_t>(commit_s * 1e9));
-      rows += rec.commit();
+    // A commit that fails (the disk full, the file gone) stops the recording: the file keeps
+    // every transaction committed before it, and the taker thread is joined before we report.
+    std::string failure;
+    try {
+      while (!g_stop &&
+             (duration <= 0 || static_cast<double>(monotonic_ns() - start) * 1e-9 < duration)) {
+        sleep_until_ns(monotonic_ns() + static_cast<int64_t>(commit_s * 1e9));
+        rows += rec.commit();
+      }
+    } catch (const std::exception& e) {
+      failure = e.what();
     }
     rec.stop();
     taker.join();
-    rows += rec.commit();
+    if (failure.empty()) {
+      try {
+        rows += rec.commit();
+      } catch (const std::exception& e) {
+        failure = e.what();
+      }
+    }
     std::printf("myofem-record: %zu rows in %s over %.1f s\n", rows, out.c_str(),
                 static_cast<double>(monotonic_ns() - start) * 1e-9);
     rec.print_summary();
+    if (!failure.empty()) {
+      std::fprintf(stderr,
+                   "myofem-record: error: %s: recording stopped; %s holds the %zu rows "
+                   "committed before\n",
+                   failure.c_str(), out.c_str(), rows);
+      return 1;
+    }
     return 0;
   } catch (const CLI::ParseError& e) {
     return app.exit(e);

@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -16,6 +19,7 @@ namespace myofem::test {
 namespace {
 
 using namespace std::chrono_literals;
+namespace fs = std::filesystem;
 
 std::string slurp(const std::string& path) {
   std::ifstream f(path);
@@ -222,6 +226,49 @@ TEST(Clients, RecordingSurvivesKillNineWithAllButTheLastCommit) {
   EXPECT_EQ(sqlite(db, "SELECT MAX(seq) - MIN(seq) + 1 = COUNT(*) FROM emg_frame;", dir), "1");
 }
 
+// The recorder's disk fills up (a 1 MiB tmpfs): it stops with an error naming the file and the
+// cause, and the file holds every frame committed before, intact, in order and exportable.
+TEST(Clients, RecorderOnAFullDiskStopsWithAClearErrorAndKeepsWhatItCommitted) {
+  if (geteuid() != 0) GTEST_SKIP() << "mounting a small tmpfs needs root";
+  constexpr int kDomain = 31;
+  const std::string dir = make_temp_dir("disk_full");
+  const std::string disk = dir + "/disk";
+  fs::create_directories(disk);
+  ASSERT_EQ(std::system(("mount -t tmpfs -o size=1m tmpfs " + disk).c_str()), 0);
+  struct Unmount {
+    std::string at;
+    ~Unmount() { std::system(("umount " + at).c_str()); }
+  } unmount{disk};
+  const std::string db = disk + "/rec.db";
+  Process rec(with({program("MYOFEM_RECORD"), "--out", db, "--emg", "emg0", "--duration", "60"},
+                   domain_args(kDomain)),
+              dir + "/record.log");
+  // 20 x real time: a few thousand frames fill 1 MiB in seconds.
+  Process replay(with({program("MYOFEM_REPLAY"), "--emg",
+                       std::string(MYOFEM_SOURCE_DIR) + "/data/emg/sample_emg.csv", "--loop",
+                       "--speed", "20", "--duration", "600", "--wait", "10"},
+                      domain_args(kDomain)),
+                 dir + "/replay.log");
+  EXPECT_EQ(rec.wait(40s), 1);
+  const std::string log = slurp(dir + "/record.log");
+  const std::string said = "myofem-record: error: " + db + ": database or disk is full";
+  ASSERT_NE(log.find(said), std::string::npos) << log;
+  const size_t at = log.find("holds the ");
+  ASSERT_NE(at, std::string::npos) << log;
+  const long rows = std::stol(log.substr(at + 10));
+  EXPECT_GT(rows, 1000) << log;
+  EXPECT_EQ(sqlite(db, "PRAGMA integrity_check;", dir), "ok");
+  EXPECT_EQ(std::stol(sqlite(db,
+                             "SELECT (SELECT COUNT(*) FROM emg_frame) + "
+                             "(SELECT COUNT(*) FROM emg_stream_info);",
+                             dir)),
+            rows);
+  EXPECT_EQ(sqlite(db, "SELECT MAX(seq) - MIN(seq) + 1 = COUNT(*) FROM emg_frame;", dir), "1");
+  std::string out;
+  EXPECT_EQ(run_program({program("MYOFEM_EXPORT"), db, "--out", dir + "/export"}, dir, &out), 0)
+      << out;
+}
+
 TEST(Clients, BadRecordingsAreRefusedNamingFileAndLine) {
   const std::string dir = make_temp_dir("bad_files");
   const auto write = [&](const std::string& name, const std::string& text) {
@@ -257,8 +304,6 @@ TEST(Clients, BadRecordingsAreRefusedNamingFileAndLine) {
 namespace myofem::test {
 namespace {
 
-// The acquisition examples (docs/acquisition.md) drive a real daemon: two channels, the
-// muscle on the second.
 // myofem-command against a running daemon: each answer is the daemon's own (the muscle pauses
 // and resumes), a refusal exits 1 with the daemon's reason, and a muscle no daemon serves 2.
 TEST(Clients, CommandClientPausesResumesAndReportsRefusals) {
@@ -305,6 +350,8 @@ TEST(Clients, CommandClientPausesResumesAndReportsRefusals) {
   EXPECT_NE(out.find("no daemon serves muscle 'leg' on DDS domain 30"), std::string::npos) << out;
 }
 
+// The acquisition examples (docs/acquisition.md) drive a real daemon: two channels, the
+// muscle on the second.
 TEST(Clients, AcquisitionExamplesInCAndCppDriveTheDaemon) {
   setenv("CYCLONEDDS_URI", ("file://" + loopback_config()).c_str(), 1);
   for (const std::string& example :
