@@ -37,6 +37,7 @@ std::string status_json(uint32_t id, const msgs::ServerStatus& st) {
                  r.seq_not_increasing + r.time_not_increasing + r.queue_full);
   append_u64(s, "gaps_filled", st.gaps_filled);
   append_u64(s, "stream_restarts", st.stream_restarts);
+  append_u64(s, "frames_lost", st.frames_lost);
   append_u64(s, "simulation_resets", st.simulation_resets);
   append_double(s, "step_compute_us_max", st.step_compute_us_max);
   append_double(s, "mvc", st.mvc);

@@ -106,6 +106,8 @@ void render(const std::map<std::string, std::unique_ptr<Watched>>& muscles, bool
                 name.c_str(), w->daemon.c_str(), w->tets, w->step_s * 1e3, w->stream.c_str(),
                 rejected_detail(w->st.rejected).c_str(),
                 static_cast<unsigned long long>(w->st.steps));
+    if (w->st.frames_lost)
+      std::printf("; EMG frames lost %llu", static_cast<unsigned long long>(w->st.frames_lost));
     if (!w->last_error.empty()) std::printf("; last error: %s", w->last_error.c_str());
     std::printf("\n");
   }

@@ -5,6 +5,7 @@ namespace myofem::daemon {
 bool FrameIntake::offer(const FrameView& f, int64_t arrival_ns, SpscQueue<EmgSlot>& emg,
                         HostCounters& counters) {
   const FrameVerdict verdict = check_.check(f, arrival_ns);
+  count_lost(f.seq, verdict.restart, counters);
   auto& rejected = counters.rejected;
   if (!verdict.accept) {
     rejected[static_cast<int>(verdict.reason)].fetch_add(1, std::memory_order_relaxed);
@@ -37,6 +38,13 @@ bool FrameIntake::offer(const FrameView& f, int64_t arrival_ns, SpscQueue<EmgSlo
                                       std::memory_order_relaxed);
   }
   return true;
+}
+
+void FrameIntake::count_lost(uint64_t seq, bool new_timeline, HostCounters& counters) {
+  if (seen_any_ && seq > highest_seq_ + 1)
+    counters.frames_lost.fetch_add(seq - highest_seq_ - 1, std::memory_order_relaxed);
+  if (!seen_any_ || seq > highest_seq_ || new_timeline) highest_seq_ = seq;
+  seen_any_ = true;
 }
 
 }  // namespace myofem::daemon

@@ -18,14 +18,22 @@ class FrameIntake {
   /// Checks `f` (arrived at `arrival_ns`, monotonic) and queues its channel's samples on `emg`,
   /// or counts why not in `counters.rejected` (a full queue as kQueueFull, the timeline not
   /// advanced, so the next frame repairs the gap). Accepted frames, samples, gaps and restarts
-  /// are counted too. Allocates nothing. Called by one thread, the queue's producer.
+  /// are counted too, and frames never received (seq numbers the stream skipped, in
+  /// `counters.frames_lost`; a stream starting over at a lower seq loses none). Allocates
+  /// nothing. Called by one thread, the queue's producer.
   /// @returns whether the frame was queued.
   bool offer(const FrameView& f, int64_t arrival_ns, SpscQueue<EmgSlot>& emg,
              HostCounters& counters);
 
  private:
+  /// Counts the seq numbers skipped before `seq` (not for the first frame, nor for one that
+  /// starts a new timeline below the last seq: a new publisher).
+  void count_lost(uint64_t seq, bool new_timeline, HostCounters& counters);
+
   EmgFrameCheck check_;
   int channel_;
+  bool seen_any_ = false;
+  uint64_t highest_seq_ = 0;  ///< the highest seq received on the current timeline
 };
 
 }  // namespace myofem::daemon

@@ -59,14 +59,14 @@ struct MeshSlot {
 };
 
 /// Counters shared between the threads (relaxed atomics), each with one writer thread:
-/// reception (frames, rejections, gaps, restarts), step loop (steps, misses, resets, refreshes,
-/// sim time, mode, mvc, state_queue_full), publisher (publish_errors). step_us_max is raised by
-/// the step loop by compare-exchange and taken by the publisher's exchange, so neither loses
-/// the other's update.
+/// reception (frames, rejections, gaps, restarts, losses), step loop (steps, misses, resets,
+/// refreshes, sim time, mode, mvc, state_queue_full), publisher (publish_errors). step_us_max is
+/// raised by the step loop by compare-exchange and taken by the publisher's exchange, so neither
+/// loses the other's update.
 struct HostCounters {
   std::atomic<uint64_t> steps{0}, deadline_misses{0}, frames_accepted{0}, samples_accepted{0};
   std::array<std::atomic<uint64_t>, static_cast<int>(RejectReason::kCount)> rejected{};
-  std::atomic<uint64_t> gaps_filled{0}, samples_filled{0}, stream_restarts{0};
+  std::atomic<uint64_t> gaps_filled{0}, samples_filled{0}, stream_restarts{0}, frames_lost{0};
   std::atomic<uint64_t> simulation_resets{0}, refreshes{0}, late_refreshes{0};
   std::atomic<uint64_t> publish_errors{0}, state_queue_full{0};
   std::atomic<double> step_us_max{0};

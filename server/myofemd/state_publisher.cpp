@@ -133,6 +133,7 @@ void StatePublisher::publish_status(int64_t period_ns) {
   s.gaps_filled = c.gaps_filled.load();
   s.samples_filled = c.samples_filled.load();
   s.stream_restarts = c.stream_restarts.load();
+  s.frames_lost = c.frames_lost.load();
   s.simulation_resets = resets;
   s.preconditioner_refreshes = c.refreshes.load();
   s.late_refreshes = c.late_refreshes.load();

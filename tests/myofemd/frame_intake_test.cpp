@@ -71,6 +71,52 @@ TEST(FrameIntake, AFullQueueDropsTheFrameAndTheNextOneRepairsItsGap) {
   EXPECT_EQ(q.front()->fill, 20);  // frame 2's samples, as zeros
   EXPECT_EQ(counters.gaps_filled.load(), 1u);
   EXPECT_EQ(counters.samples_filled.load(), 20u);
+  EXPECT_EQ(counters.frames_lost.load(), 0u);  // frame 2 arrived: rejected, not lost
+}
+
+// Frames are offered with their seq, t0 (consecutive frames of kFrameNs) and arrival time.
+struct Frames {
+  SpscQueue<EmgSlot> q = queue_of(64, 20);
+  HostCounters counters;
+  FrameIntake intake{kLimits, 0};
+  std::vector<float> s = interleaved();
+  bool offer(uint64_t seq, int64_t index, int64_t arrival_ns) {
+    const bool queued =
+        intake.offer({seq, index * kFrameNs, 2000, 3, s.data(), s.size()}, arrival_ns, q, counters);
+    while (q.front() != nullptr) q.pop();
+    return queued;
+  }
+};
+
+TEST(FrameIntake, SeqNumbersTheStreamSkippedAreCountedAsLostFrames) {
+  Frames f;
+  ASSERT_TRUE(f.offer(1, 0, 0));
+  ASSERT_TRUE(f.offer(2, 1, kFrameNs));
+  ASSERT_TRUE(f.offer(5, 4, 4 * kFrameNs));  // 3 and 4 never came: a gap, filled
+  ASSERT_TRUE(f.offer(6, 5, 5 * kFrameNs));
+  EXPECT_EQ(f.counters.frames_lost.load(), 2u);
+  EXPECT_EQ(f.counters.gaps_filled.load(), 1u);
+}
+
+TEST(FrameIntake, ThePublisherResumingAfterACutCountsWhatTheCutLost) {
+  Frames f;
+  ASSERT_TRUE(f.offer(1, 0, 0));
+  ASSERT_TRUE(f.offer(2, 1, kFrameNs));
+  // 5 s later (stale), the same stream resumes at frame 500: a new timeline, 497 frames lost.
+  constexpr int64_t kCutNs = 5'000'000'000;
+  ASSERT_TRUE(f.offer(500, 499, kCutNs));
+  ASSERT_TRUE(f.offer(501, 500, kCutNs + kFrameNs));
+  EXPECT_EQ(f.counters.frames_lost.load(), 497u);
+  EXPECT_EQ(f.counters.stream_restarts.load(), 2u);
+}
+
+TEST(FrameIntake, ANewPublisherStartingOverLosesNothing) {
+  Frames f;
+  for (int k = 0; k < 10; ++k) ASSERT_TRUE(f.offer(100 + k, k, k * kFrameNs));
+  constexpr int64_t kLaterNs = 2'000'000'000;  // past the stale timeout
+  for (int k = 0; k < 10; ++k) ASSERT_TRUE(f.offer(k, k, kLaterNs + k * kFrameNs));
+  EXPECT_EQ(f.counters.frames_lost.load(), 0u);
+  EXPECT_EQ(f.counters.stream_restarts.load(), 2u);
 }
 
 TEST(FrameIntake, ASlotSmallerThanTheFrameIsNeverOverrun) {
