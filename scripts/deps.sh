@@ -15,6 +15,7 @@ MYOFEM_PACKAGES=(
   gnuplot-nox                                        # figures
   libwebsockets-dev                                  # the dashboard bridge
   openssl                                            # a lab's PKI for DDS Security
+  iproute2                                           # two hosts on one machine (fault tests)
   chromium                                           # the dashboard's browser test
 )
 # Node.js and npm serve the page's packages (three.js, uPlot) and run the browser test; a

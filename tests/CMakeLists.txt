@@ -145,4 +145,11 @@ add_test(NAME security.lab_pki
 set_tests_properties(security.lab_pki PROPERTIES RUN_SERIAL TRUE TIMEOUT 180
   ENVIRONMENT "MYOFEM_TEST_DOMAIN=74")
 
+# Faults: a network cut between two network namespaces (root; skipped without). Serial: it runs
+# the paper muscle in real time.
+add_test(NAME faults.network_cut
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/faults/network_cut_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(faults.network_cut PROPERTIES RUN_SERIAL TRUE TIMEOUT 120
+  SKIP_RETURN_CODE 77 ENVIRONMENT "MYOFEM_TEST_DOMAIN=77")
+
 add_subdirectory(fuzz)
