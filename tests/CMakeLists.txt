@@ -44,12 +44,19 @@ myofem_test(io_tests
   io/tetgen_mesh_test.cpp
   io/emg_recording_test.cpp
   io/biosig_header_test.cpp
+  io/biosig_records_test.cpp
   io/file_limits_test.cpp
   io/simulation_config_test.cpp
   io/muscle_loader_test.cpp
   io/vtu_mesh_test.cpp
   io/myofemd_cli_test.cpp)
 target_compile_definitions(io_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# libbiosig cross-checks the project's EDF/GDF reader (its pkg-config file carries malformed -D
+# flags: found by hand).
+find_path(BIOSIG_INCLUDE_DIR biosig.h REQUIRED)
+find_library(BIOSIG_LIBRARY biosig REQUIRED)
+target_include_directories(io_tests PRIVATE ${BIOSIG_INCLUDE_DIR})
+target_link_libraries(io_tests PRIVATE ${BIOSIG_LIBRARY})
 # The golden states were made by the Release build with the default -march: other builds
 # (sanitizers, other optimisation or FMA use) round differently and do not build that test.
 if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT MYOFEM_SANITIZE AND MYOFEM_ARCH STREQUAL "x86-64-v3")

@@ -5,7 +5,7 @@ add_library(myofem_io
   vtk_writer.cpp
   emg_recording.cpp
   biosig_header.cpp
-  edf_reader.cpp
+  biosig_records.cpp
   file_limits.cpp
   edf_writer.cpp
   synthetic_emg.cpp
@@ -19,10 +19,7 @@ add_library(myofem_io
 target_include_directories(myofem_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(myofem_io PUBLIC myofem_mesh)
 
-# libbiosig's pkg-config file carries malformed -D flags: find it by hand.
-find_path(BIOSIG_INCLUDE_DIR biosig.h REQUIRED)
-find_library(BIOSIG_LIBRARY biosig REQUIRED)
 find_package(yaml-cpp REQUIRED)
 # msgs/names.hpp: the topic-name rule, header-only (no DDS link).
-target_include_directories(myofem_io PRIVATE ${BIOSIG_INCLUDE_DIR} ${PROJECT_SOURCE_DIR})
-target_link_libraries(myofem_io PUBLIC myofem_core PRIVATE ${BIOSIG_LIBRARY} yaml-cpp)
+target_include_directories(myofem_io PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(myofem_io PUBLIC myofem_core PRIVATE yaml-cpp)

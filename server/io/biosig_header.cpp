@@ -24,15 +24,16 @@ constexpr size_t kSignalsAt = 252;
 // Per-signal fields, stored field by field for all signals: the offset of each field's block
 // after the fixed header, in bytes per signal (EDF/BDF ASCII widths; GDF's binary layout has
 // its blocks at the same multiples).
-constexpr size_t kLabelBlock = 0;         // 16 bytes each
-constexpr size_t kPhysDimBlock = 96;      // 8 (EDF/BDF: after the 80-byte transducer)
-constexpr size_t kPhysMinBlock = 104;     // 8
-constexpr size_t kPhysMaxBlock = 112;     // 8
-constexpr size_t kDigMinBlock = 120;      // 8
-constexpr size_t kDigMaxBlock = 128;      // 8
-constexpr size_t kEdfSamplesBlock = 216;  // 8 ASCII
-constexpr size_t kGdfSamplesBlock = 216;  // uint32
-constexpr size_t kGdfTypeBlock = 220;     // uint32
+constexpr size_t kLabelBlock = 0;          // 16 bytes each
+constexpr size_t kPhysDimBlock = 96;       // 8 (EDF/BDF: after the 80-byte transducer)
+constexpr size_t kGdf2DimCodeBlock = 102;  // uint16 (GDF 2: after a 6-byte dimension text)
+constexpr size_t kPhysMinBlock = 104;      // 8
+constexpr size_t kPhysMaxBlock = 112;      // 8
+constexpr size_t kDigMinBlock = 120;       // 8
+constexpr size_t kDigMaxBlock = 128;       // 8
+constexpr size_t kEdfSamplesBlock = 216;   // 8 ASCII
+constexpr size_t kGdfSamplesBlock = 216;   // uint32
+constexpr size_t kGdfTypeBlock = 220;      // uint32
 
 const char* format_name(BiosigHeader::Format f) {
   switch (f) {
@@ -117,28 +118,6 @@ BiosigHeader::Format identify(std::string_view head, const std::string& path) {
                            "BDF with 0xFF 'BIOSEMI', GDF with 'GDF 1.' or 'GDF 2.')");
 }
 
-// Bytes per sample of a GDF type code (GDF 2, table 3), 0 for a type not read here.
-int gdf_type_bytes(std::uint32_t type) {
-  switch (type) {
-    case 1:  // int8
-    case 2:  // uint8
-      return 1;
-    case 3:  // int16
-    case 4:  // uint16
-      return 2;
-    case 5:   // int32
-    case 6:   // uint32
-    case 16:  // float32
-      return 4;
-    case 7:   // int64
-    case 8:   // uint64
-    case 17:  // float64
-      return 8;
-    default:
-      return 0;
-  }
-}
-
 int signal_count(const HeaderFields& h, BiosigHeader::Format f) {
   std::int64_t ns = 0;
   if (f == BiosigHeader::Format::kGdf2) {
@@ -169,7 +148,8 @@ void read_ascii_signals(const HeaderFields& h, BiosigHeader* out, std::uintmax_t
   const bool bdf = out->format == BiosigHeader::Format::kBdf;
   const std::int64_t digital_low = bdf ? -(1 << 23) : -(1 << 15);
   const std::int64_t digital_high = bdf ? (1 << 23) - 1 : (1 << 15) - 1;
-  const int sample_bytes = bdf ? 3 : 2;
+  const std::uint32_t sample_type = bdf ? kGdfInt24 : kGdfInt16;
+  const int sample_bytes = biosig_sample_bytes(sample_type);
   const size_t ns = static_cast<size_t>(out->signals);
   for (size_t i = 0; i < ns; ++i) {
     const auto at = [&](size_t block, size_t width) {
@@ -191,8 +171,9 @@ void read_ascii_signals(const HeaderFields& h, BiosigHeader* out, std::uintmax_t
     const std::int64_t spr =
         h.ascii_integer("number of samples in each data record", at(kEdfSamplesBlock, 8), 8);
     check_samples_per_record(h, sig, spr, sample_bytes, file_bytes);
+    const std::string unit = h.text(at(kPhysDimBlock, 8), 8);
     out->scales.push_back({phys_min, phys_max, static_cast<double>(dig_min),
-                           static_cast<double>(dig_max), h.text(at(kPhysDimBlock, 8), 8)});
+                           static_cast<double>(dig_max), unit, volts_per_unit(unit), sample_type});
     out->samples_per_record.push_back(spr);
     out->record_bytes += static_cast<std::uintmax_t>(spr) * sample_bytes;
   }
@@ -221,13 +202,18 @@ void read_binary_signals(const HeaderFields& h, BiosigHeader* out, std::uintmax_
       h.fail(sig + ": digital range " + std::to_string(dig_min) + ".." + std::to_string(dig_max) +
              ": finite with min < max is accepted");
     const std::uint32_t type = h.binary<std::uint32_t>(at(kGdfTypeBlock, 4));
-    const int sample_bytes = gdf_type_bytes(type);
+    const int sample_bytes = biosig_sample_bytes(type);
     if (sample_bytes == 0)
       h.fail(sig + ": sample type " + std::to_string(type) +
-             ": accepted are 1-8 (integers), 16 and 17 (float32, float64)");
+             ": accepted are 1-8 (integers), 16 and 17 (float32, float64), 279 (int24)");
     const std::int64_t spr = h.binary<std::uint32_t>(at(kGdfSamplesBlock, 4));
     check_samples_per_record(h, sig, spr, sample_bytes, file_bytes);
-    out->scales.push_back({phys_min, phys_max, dig_min, dig_max, ""});
+    // GDF 2 names the unit by code (its 6-byte text is obsolete); GDF 1 by text, as EDF.
+    const std::string unit = gdf2 ? "" : h.text(at(kPhysDimBlock, 8), 8);
+    const double volts =
+        gdf2 ? volts_per_gdf_unit_code(h.binary<std::uint16_t>(at(kGdf2DimCodeBlock, 2)))
+             : volts_per_unit(unit);
+    out->scales.push_back({phys_min, phys_max, dig_min, dig_max, unit, volts, type});
     out->samples_per_record.push_back(spr);
     out->record_bytes += static_cast<std::uintmax_t>(spr) * sample_bytes;
   }
@@ -259,6 +245,50 @@ void check_gdf_tags(const HeaderFields& h, std::string_view head, std::uintmax_t
 }
 
 }  // namespace
+
+int biosig_sample_bytes(std::uint32_t sample_type) {
+  switch (sample_type) {
+    case kGdfInt8:
+    case kGdfUint8:
+      return 1;
+    case kGdfInt16:
+    case kGdfUint16:
+      return 2;
+    case kGdfInt24:
+      return 3;
+    case kGdfInt32:
+    case kGdfUint32:
+    case kGdfFloat32:
+      return 4;
+    case kGdfInt64:
+    case kGdfUint64:
+    case kGdfFloat64:
+      return 8;
+    default:
+      return 0;
+  }
+}
+
+double volts_per_unit(const std::string& unit) {
+  if (unit == "V") return 1.0;
+  if (unit == "mV") return 1e-3;
+  if (unit == "uV" || unit == "\xc2\xb5V" || unit == "\xb5V") return 1e-6;
+  if (unit == "nV") return 1e-9;
+  if (unit == "kV") return 1e3;
+  return 0.0;
+}
+
+double volts_per_gdf_unit_code(std::uint16_t code) {
+  constexpr std::uint16_t kVolt = 4256;        // ISO/IEEE 11073-10101's V
+  constexpr std::uint16_t kPrefixBits = 0x1F;  // the code's low 5 bits: the decimal prefix
+  // By prefix code: none, deca, hecto, kilo, mega, giga, tera, peta, exa, zetta, yotta, 5
+  // unassigned, deci, centi, milli, micro, nano, pico, femto, atto, zepto, yocto, 6 unassigned.
+  static constexpr double kPrefix[32] = {
+      1,    1e1,  1e2,  1e3,  1e6,  1e9,   1e12,  1e15,  1e18,  1e21,  1e24, 0, 0, 0, 0, 0,
+      1e-1, 1e-2, 1e-3, 1e-6, 1e-9, 1e-12, 1e-15, 1e-18, 1e-21, 1e-24, 0,    0, 0, 0, 0, 0};
+  if ((code & ~kPrefixBits) != kVolt) return 0.0;
+  return kPrefix[code & kPrefixBits];
+}
 
 std::uintmax_t biosig_header_span(std::string_view first_256_bytes) {
   if (first_256_bytes.size() < kFixedHeaderBytes) return kFixedHeaderBytes;

@@ -1,9 +1,10 @@
 #pragma once
-// The header of an EDF, BDF or GDF recording, parsed and checked here before libbiosig reads
-// the file: libbiosig believes what a header says (an EDF claiming more signals than it holds
-// crashed it), so every field it would walk by is checked against the bytes actually present
-// first. Specs: EDF, Kemp et al. 1992 (https://www.edfplus.info/specs/edf.html); BDF, BioSemi's
-// 24-bit variant of it; GDF 1 and 2, Schloegl 2006 (arXiv cs/0608052).
+// The header of an EDF, BDF or GDF recording, parsed and checked before any data record is
+// read (biosig_records.hpp): every field a reader walks by is checked against the bytes
+// actually present. (libbiosig, which read these files before, believed what a header said: an
+// EDF claiming more signals than it held crashed it.) Specs: EDF, Kemp et al. 1992
+// (https://www.edfplus.info/specs/edf.html); BDF, BioSemi's 24-bit variant of it; GDF 1 and 2,
+// Schloegl 2006 (arXiv cs/0608052).
 
 #include <cstdint>
 #include <string>
@@ -26,10 +27,31 @@ struct BiosigHeader {
   /// Per signal: physical = (digital - digital_min) * gain + physical_min, in `unit`.
   struct Scale {
     double physical_min = 0, physical_max = 1, digital_min = 0, digital_max = 1;
-    std::string unit;  ///< EDF/BDF's physical dimension, trimmed ("uV"); "" for GDF
+    std::string unit;  ///< EDF/BDF/GDF 1's physical dimension, trimmed ("uV"); "" for GDF 2
+    /// Volts per physical unit (from `unit`, or GDF 2's dimension code); 0: not a voltage
+    /// (ADC counts, "adu", unknown).
+    double volts_per_unit = 0;
+    /// How a sample is stored, as a GDF type code (kGdfInt16 for EDF, kGdfInt24 for BDF).
+    std::uint32_t sample_type = 0;
   };
   std::vector<Scale> scales;
 };
+
+/// GDF sample type codes (GDF 2, table 3) the readers accept; EDF is kGdfInt16, BDF kGdfInt24.
+inline constexpr std::uint32_t kGdfInt8 = 1, kGdfUint8 = 2, kGdfInt16 = 3, kGdfUint16 = 4,
+                               kGdfInt32 = 5, kGdfUint32 = 6, kGdfInt64 = 7, kGdfUint64 = 8,
+                               kGdfFloat32 = 16, kGdfFloat64 = 17, kGdfInt24 = 255 + 24;
+
+/// Bytes per sample of a GDF type code above, 0 for any other.
+int biosig_sample_bytes(std::uint32_t sample_type);
+
+/// Volts per unit of an EDF physical dimension ("uV" -> 1e-6, also "µV" in UTF-8 or Latin-1,
+/// "nV", "mV", "V", "kV"), or 0 for any other unit (ADC counts, "adu", "").
+double volts_per_unit(const std::string& unit);
+
+/// Volts per unit of a GDF 2 physical dimension code (ISO/IEEE 11073-10101: volt is 4256, its
+/// low 5 bits a decimal prefix, 19 micro), or 0 for a code that is not a voltage.
+double volts_per_gdf_unit_code(std::uint16_t code);
 
 /// Bytes of a file's start that parse_biosig_header needs to see: its fixed header and 256
 /// per signal. At least 256; more once the fixed header names the signal count.

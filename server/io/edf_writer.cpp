@@ -1,5 +1,6 @@
 // EDF writing (Kemp et al. 1992, https://www.edfplus.info/specs/edf.html): a fixed-width ASCII
-// header and 16-bit little-endian data records. Read back through libbiosig in the tests.
+// header and 16-bit little-endian data records. Read back by the project's reader in the tests,
+// which libbiosig cross-checks (biosig_records_test).
 
 #include <algorithm>
 #include <cmath>

@@ -1,8 +1,5 @@
 #include "io/emg_recording.hpp"
 
-#include <biosig-dev.h>
-#include <biosig.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -11,7 +8,7 @@
 #include <stdexcept>
 
 #include "io/biosig_header.hpp"
-#include "io/edf_reader.hpp"
+#include "io/biosig_records.hpp"
 #include "io/file_limits.hpp"
 
 namespace myofem::io {
@@ -122,62 +119,9 @@ EmgRecording read_emg_csv(const std::string& path) {
   return rec;
 }
 
-namespace {
-
-// A GDF file through libbiosig, told the format (left to detect it, libbiosig matches other
-// formats' magic anywhere in the first kilobyte).
-SignalBlock read_gdf_signals(const std::string& path, const BiosigHeader& header) {
-  HDRTYPE* hdr = constructHDR(0, 0);
-  hdr->TYPE = GDF;
-  hdr = sopen(path.c_str(), "r", hdr);
-  struct Close {
-    HDRTYPE* h;
-    ~Close() {
-      sclose(h);
-      destructHDR(h);
-    }
-  } close{hdr};
-  if (hdr == nullptr || serror2(hdr))
-    throw std::runtime_error(path +
-                             ": not a readable GDF file (libbiosig could not read its "
-                             "header)");
-  SignalBlock out;
-  out.sample_rate_hz = biosig_get_samplerate(hdr);
-  const long ns = biosig_get_number_of_channels(hdr);
-  if (!(out.sample_rate_hz > 0) || ns != header.signals)
-    throw std::runtime_error(path + ": libbiosig reads " + std::to_string(ns) +
-                             " channels, the header check " + std::to_string(header.signals) +
-                             ": inconsistent header");
-  hdr->FLAG.ROW_BASED_CHANNELS = 0;
-  const size_t records = biosig_get_number_of_records(hdr);
-  if (records != static_cast<size_t>(header.records))
-    throw std::runtime_error(path + ": libbiosig counts " + std::to_string(records) +
-                             " data records, the header check " + std::to_string(header.records) +
-                             ": inconsistent header");
-  if (sread(nullptr, 0, records, hdr) != records || serror2(hdr))
-    throw std::runtime_error(path + ": truncated or unreadable data records");
-  const size_t rows = hdr->data.size[0], cols = hdr->data.size[1];
-  if (cols != static_cast<size_t>(ns) || rows == 0)
-    throw std::runtime_error(path + ": channels of different sample rates are not supported");
-  const uint16_t volt = PhysDimCode("V");
-  for (long c = 0; c < ns; ++c) {
-    CHANNEL_TYPE* channel = biosig_get_channel(hdr, static_cast<int>(c));
-    const char* label = biosig_channel_get_label(channel);
-    out.labels.emplace_back(label ? label : "");
-    // Voltages (V with any prefix: uV, mV) come out in V; other units (ADC counts) unchanged.
-    const uint16_t code = biosig_channel_get_physdimcode(channel);
-    out.volts_per_unit.push_back((code & 0xFFE0) == volt ? PhysDimScale(code) : 0.0);
-    out.samples.emplace_back(hdr->data.block + c * rows, hdr->data.block + (c + 1) * rows);
-  }
-  return out;
-}
-
-}  // namespace
-
 EmgRecording read_emg_biosig(const std::string& path) {
   const BiosigHeader header = read_biosig_header(path);
-  SignalBlock block =
-      header.is_gdf() ? read_gdf_signals(path, header) : read_edf_signals(path, header);
+  SignalBlock block = read_biosig_signals(path, header);
   EmgRecording rec;
   rec.source = path;
   rec.sample_rate_hz = block.sample_rate_hz;

@@ -1,8 +1,9 @@
 #pragma once
 // EMG recordings from files: CSV with a `time_s,<channel...>` header, or EDF, BDF and GDF
-// through libbiosig (after the project's own header check, biosig_header.hpp). Uniformly
-// sampled; NaN samples (a dropout marker, or libbiosig's mark of a saturated sample) are counted
-// and replaced by zero, never passed on; infinite and physically impossible samples are refused.
+// (header checked by biosig_header.hpp, records read by biosig_records.hpp). Uniformly
+// sampled; NaN samples (a dropout marker, or a sample outside its digital range: saturated) are
+// counted and replaced by zero, never passed on; infinite and physically impossible samples are
+// refused.
 
 #include <string>
 #include <vector>
@@ -41,15 +42,15 @@ struct EmgRecording {
 /// kMaxRecordingFileBytes (file_limits.hpp).
 EmgRecording read_emg_csv(const std::string& path);
 
-/// Reads EDF, BDF or GDF through libbiosig (all channels at the file's sample rate) once
-/// read_biosig_header has checked the header against the file. Channels in a voltage unit (uV,
+/// Reads EDF, BDF or GDF (all channels at the file's sample rate) once read_biosig_header has
+/// checked the header against the file. Channels in a voltage unit (uV,
 /// mV, V) are returned in V; other units (e.g. ADC counts) as they are.
 /// @throws std::runtime_error naming the file: the header check's errors, unreadable data, or
 /// "FILE: record R, channel C 'label': sample X V beyond any amplifier's range" (beyond
 /// kMaxSampleVolts, or kMaxSampleCounts for other units).
 EmgRecording read_emg_biosig(const std::string& path);
 
-/// By extension: .csv, else libbiosig (.edf, .bdf, .gdf).
+/// By extension: .csv, else EDF, BDF or GDF (.edf, .bdf, .gdf).
 EmgRecording read_emg(const std::string& path);
 
 /// Writes a CSV recording (the format read_emg_csv reads). @throws std::runtime_error.
