@@ -26,3 +26,10 @@ target_link_libraries(record_load PRIVATE myofem_client myofem_recording)
 target_compile_definitions(record_load PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MYOFEM_RECORD_PATH="$<TARGET_FILE:myofem-record>")
 add_dependencies(record_load myofem-record)
+
+# One myofemd under EMG and muscle load, and its memory over a soak.
+add_executable(daemon_load daemon_load.cpp)
+target_link_libraries(daemon_load PRIVATE myofem_client)
+target_compile_definitions(daemon_load PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MYOFEMD_PATH="$<TARGET_FILE:myofemd>")
+add_dependencies(daemon_load myofemd)

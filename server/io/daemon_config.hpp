@@ -37,7 +37,9 @@ struct DaemonConfig {
   double max_gap_s = 1.0;        ///< gaps up to this are filled with zeros; longer: restart
   int max_frame_samples = 4096;  ///< samples per frame (all channels), larger frames rejected
   int queue_frames = 512;        ///< EMG frames buffered per muscle between DDS and stepping
-  bool realtime = true;          ///< SCHED_FIFO step threads and locked memory when permitted
+  /// SCHED_FIFO step threads and locked memory when permitted. Off by default: on a shared VM
+  /// it did not lower the latency tail and locked 530 MB (README, "Real time").
+  bool realtime = false;
   std::string log_level = "info";
   uint32_t domain_id = 0;  ///< dds.domain_id
   std::string dds_config;  ///< dds.config: resolved path of a Cyclone XML; empty: none

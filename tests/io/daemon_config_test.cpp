@@ -55,6 +55,9 @@ TEST(DaemonConfig, TwoMusclesWithTheirOwnStreams) {
   EXPECT_EQ(c.muscles[1].mvc, 0.003);
   EXPECT_TRUE(c.dds_config.empty());
   EXPECT_EQ(c.muscles[0].run.threads, 0);  // paper.yaml leaves it to the machine
+  // No daemon section: the defaults config/myofemd.yaml lists, real-time scheduling off.
+  EXPECT_FALSE(c.realtime);
+  EXPECT_EQ(c.stale_timeout_s, 0.5);
 }
 
 TEST(DaemonConfig, AMusclesThreadsOverrideItsSimulationsAndAreChecked) {
