@@ -87,11 +87,6 @@ pid_t start_daemon(const std::string& config, const std::string& log) {
   return pid;
 }
 
-uint64_t rejected_total(const msgs::RejectCounts& r) {
-  return r.non_finite + r.channel_count + r.sample_rate + r.too_large + r.empty +
-         r.seq_not_increasing + r.time_not_increasing + r.queue_full;
-}
-
 double mean(const std::vector<double>& v, size_t from, size_t to) {
   if (to <= from) return NAN;
   return std::accumulate(v.begin() + from, v.begin() + to, 0.0) / static_cast<double>(to - from);
@@ -181,13 +176,13 @@ int run(const LoadOptions& o) {
   uint64_t total_rejected = 0, total_misses = 0;
   for (int m = 0; m < o.muscles; ++m) {
     const msgs::ServerStatus& s = last[m];
-    total_rejected += rejected_total(s.rejected);
+    total_rejected += msgs::rejected_total(s.rejected);
     total_misses += s.deadline_misses;
     std::printf(
         "  m%d: frames sent %ld, accepted %llu, rejected %llu (queue_full %llu, too_large %llu), "
         "lost %llu; steps %llu, deadline misses %llu (%.0f steps in the stream); state %s\n",
         m, frames, static_cast<unsigned long long>(s.frames_accepted),
-        static_cast<unsigned long long>(rejected_total(s.rejected)),
+        static_cast<unsigned long long>(msgs::rejected_total(s.rejected)),
         static_cast<unsigned long long>(s.rejected.queue_full),
         static_cast<unsigned long long>(s.rejected.too_large),
         static_cast<unsigned long long>(s.frames_lost), static_cast<unsigned long long>(s.steps),

@@ -15,6 +15,11 @@ std::string reply_topic(std::string_view m) {
   return "rt/myofem/" + std::string(m) + "/command_reply";
 }
 
+uint64_t rejected_total(const RejectCounts& r) {
+  return r.non_finite + r.channel_count + r.sample_rate + r.too_large + r.empty +
+         r.seq_not_increasing + r.time_not_increasing + r.queue_full + r.out_of_range;
+}
+
 const char* run_state_name(myofem_msg_dds__RunState_ s) {
   switch (s) {
     case myofem_msg_dds__RUNNING:

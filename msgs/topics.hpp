@@ -55,6 +55,9 @@ std::string status_topic(std::string_view muscle);    ///< rt/myofem/<muscle>/st
 std::string command_topic(std::string_view muscle);   ///< rt/myofem/<muscle>/command
 std::string reply_topic(std::string_view muscle);     ///< rt/myofem/<muscle>/command_reply
 
+/// Frames rejected for any reason.
+uint64_t rejected_total(const RejectCounts& r);
+
 /// "running", "emg-stale", "paused", "fault".
 const char* run_state_name(myofem_msg_dds__RunState_ s);
 

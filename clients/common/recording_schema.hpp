@@ -5,7 +5,8 @@
 
 namespace myofem::clients {
 
-/// 2 added the gap table and server_status.frames_lost; readers take 1 and 2.
+/// 2 added the gap table and server_status.frames_lost, rejected_out_of_range; readers take 1
+/// and 2.
 inline constexpr int kRecordingSchemaVersion = 2;
 inline constexpr int kOldestReadableSchemaVersion = 1;
 
@@ -50,7 +51,7 @@ CREATE TABLE IF NOT EXISTS server_status(
   rejected_time INTEGER, rejected_queue_full INTEGER, gaps_filled INTEGER,
   samples_filled INTEGER, stream_restarts INTEGER, simulation_resets INTEGER,
   publish_errors INTEGER, step_compute_us_max REAL, mvc REAL, last_error TEXT,
-  frames_lost INTEGER);
+  frames_lost INTEGER, rejected_out_of_range INTEGER);
 -- rt/myofem/muscles.
 CREATE TABLE IF NOT EXISTS muscle_info(
   topic_id INTEGER NOT NULL, receive_ns INTEGER NOT NULL, daemon TEXT, version TEXT,

@@ -24,7 +24,6 @@ void append_double(std::string& s, const char* key, double v) {
 }
 
 std::string status_json(uint32_t id, const msgs::ServerStatus& st) {
-  const msgs::RejectCounts& r = st.rejected;
   std::string s = R"({"type":"status","muscle_id":)" + std::to_string(id);
   append_key(s, "state");
   append_json_string(s, msgs::run_state_name(st.state));
@@ -32,9 +31,7 @@ std::string status_json(uint32_t id, const msgs::ServerStatus& st) {
   append_u64(s, "steps", st.steps);
   append_u64(s, "deadline_misses", st.deadline_misses);
   append_u64(s, "frames_accepted", st.frames_accepted);
-  append_u64(s, "rejected",
-             r.non_finite + r.channel_count + r.sample_rate + r.too_large + r.empty +
-                 r.seq_not_increasing + r.time_not_increasing + r.queue_full);
+  append_u64(s, "rejected", msgs::rejected_total(st.rejected));
   append_u64(s, "gaps_filled", st.gaps_filled);
   append_u64(s, "stream_restarts", st.stream_restarts);
   append_u64(s, "frames_lost", st.frames_lost);

@@ -57,11 +57,6 @@ std::string sparkline(const std::deque<double>& v, bool ascii) {
   return out;
 }
 
-uint64_t rejected_total(const msgs::RejectCounts& r) {
-  return r.non_finite + r.channel_count + r.sample_rate + r.too_large + r.empty +
-         r.seq_not_increasing + r.time_not_increasing + r.queue_full;
-}
-
 std::string rejected_detail(const msgs::RejectCounts& r) {
   std::string s;
   const auto add = [&](const char* name, uint64_t n) {
@@ -75,6 +70,7 @@ std::string rejected_detail(const msgs::RejectCounts& r) {
   add("seq", r.seq_not_increasing);
   add("time", r.time_not_increasing);
   add("queue_full", r.queue_full);
+  add("out_of_range", r.out_of_range);
   return s.empty() ? "none" : s;
 }
 
@@ -92,13 +88,13 @@ void render(const std::map<std::string, std::unique_ptr<Watched>>& muscles, bool
                   w->last.ce_strain_mean, w->last.volume_ratio,
                   w->have_status ? w->st.real_time_factor : 0.0,
                   static_cast<unsigned long long>(w->st.deadline_misses),
-                  static_cast<unsigned long long>(rejected_total(w->st.rejected)),
+                  static_cast<unsigned long long>(msgs::rejected_total(w->st.rejected)),
                   sparkline(w->force, ascii).c_str());
     } else {
       std::printf("%-12s %-9s %6s %6s %8s %8s %6s %7.2f %8llu %9llu\n", name.c_str(), state, "-",
                   "-", "-", "-", "-", w->have_status ? w->st.real_time_factor : 0.0,
                   static_cast<unsigned long long>(w->st.deadline_misses),
-                  static_cast<unsigned long long>(rejected_total(w->st.rejected)));
+                  static_cast<unsigned long long>(msgs::rejected_total(w->st.rejected)));
     }
   }
   for (const auto& [name, w] : muscles) {

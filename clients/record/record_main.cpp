@@ -403,7 +403,9 @@ class Recorder {
     count(r.topic, r.s.seq, r.rx, Losses::kExpected);
     const msgs::ServerStatus& s = r.s;
     const auto u = [](uint64_t v) { return static_cast<int64_t>(v); };
-    stmt("INSERT INTO server_status VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)")
+    stmt(
+        "INSERT INTO server_status VALUES "
+        "(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)")
         .bind(1, int64_t{r.topic})
         .bind(2, u(s.seq))
         .bind(3, int64_t{s.wall_time_ns})
@@ -431,6 +433,7 @@ class Recorder {
         .bind(25, s.mvc)
         .bind(26, r.error)
         .bind(27, u(s.frames_lost))
+        .bind(28, u(s.rejected.out_of_range))
         .run();
   }
   void insert(const MusclesRow& r) {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "io/emg_recording.hpp"
+
 namespace myofem::daemon {
 
 const char* reject_reason_name(RejectReason r) {
@@ -22,6 +24,8 @@ const char* reject_reason_name(RejectReason r) {
       return "time_not_increasing";
     case RejectReason::kQueueFull:
       return "queue_full";
+    case RejectReason::kOutOfRange:
+      return "out_of_range";
     case RejectReason::kCount:
       break;
   }
@@ -42,8 +46,10 @@ FrameVerdict EmgFrameCheck::check(const FrameView& f, int64_t arrival_ns) const 
     return reject(RejectReason::kChannelCount);
   if (!(std::abs(f.sample_rate_hz - limits_.sample_rate_hz) <= 1e-9 * limits_.sample_rate_hz))
     return reject(RejectReason::kSampleRate);
-  for (size_t i = 0; i < f.sample_count; ++i)
+  for (size_t i = 0; i < f.sample_count; ++i) {
     if (!std::isfinite(f.samples[i])) return reject(RejectReason::kNonFinite);
+    if (std::abs(f.samples[i]) > io::kMaxSampleVolts) return reject(RejectReason::kOutOfRange);
+  }
 
   v.accept = true;
   if (!have_timeline_ || arrival_ns - last_arrival_ns_ > limits_.stale_timeout_ns) {

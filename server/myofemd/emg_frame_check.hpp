@@ -3,6 +3,8 @@
 // README lists), decided per frame before anything reaches the step loop.
 //
 //   reject  empty, too_large, channel_count, sample_rate, non_finite: the frame is malformed;
+//           out_of_range: a sample beyond any amplifier's range (|x| > kMaxSampleVolts, the
+//           limit recordings are held to: frames carry volts);
 //           seq_not_increasing (a repeat or a reordering), time_not_increasing (t0 before the
 //           end of the previous frame, by more than half a sample): replaying them would feed
 //           samples twice or out of order.
@@ -28,6 +30,7 @@ enum class RejectReason : int {
   kSeqNotIncreasing,
   kTimeNotIncreasing,
   kQueueFull,
+  kOutOfRange,
   kCount
 };
 

@@ -130,6 +130,7 @@ void StatePublisher::publish_status(int64_t period_ns) {
   s.rejected.seq_not_increasing = at(RejectReason::kSeqNotIncreasing);
   s.rejected.time_not_increasing = at(RejectReason::kTimeNotIncreasing);
   s.rejected.queue_full = at(RejectReason::kQueueFull);
+  s.rejected.out_of_range = at(RejectReason::kOutOfRange);
   s.gaps_filled = c.gaps_filled.load();
   s.samples_filled = c.samples_filled.load();
   s.stream_restarts = c.stream_restarts.load();

@@ -110,7 +110,8 @@ check "the daemon saw the cut: running -> emg-stale -> running" \
 sent="$(sed -n 's/^replayed \([0-9]*\) frames.*/\1/p' "$work/replay.log")"
 IFS='|' read -r accepted lost rejected restarts < <(query "SELECT frames_accepted, frames_lost,
   rejected_non_finite + rejected_channel_count + rejected_sample_rate + rejected_too_large +
-  rejected_empty + rejected_seq + rejected_time + rejected_queue_full, stream_restarts
+  rejected_empty + rejected_seq + rejected_time + rejected_queue_full + rejected_out_of_range,
+  stream_restarts
   FROM server_status ORDER BY receive_ns DESC LIMIT 1")
 echo "     replay sent $sent frames; the daemon accepted $accepted, lost $lost, rejected" \
   "$rejected; $restarts stream timelines"

@@ -387,9 +387,7 @@ TEST(Clients, AcquisitionExamplesInCAndCppDriveTheDaemon) {
         << example << ": " << peer.status.frames_accepted << " frames accepted\n"
         << slurp(dir + "/myofemd.log");
     const msgs::RejectCounts& r = peer.status.rejected;
-    EXPECT_EQ(r.non_finite + r.channel_count + r.sample_rate + r.seq_not_increasing +
-                  r.time_not_increasing + r.queue_full,
-              0u);
+    EXPECT_EQ(msgs::rejected_total(r), 0u);
     EXPECT_EQ(peer.status.gaps_filled, 0u);
     ASSERT_FALSE(peer.states.empty());
     double peak = 0;

@@ -201,8 +201,11 @@ TEST(Daemon, BadFramesAreCountedByReasonAndNeverStopTheMuscle) {
   std::vector<float> nan = good, inf = good;
   nan[3] = std::nanf("");
   inf[7] = -INFINITY;
-  emg.send(seq, t, nan);                                 // non_finite
-  emg.send(seq, t, inf);                                 // non_finite
+  emg.send(seq, t, nan);  // non_finite
+  emg.send(seq, t, inf);  // non_finite
+  std::vector<float> huge = good;
+  huge[2] = 1e30f;                                       // the 1e30 V
+  emg.send(seq, t, huge);                                // out_of_range
   emg.send(seq, t, good, -1, 2);                         // channel_count (2 channels configured: 1)
   emg.send(seq, t, std::vector<float>(21, 0.f), -1, 2);  // channel_count (not a multiple)
   emg.send(seq, t, good, 1000.0);                        // sample_rate
@@ -247,6 +250,7 @@ TEST(Daemon, BadFramesAreCountedByReasonAndNeverStopTheMuscle) {
   EXPECT_EQ(r.seq_not_increasing, 1u);
   EXPECT_EQ(r.time_not_increasing, 1u);
   EXPECT_EQ(r.queue_full, 0u);
+  EXPECT_EQ(r.out_of_range, 1u);
   EXPECT_EQ(peer.status.gaps_filled, 1u);
   EXPECT_EQ(peer.status.samples_filled, 20u);
   EXPECT_EQ(peer.status.stream_restarts, 1u);

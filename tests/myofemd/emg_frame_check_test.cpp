@@ -64,6 +64,22 @@ TEST(EmgFrameCheck, MalformedFramesAreRejectedByReason) {
   }
 }
 
+// Frames carry volts: a sample beyond any amplifier's range (10 V, the limit recordings are
+// held to) is not a signal, and the frame is refused; up to the limit it is accepted.
+TEST(EmgFrameCheck, ASampleBeyondAnyAmplifiersRangeIsRejected) {
+  Checker c;
+  c.offer(c.frame(0, 0), 0);
+  for (float bad : {10.5f, -11.0f, 1e30f}) {
+    c.samples[5] = bad;
+    const FrameVerdict v = c.check.check(c.frame(1, kFrameNs), 1);
+    EXPECT_FALSE(v.accept) << bad;
+    EXPECT_EQ(v.reason, RejectReason::kOutOfRange) << bad;
+  }
+  c.samples[5] = -10.0f;
+  EXPECT_TRUE(c.check.check(c.frame(1, kFrameNs), 1).accept);
+  EXPECT_STREQ(reject_reason_name(RejectReason::kOutOfRange), "out_of_range");
+}
+
 TEST(EmgFrameCheck, RepeatedOrReorderedFramesAreRejectedAndLeaveTheTimelineAlone) {
   Checker c;
   c.offer(c.frame(0, 0), 0);

@@ -19,11 +19,12 @@ SpscQueue<EmgSlot> queue_of(size_t slots, size_t samples_per_slot) {
   });
 }
 
-// Three channels, 20 samples each, interleaved: channel c of sample i is 100 c + i.
+// Three channels, 20 samples each, interleaved: channel c of sample i is (100 c + i) mV.
+float sample_of(int c, int i) { return static_cast<float>(100 * c + i) * 1e-3f; }
 std::vector<float> interleaved() {
   std::vector<float> v(60);
   for (int i = 0; i < 20; ++i)
-    for (int c = 0; c < 3; ++c) v[i * 3 + c] = static_cast<float>(100 * c + i);
+    for (int c = 0; c < 3; ++c) v[i * 3 + c] = sample_of(c, i);
   return v;
 }
 
@@ -39,7 +40,7 @@ TEST(FrameIntake, QueuesTheMusclesChannelOfAnAcceptedFrame) {
   ASSERT_NE(slot, nullptr);
   EXPECT_TRUE(slot->restart);
   ASSERT_EQ(slot->count, 20u);
-  for (int i = 0; i < 20; ++i) EXPECT_EQ(slot->samples[i], 200.0f + i) << i;
+  for (int i = 0; i < 20; ++i) EXPECT_EQ(slot->samples[i], sample_of(2, i)) << i;
   EXPECT_EQ(counters.frames_accepted.load(), 1u);
   EXPECT_EQ(counters.samples_accepted.load(), 20u);
   EXPECT_EQ(counters.stream_restarts.load(), 1u);
