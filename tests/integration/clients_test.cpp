@@ -46,6 +46,18 @@ std::string sqlite(const std::string& db, const std::string& sql, const std::str
   return out;
 }
 
+// The daemon's first status within 20 s (it builds its muscles first); else its log.
+::testing::AssertionResult daemon_answers(MusclePeer& peer, const std::string& log) {
+  if (eventually(
+          [&] {
+            peer.poll();
+            return peer.have_status;
+          },
+          20s))
+    return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "no status from the daemon in 20 s\n" << slurp(log);
+}
+
 std::vector<std::string> domain_args(int domain) {
   return {"--domain-id", std::to_string(domain), "--dds-config", loopback_config()};
 }
@@ -313,13 +325,7 @@ TEST(Clients, CommandClientPausesResumesAndReportsRefusals) {
   Process daemon({program("MYOFEM_BIN"), "run", "--config", cfg}, dir + "/myofemd.log");
   auto p = msgs::Participant({kDomain, loopback_config()});
   MusclePeer peer(p, "arm");
-  ASSERT_TRUE(eventually(
-      [&] {
-        peer.poll();
-        return peer.have_status;
-      },
-      20s))
-      << slurp(dir + "/myofemd.log");
+  ASSERT_TRUE(daemon_answers(peer, dir + "/myofemd.log"));
   const auto command = [&](const std::vector<std::string>& args, std::string* out) {
     return run_program(with(with({program("MYOFEM_COMMAND")}, domain_args(kDomain)), args), dir,
                        out);
@@ -362,13 +368,7 @@ TEST(Clients, AcquisitionExamplesInCAndCppDriveTheDaemon) {
     Process daemon({program("MYOFEM_BIN"), "run", "--config", cfg}, dir + "/myofemd.log");
     auto p = msgs::Participant({28, loopback_config()});
     MusclePeer peer(p, "arm");
-    ASSERT_TRUE(eventually(
-        [&] {
-          peer.poll();
-          return peer.have_status;
-        },
-        20s))
-        << slurp(dir + "/myofemd.log");
+    ASSERT_TRUE(daemon_answers(peer, dir + "/myofemd.log"));
     std::this_thread::sleep_for(500ms);
     Process publisher({example, "lab", "2", "28"}, dir + "/publisher.log");
     ASSERT_TRUE(eventually(
