@@ -14,7 +14,9 @@ add_executable(kernel_benchmark kernel_benchmark.cpp)
 target_link_libraries(kernel_benchmark PRIVATE myofem_core myofem_runtime benchmark::benchmark)
 
 # The daemon from outside: end-to-end latency, CPU, memory and deadline misses.
+add_library(myofem_bench_daemon STATIC daemon_process.cpp)
 add_executable(rt_latency rt_latency.cpp)
+target_link_libraries(rt_latency PRIVATE myofem_bench_daemon)
 target_link_libraries(rt_latency PRIVATE myofem_client myofem_io)
 target_compile_definitions(rt_latency PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MYOFEMD_PATH="$<TARGET_FILE:myofemd>")
@@ -29,7 +31,7 @@ add_dependencies(record_load myofem-record)
 
 # One myofemd under EMG and muscle load, and its memory over a soak.
 add_executable(daemon_load daemon_load.cpp)
-target_link_libraries(daemon_load PRIVATE myofem_client)
+target_link_libraries(daemon_load PRIVATE myofem_client myofem_bench_daemon)
 target_compile_definitions(daemon_load PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MYOFEMD_PATH="$<TARGET_FILE:myofemd>")
 add_dependencies(daemon_load myofemd)

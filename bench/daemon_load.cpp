@@ -11,7 +11,6 @@
 //   build/bench/daemon_load [--muscles 1] [--channels 64] [--rate 4000] [--seconds 60]
 //                           [--frame-ms 5] [--step 0.002] [--window 300]
 
-#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -27,6 +26,7 @@
 #include <vector>
 
 #include "client_options.hpp"
+#include "daemon_process.hpp"
 #include "msgs/topics.hpp"
 
 namespace {
@@ -49,14 +49,6 @@ struct LoadOptions {
   double window_s = 300;
 };
 
-// Resident set size of `pid` (MB), from /proc.
-double rss_mb(pid_t pid) {
-  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
-  for (std::string line; std::getline(status, line);)
-    if (line.rfind("VmRSS:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
-  return NAN;
-}
-
 std::string write_config(const std::string& dir, const LoadOptions& o) {
   const std::string src = MYOFEM_SOURCE_DIR;
   const std::string path = dir + "/myofemd.yaml";
@@ -74,19 +66,6 @@ std::string write_config(const std::string& dir, const LoadOptions& o) {
   return path;
 }
 
-pid_t start_daemon(const std::string& config, const std::string& log) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, 1);
-    dup2(fd, 2);
-    execl(MYOFEMD_PATH, MYOFEMD_PATH, "run", "--config", config.c_str(),
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  return pid;
-}
-
 double mean(const std::vector<double>& v, size_t from, size_t to) {
   if (to <= from) return NAN;
   return std::accumulate(v.begin() + from, v.begin() + to, 0.0) / static_cast<double>(to - from);
@@ -95,7 +74,8 @@ double mean(const std::vector<double>& v, size_t from, size_t to) {
 int run(const LoadOptions& o) {
   const std::string dir = "/tmp/myofem_daemon_load_" + std::to_string(getpid());
   std::system(("mkdir -p " + dir).c_str());
-  const pid_t daemon = start_daemon(write_config(dir, o), dir + "/myofemd.log");
+  const pid_t daemon =
+      myofem::bench::start_myofemd(MYOFEMD_PATH, write_config(dir, o), dir + "/myofemd.log");
 
   msgs::Participant p(
       {kDomain, std::string(MYOFEM_SOURCE_DIR) + "/config/cyclonedds-loopback.xml"});
@@ -155,7 +135,7 @@ int run(const LoadOptions& o) {
     msgs::borrow(f.samples, buf.data(), buf.size());
     if (!writer.write(f)) ++write_failures;
     if (monotonic_ns() >= next_rss) {
-      rss.push_back(rss_mb(daemon));
+      rss.push_back(myofem::bench::proc_memory_mb(daemon, "VmRSS"));
       next_rss += 1'000'000'000;
       poll();
     }

@@ -13,7 +13,6 @@
 //   build/bench/rt_latency [--seconds 60] [--frame-samples 2] [--realtime] [--threads 1|2]
 //                          [--secure]
 
-#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -29,6 +28,7 @@
 #include <vector>
 
 #include "client_options.hpp"
+#include "daemon_process.hpp"
 #include "io/emg_recording.hpp"
 #include "msgs/topics.hpp"
 
@@ -55,11 +55,8 @@ std::pair<double, double> usage(pid_t pid) {
     if (i == 14) ut = std::stod(field);
     if (i == 15) st = std::stod(field);
   }
-  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
-  double hwm = 0;
-  for (std::string line; std::getline(status, line);)
-    if (line.rfind("VmHWM:", 0) == 0) hwm = std::stod(line.substr(6)) / 1024.0;
-  return {(ut + st) / static_cast<double>(sysconf(_SC_CLK_TCK)), hwm};
+  return {(ut + st) / static_cast<double>(sysconf(_SC_CLK_TCK)),
+          myofem::bench::proc_memory_mb(pid, "VmHWM")};
 }
 
 }  // namespace
@@ -110,15 +107,8 @@ int main(int argc, char** argv) {
         << "/data/emg/sample_emg.csv\n    step_s: " << step_s << "\n";
     if (threads > 0) cfg << "    threads: " << threads << "\n";
   }
-  const pid_t daemon = fork();
-  if (daemon == 0) {
-    const int fd = open((dir + "/myofemd.log").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, 1);
-    dup2(fd, 2);
-    execl(MYOFEMD_PATH, MYOFEMD_PATH, "run", "--config", (dir + "/myofemd.yaml").c_str(),
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  const pid_t daemon =
+      myofem::bench::start_myofemd(MYOFEMD_PATH, dir + "/myofemd.yaml", dir + "/myofemd.log");
 
   const myofem::io::EmgRecording rec = myofem::io::read_emg(src + "/data/emg/sample_emg.csv");
   const std::vector<double>& x = rec.data[0];
