@@ -507,24 +507,22 @@ int main(int argc, char** argv) {
     // A commit that fails (the disk full, the file gone) stops the recording: the file keeps
     // every transaction committed before it, and the taker thread is joined before we report.
     std::string failure;
-    try {
-      while (!g_stop &&
-             (duration <= 0 || static_cast<double>(monotonic_ns() - start) * 1e-9 < duration)) {
-        sleep_until_ns(monotonic_ns() + static_cast<int64_t>(commit_s * 1e9));
-        rows += rec.commit();
-      }
-    } catch (const std::exception& e) {
-      failure = e.what();
-    }
-    rec.stop();
-    taker.join();
-    if (failure.empty()) {
+    const auto commit = [&] {  // false once a commit failed (`failure` says why)
       try {
         rows += rec.commit();
       } catch (const std::exception& e) {
         failure = e.what();
       }
+      return failure.empty();
+    };
+    while (!g_stop &&
+           (duration <= 0 || static_cast<double>(monotonic_ns() - start) * 1e-9 < duration)) {
+      sleep_until_ns(monotonic_ns() + static_cast<int64_t>(commit_s * 1e9));
+      if (!commit()) break;
     }
+    rec.stop();
+    taker.join();
+    if (failure.empty()) commit();
     std::printf("myofem-record: %zu rows in %s over %.1f s\n", rows, out.c_str(),
                 static_cast<double>(monotonic_ns() - start) * 1e-9);
     rec.print_summary();
