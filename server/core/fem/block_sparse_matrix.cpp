@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 namespace myofem {
 
@@ -52,6 +53,32 @@ void BlockSparseMatrix::multiply(const double* x, double* y) const {
     y[3 * I] += y0;
     y[3 * I + 1] += y1;
     y[3 * I + 2] += y2;
+  }
+}
+
+std::vector<int> BlockSparseMatrix::blocks_in(const BlockSparseMatrix& wider) const {
+  if (wider.block_rows() != block_rows())
+    throw std::invalid_argument("BlockSparseMatrix::blocks_in: the patterns differ in size");
+  std::vector<int> out(col_.size());
+  for (int I = 0; I < block_rows(); ++I) {
+    for (int k = row_start_[I]; k < row_start_[I + 1]; ++k) {
+      out[k] = wider.find(I, col_[k]);
+      if (out[k] < 0)
+        throw std::invalid_argument("BlockSparseMatrix::blocks_in: block (" + std::to_string(I) +
+                                    ", " + std::to_string(col_[k]) +
+                                    ") is not in the wider pattern");
+    }
+  }
+  return out;
+}
+
+void BlockSparseMatrix::add_into(const std::vector<int>& blocks_in_wider,
+                                 BlockSparseMatrix* wider) const {
+  double* out = wider->values_.data();
+  for (size_t k = 0; k < blocks_in_wider.size(); ++k) {
+    const double* from = values_.data() + 9 * k;
+    double* to = out + 9 * blocks_in_wider[k];
+    for (int i = 0; i < 9; ++i) to[i] += from[i];
   }
 }
 

@@ -41,6 +41,14 @@ class BlockSparseMatrix {
   /// y = A x for the full symmetric matrix. @pre x, y of size rows(), not aliased.
   void multiply(const double* x, double* y) const;
 
+  /// Where each of this pattern's blocks sits in `wider`, a pattern that contains it (set-up:
+  /// binary searches). @throws std::invalid_argument if `wider` lacks a block or differs in
+  /// size.
+  std::vector<int> blocks_in(const BlockSparseMatrix& wider) const;
+  /// Adds this matrix's blocks into `wider`'s, block k into block `blocks_in_wider[k]` (from
+  /// blocks_in()). Does not allocate.
+  void add_into(const std::vector<int>& blocks_in_wider, BlockSparseMatrix* wider) const;
+
   /// The inverse of each 3x3 diagonal block into `out` (resized to block_rows(): no allocation
   /// once it has that size). @return false if one is not finite (a singular block).
   bool invert_diagonal_blocks(std::vector<Eigen::Matrix3d>* out) const;

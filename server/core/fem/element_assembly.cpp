@@ -1,5 +1,8 @@
 #include "fem/element_assembly.hpp"
 
+#include <algorithm>
+#include <stdexcept>
+
 #include <Eigen/LU>
 
 namespace myofem {
@@ -9,7 +12,23 @@ ElementAssembly::ElementAssembly(const FemModel& model)
       forces_(Eigen::Matrix3Xd::Zero(3, model.node_count())),
       matrix_(model.pattern()),
       batched_(model),
-      volume_(model) {}
+      volume_(model) {
+  if (expands()) {
+    full_ = model.full_pattern();
+    in_full_ = matrix_.blocks_in(full_);
+  }
+  sliding_blocks_ = model.sliding_blocks(system());
+}
+
+void ElementAssembly::keep_volume_tangent_apart() {
+  if (!model_.sliding_nodes().empty())
+    throw std::logic_error(
+        "ElementAssembly: the volume tangent cannot be kept apart with sliding nodes");
+  volume_apart_ = true;
+  full_ = BlockSparseMatrix();
+  in_full_.clear();
+  sliding_blocks_.clear();
+}
 
 int ElementAssembly::element(int e, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v,
                              double c) {
@@ -49,7 +68,13 @@ int ElementAssembly::run(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v, d
   const int inverted = batched_.run(x, v, c, force_scale, stiffness_scale, geometric, &forces_,
                                     assemble ? matrix_.values().data() : nullptr, *tasks_);
   volume_.add_forces(x, v, c, force_scale, &forces_);
-  if (assemble) volume_.add_stiffness(x, stiffness_scale, geometric, matrix_.values().data());
+  if (assemble && !volume_.empty()) {
+    volume_.update_tangent(stiffness_scale);
+    if (expands()) {
+      std::fill(full_.values().begin(), full_.values().end(), 0.0);
+      if (geometric) volume_.add_pressure_stiffness(x, stiffness_scale, full_.values().data());
+    }
+  }
   return inverted;
 }
 
@@ -62,15 +87,25 @@ int ElementAssembly::run_subset(const std::vector<int>& elements, const Eigen::M
   return inverted;
 }
 
-void ElementAssembly::project_sliding(double* rhs) {
+const BlockSparseMatrix& ElementAssembly::finish_system(double* rhs) {
+  if (expands()) {
+    matrix_.add_into(in_full_, &full_);
+    volume_.add_blocks(full_.values().data());
+  }
+  BlockSparseMatrix& A = expands() ? full_ : matrix_;
+  project_sliding(&A, rhs);
+  return A;
+}
+
+void ElementAssembly::project_sliding(BlockSparseMatrix* A, double* rhs) const {
   if (model_.sliding_nodes().empty()) return;
-  const auto& rs = matrix_.row_start();
-  const auto& cs = matrix_.columns();
+  const auto& rs = A->row_start();
+  const auto& cs = A->columns();
   int I = 0;
-  for (int k : model_.sliding_blocks()) {
+  for (int k : sliding_blocks_) {
     while (k >= rs[I + 1]) ++I;
     const int J = cs[k];
-    auto b = matrix_.block(k);
+    auto b = A->block(k);
     b = (model_.allowed(I) * b * model_.allowed(J)).eval();
     if (I == J) b += Eigen::Matrix3d::Identity() - model_.allowed(I);
   }

@@ -19,6 +19,16 @@ std::vector<Material> materials_of_tets(const TetMesh& mesh, const RegionMateria
   return out;
 }
 
+// Slot (2 * block + transposed) of the block coupling free nodes A and B in `pattern`.
+int pair_slot(const BlockSparseMatrix& pattern, int A, int B, int a, int b) {
+  if (A < 0 || B < 0) return -1;
+  const int blk = A <= B ? pattern.find(A, B) : pattern.find(B, A);
+  if (blk < 0)
+    throw std::invalid_argument("nodes " + std::to_string(a) + " and " + std::to_string(b) +
+                                " are not coupled in the system pattern");
+  return 2 * blk + (A > B ? 1 : 0);
+}
+
 }  // namespace
 
 FemModel::FemModel(TetMesh mesh, const RegionMaterials& materials, std::vector<int> fixed_nodes,
@@ -99,18 +109,26 @@ FemModel::FemModel(TetMesh mesh, const std::vector<Material>& tet_materials,
     const int A = free_index_[a], B = free_index_[b];
     if (A >= 0 && B >= 0 && A != B) cols[std::min(A, B)].push_back(std::max(A, B));
   };
-  for (const auto& [a, b] : NodalVolumeTerm::couplings(mesh_, element_bulk_)) add_coupling(a, b);
   for (const auto& [a, b] : couplings) {
     if (a < 0 || a >= n || b < 0 || b >= n)
       throw std::invalid_argument("coupling (" + std::to_string(a) + ", " + std::to_string(b) +
                                   ") names a node outside [0, " + std::to_string(n - 1) + "]");
     add_coupling(a, b);
   }
-  for (auto& c : cols) {
-    std::sort(c.begin(), c.end());
-    c.erase(std::unique(c.begin(), c.end()), c.end());
-  }
+  const auto sort_unique = [&] {
+    for (auto& c : cols) {
+      std::sort(c.begin(), c.end());
+      c.erase(std::unique(c.begin(), c.end()), c.end());
+    }
+  };
+  sort_unique();
   pattern_ = BlockSparseMatrix(cols);
+  const auto volume_couplings = NodalVolumeTerm::couplings(mesh_, element_bulk_);
+  if (!volume_couplings.empty()) {
+    for (const auto& [a, b] : volume_couplings) add_coupling(a, b);
+    sort_unique();
+    full_pattern_.emplace(cols);
+  }
 
   // Element slots and mass on the pattern.
   slots_.assign(10 * ne, -1);
@@ -138,9 +156,8 @@ FemModel::FemModel(TetMesh mesh, const std::vector<Material>& tet_materials,
     if (touches_fixed) boundary_elements_.push_back(e);
   }
 
-  // Sliding nodes: projectors per free node and the blocks they touch.
+  // Sliding nodes: projectors per free node.
   allowed_.assign(nf, Eigen::Matrix3d::Identity());
-  std::vector<char> slides(nf, 0);
   for (const SlidingNode& sn : sliding_) {
     if (sn.node < 0 || sn.node >= n || free_index_[sn.node] < 0)
       throw std::invalid_argument("sliding node " + std::to_string(sn.node) +
@@ -150,23 +167,27 @@ FemModel::FemModel(TetMesh mesh, const std::vector<Material>& tet_materials,
       throw std::invalid_argument("sliding node " + std::to_string(sn.node) +
                                   ": 'allowed' must be a symmetric projector (P = P^T = P^2)");
     allowed_[free_index_[sn.node]] = P;
-    slides[free_index_[sn.node]] = 1;
   }
-  const auto& rs = pattern_.row_start();
-  const auto& cs = pattern_.columns();
-  for (int I = 0; I < nf; ++I)
+}
+
+std::vector<int> FemModel::sliding_blocks(const BlockSparseMatrix& pattern) const {
+  std::vector<char> slides(free_nodes_.size(), 0);
+  for (const SlidingNode& sn : sliding_) slides[free_index_[sn.node]] = 1;
+  std::vector<int> blocks;
+  const auto& rs = pattern.row_start();
+  const auto& cs = pattern.columns();
+  for (int I = 0; I < pattern.block_rows(); ++I)
     for (int k = rs[I]; k < rs[I + 1]; ++k)
-      if (slides[I] || slides[cs[k]]) sliding_blocks_.push_back(k);
+      if (slides[I] || slides[cs[k]]) blocks.push_back(k);
+  return blocks;
 }
 
 int FemModel::node_pair_slot(int a, int b) const {
-  const int A = free_index_[a], B = free_index_[b];
-  if (A < 0 || B < 0) return -1;
-  const int blk = A <= B ? pattern_.find(A, B) : pattern_.find(B, A);
-  if (blk < 0)
-    throw std::invalid_argument("nodes " + std::to_string(a) + " and " + std::to_string(b) +
-                                " are not coupled in the system pattern");
-  return 2 * blk + (A > B ? 1 : 0);
+  return pair_slot(pattern_, free_index_[a], free_index_[b], a, b);
+}
+
+int FemModel::full_pair_slot(int a, int b) const {
+  return pair_slot(full_pattern(), free_index_[a], free_index_[b], a, b);
 }
 
 Eigen::Vector3d sum_over_fixed(const FemModel& model, const Eigen::Matrix3Xd& per_fixed,

@@ -4,6 +4,7 @@
 // validated once; steppers read it.
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -74,7 +75,7 @@ class FemModel {
   /// Element mass rho V (kg).
   const std::vector<double>& element_mass() const { return element_mass_; }
   /// Bulk modulus (Pa) of the elements whose volume is kept by nodes (the nearly incompressible
-  /// model: NodalVolumeTerm), 0 for the others. The pattern holds that term's couplings.
+  /// model: NodalVolumeTerm), 0 for the others. full_pattern() holds that term's couplings.
   const std::vector<double>& element_bulk_modulus() const { return element_bulk_; }
 
   /// Fixed nodes in the order given; free index of a node, or -1 if fixed.
@@ -87,8 +88,14 @@ class FemModel {
   /// Position of `node` in fixed_nodes(), or -1.
   int fixed_slot(int node) const { return fixed_slot_[node]; }
 
-  /// Pattern of the free-node system (values zero).
+  /// Pattern of the free-node system's assembled part (values zero): the tets' edges and the
+  /// extra couplings.
   const BlockSparseMatrix& pattern() const { return pattern_; }
+  /// pattern() widened by the nodal volume term's patch couplings (its tangent couples every
+  /// pair of nodes that share a patch); pattern() itself without nearly incompressible elements.
+  const BlockSparseMatrix& full_pattern() const {
+    return full_pattern_ ? *full_pattern_ : pattern_;
+  }
   /// For element e and pair k of kTetBlockPairs: 2 * block + transposed, or -1 when a node is
   /// fixed. "transposed" means the global block is (b, a) and receives K_ab^T.
   int block_slot(int e, int k) const { return slots_[10 * e + k]; }
@@ -96,6 +103,8 @@ class FemModel {
   /// if either is fixed. @throws std::invalid_argument if the pair is not in the pattern.
   /// For set-up only (binary search).
   int node_pair_slot(int a, int b) const;
+  /// The same in full_pattern().
+  int full_pair_slot(int a, int b) const;
 
   /// Mass matrix on the pattern: block k of M is mass_coefficient(k) * I (kg).
   const std::vector<double>& mass_coefficients() const { return mass_coeff_; }
@@ -103,11 +112,13 @@ class FemModel {
   const Eigen::VectorXd& node_mass() const { return node_mass_; }
   /// Gravity force per node M g (N), 3 x nodes.
   const Eigen::Matrix3Xd& gravity_forces() const { return gravity_forces_; }
-  /// Sliding nodes, and the pattern blocks whose row or column is one (for the projection).
+  /// Sliding nodes.
   const std::vector<SlidingNode>& sliding_nodes() const { return sliding_; }
   /// Projector of free node I (identity unless it slides).
   const Eigen::Matrix3d& allowed(int free_node) const { return allowed_[free_node]; }
-  const std::vector<int>& sliding_blocks() const { return sliding_blocks_; }
+  /// The blocks of `pattern` (pattern() or full_pattern()) whose row or column slides, in
+  /// pattern order (for the projection). Set-up only.
+  std::vector<int> sliding_blocks(const BlockSparseMatrix& pattern) const;
 
   /// Elements with at least one fixed node (reaction forces come from these alone).
   const std::vector<int>& boundary_elements() const { return boundary_elements_; }
@@ -123,6 +134,7 @@ class FemModel {
   std::vector<double> element_mass_, element_bulk_;
   std::vector<int> fixed_nodes_, free_nodes_, free_index_, fixed_slot_;
   BlockSparseMatrix pattern_;
+  std::optional<BlockSparseMatrix> full_pattern_;  // set when the volume term widens pattern_
   std::vector<int> slots_;
   std::vector<double> mass_coeff_;
   Eigen::VectorXd node_mass_;
@@ -130,7 +142,6 @@ class FemModel {
   std::vector<int> boundary_elements_;
   std::vector<SlidingNode> sliding_;
   std::vector<Eigen::Matrix3d> allowed_;
-  std::vector<int> sliding_blocks_;
 };
 
 /// Sum over `nodes` (each fixed) of a per-fixed-node quantity `per_fixed` (3 x fixed nodes, in

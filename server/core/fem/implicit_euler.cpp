@@ -28,7 +28,15 @@ ImplicitEulerStepper::ImplicitEulerStepper(const FemModel& model,
   reactions_.setZero(3, static_cast<int>(model.fixed_nodes().size()));
   field_forces_.setZero(3, n);
   solver_->set_node_positions(model.free_rest_positions());
-  solver_->analyze(model.pattern());
+  // The nearly incompressible volume tangent couples whole patches: a solver that can applies it
+  // matrix-free, so the step assembles and multiplies only the tets' pattern (paper muscle:
+  // docs/performance.md, "Nearly incompressible tissue: what it costs").
+  if (!assembly_.volume_term().empty() && model.sliding_nodes().empty() &&
+      solver_->takes_matrix_free_term()) {
+    assembly_.keep_volume_tangent_apart();
+    solver_->set_matrix_free_term(assembly_.volume_term(), model.full_pattern());
+  }
+  solver_->analyze(assembly_.system());
 }
 
 void ImplicitEulerStepper::gather_rhs(double h, const Eigen::Matrix3Xd& external) {
@@ -59,7 +67,7 @@ StepReport ImplicitEulerStepper::step(double h, const Eigen::Matrix3Xd& external
   if (field != nullptr)
     field->contribute(s->x, s->v, h, h * h, h * h, h, &assembly_.forces(), &assembly_.matrix());
   gather_rhs(h, external);
-  assembly_.project_sliding(rhs_.data());
+  const BlockSparseMatrix& A = assembly_.finish_system(rhs_.data());
   // Initial guess: dv extrapolated quadratically from the last three steps; CG then starts
   // close (paper muscle: 3.55 CG iterations per step from the last dv, 1.84 with linear,
   // 0.94 with quadratic extrapolation). A direct solver ignores it.
@@ -67,7 +75,7 @@ StepReport ImplicitEulerStepper::step(double h, const Eigen::Matrix3Xd& external
   dv_prev2_ = dv_prev_;
   dv_prev_ = dv_;
   dv_ = guess_;
-  report.solve = solver_->solve(assembly_.matrix(), rhs_.data(), dv_.data());
+  report.solve = solver_->solve(A, rhs_.data(), dv_.data());
   for (size_t I = 0; I < free.size(); ++I) {
     const int node = free[I];
     s->v.col(node) += dv_.segment<3>(3 * I);
@@ -82,10 +90,10 @@ StepReport ImplicitEulerStepper::step(double h, const Eigen::Matrix3Xd& external
     if (field != nullptr)
       field->contribute(s->x, s->v, h, 0.0, h * h, h, &assembly_.forces(), &assembly_.matrix());
     gather_rhs(h, external);
-    assembly_.project_sliding(rhs_.data());
+    const BlockSparseMatrix& J = assembly_.finish_system(rhs_.data());
     correction_.setZero();
     const int before = report.solve.iterations;
-    report.solve = solver_->solve(assembly_.matrix(), rhs_.data(), correction_.data());
+    report.solve = solver_->solve(J, rhs_.data(), correction_.data());
     report.solve.iterations += before;
     ++report.newton_iterations;
     double dvn = 0, vn = 0;

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "fem/block_sparse_matrix.hpp"
+#include "fem/matrix_free_term.hpp"
 #include "fem/parallel_tasks.hpp"
 
 namespace myofem {
@@ -40,6 +41,18 @@ class LinearSolver {
   /// that build a coarse space from the geometry (pcg-amg); others ignore it. Call before
   /// analyze().
   virtual void set_node_positions(const Eigen::Matrix3Xd& positions) { (void)positions; }
+  /// Whether set_matrix_free_term() is supported (pcg-factor: its products take the term
+  /// matrix-free and only its factor needs the term's blocks).
+  virtual bool takes_matrix_free_term() const { return false; }
+  /// Every later solve is of (A + term) x = b: products add term.multiply_add(), factors are of
+  /// A + term on `full_pattern` (A's pattern widened by the term's couplings). Call before
+  /// analyze(), which still takes A's pattern. @pre takes_matrix_free_term(); `term` outlives
+  /// the solver and holds the current matrix's part whenever solve() is called.
+  virtual void set_matrix_free_term(const MatrixFreeTerm& term,
+                                    const BlockSparseMatrix& full_pattern) {
+    (void)term;
+    (void)full_pattern;
+  }
 };
 
 enum class SolverKind {

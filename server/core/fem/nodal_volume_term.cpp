@@ -14,6 +14,9 @@ namespace {
 constexpr double kNodeShare = 0.25;
 // Index of the element partition's separator among the parts (0, 1: its halves).
 constexpr int kSeparator = 2;
+// kTetBlockPairs from here on are a tet's six edges (node pairs a < b).
+constexpr int kFirstEdgePair = 4;
+constexpr int kEdgePairs = 6;
 
 // The model elements with a bulk modulus, each node's elements among them (CSR), and the
 // sorted, unique nodes of each node's patch.
@@ -79,14 +82,12 @@ NodalVolumeTerm::NodalVolumeTerm(const FemModel& model) : model_(model) {
   local_.assign(mesh.node_count(), -1);
   patch_start_.push_back(0);
   pair_start_.push_back(0);
-  int largest = 0;
   for (int node = 0; node < mesh.node_count(); ++node) {
     if (p.start[node] == p.start[node + 1]) continue;
     local_[node] = static_cast<int>(nodes_.size());
     nodes_.push_back(node);
     const int* ring = p.ring.data() + p.ring_start[node];
     const int m = p.ring_start[node + 1] - p.ring_start[node];
-    largest = std::max(largest, m);
     double v0 = 0, kv0 = 0;
     for (int k = p.start[node]; k < p.start[node + 1]; ++k) {
       const int i = p.members[k], e = elements_[i];
@@ -101,8 +102,13 @@ NodalVolumeTerm::NodalVolumeTerm(const FemModel& model) : model_(model) {
     bulk_.push_back(kv0 / v0);
     patch_start_.push_back(static_cast<int>(patch_elements_.size()));
     patch_nodes_.push_back(m);
+    patch_column_.push_back(static_cast<int>(patch_dof_.size()));
+    for (int i = 0; i < m; ++i) {
+      const int free = model.free_index(ring[i]);
+      patch_dof_.push_back(free < 0 ? -1 : 3 * free);
+    }
     for (int i = 0; i < m; ++i)
-      for (int j = i; j < m; ++j) pair_slots_.push_back(model.node_pair_slot(ring[i], ring[j]));
+      for (int j = i; j < m; ++j) pair_slots_.push_back(model.full_pair_slot(ring[i], ring[j]));
     pair_start_.push_back(static_cast<int>(pair_slots_.size()));
   }
   // The two-thread split: the element partition's halves share no node, so neither do their
@@ -120,12 +126,18 @@ NodalVolumeTerm::NodalVolumeTerm(const FemModel& model) : model_(model) {
       if (part_of[elements_[patch_elements_[k]]] != part) part = kSeparator;
     node_parts_[part].push_back(n);
   }
+  for (int e : elements_)
+    for (int k = kFirstEdgePair; k < 10; ++k) {
+      const auto [a, b] = kTetBlockPairs[k];
+      edge_slots_.push_back(model.full_pair_slot(mesh.tets[e][a], mesh.tets[e][b]));
+    }
   grad_.resize(elements_.size());
   mean_pressure_.assign(elements_.size(), 0.0);
   ratio_.assign(nodes_.size(), 1.0);
   rate_.assign(nodes_.size(), 0.0);
   pressure_.assign(nodes_.size(), 0.0);
-  for (Eigen::Matrix3Xd& b : patch_gradient_) b.setZero(3, largest);
+  patch_gradient_.setZero(3, static_cast<int>(patch_dof_.size()));
+  weight_.assign(nodes_.size(), 0.0);
 }
 
 double NodalVolumeTerm::element_volume(const Eigen::Matrix3Xd& x, int i,
@@ -186,26 +198,59 @@ void NodalVolumeTerm::add_forces(const Eigen::Matrix3Xd& x, const Eigen::Matrix3
   scatter_forces(force_scale, element_parts_[kSeparator], forces);
 }
 
-void NodalVolumeTerm::add_stiffness(const Eigen::Matrix3Xd& x, double scale, bool geometric,
-                                    double* values) {
+void NodalVolumeTerm::update_tangent(double scale) {
   if (empty()) return;
-  tasks_->run(
-      2, [&](int h) { add_volume_stiffness(scale, node_parts_[h], &patch_gradient_[h], values); });
-  add_volume_stiffness(scale, node_parts_[kSeparator], &patch_gradient_[0], values);
-  if (geometric) add_pressure_stiffness(x, scale, values);
+  tasks_->run(2, [&](int h) { update_patch_gradients(scale, node_parts_[h]); });
+  update_patch_gradients(scale, node_parts_[kSeparator]);
 }
 
-void NodalVolumeTerm::add_volume_stiffness(double scale, const std::vector<int>& part,
-                                           Eigen::Matrix3Xd* workspace, double* values) const {
+void NodalVolumeTerm::update_patch_gradients(double scale, const std::vector<int>& part) {
   for (int n : part) {
-    const int m = patch_nodes_[n];
-    auto b = workspace->leftCols(m);
+    auto b = patch_gradient_.middleCols(patch_column_[n], patch_nodes_[n]);
     b.setZero();
     for (int k = patch_start_[n]; k < patch_start_[n + 1]; ++k) {
       const Eigen::Matrix<double, 3, 4>& g = grad_[patch_elements_[k]];
       for (int a = 0; a < 4; ++a) b.col(patch_index_[4 * k + a]) += kNodeShare * g.col(a);
     }
-    const double w = scale * bulk_[n] / rest_volume_[n];
+    weight_[n] = scale * bulk_[n] / rest_volume_[n];
+  }
+}
+
+void NodalVolumeTerm::multiply_add(const double* x, double* y) const {
+  if (empty()) return;
+  // The halves' patches hold only their own half's nodes, so they write disjoint entries of y;
+  // the separator's patches follow, in one order whatever the threads.
+  for (const std::vector<int>& part : node_parts_) multiply_add_patches(part, x, y);
+}
+
+void NodalVolumeTerm::multiply_add_patches(const std::vector<int>& part, const double* x,
+                                           double* y) const {
+  for (int n : part) {
+    const int first = patch_column_[n], m = patch_nodes_[n];
+    const int* dof = patch_dof_.data() + first;
+    double dv = 0;  // b_n . x: the patch volume's rate along x
+    for (int i = 0; i < m; ++i)
+      if (dof[i] >= 0)
+        dv += patch_gradient_.col(first + i).dot(Eigen::Map<const Eigen::Vector3d>(x + dof[i]));
+    const double wdv = weight_[n] * dv;
+    for (int i = 0; i < m; ++i)
+      if (dof[i] >= 0)
+        Eigen::Map<Eigen::Vector3d>(y + dof[i]) += wdv * patch_gradient_.col(first + i);
+  }
+}
+
+void NodalVolumeTerm::add_blocks(double* values) const {
+  if (empty()) return;
+  // A node whose patch lies in one half writes only that half's blocks (see the constructor).
+  tasks_->run(2, [&](int h) { add_patch_blocks(node_parts_[h], values); });
+  add_patch_blocks(node_parts_[kSeparator], values);
+}
+
+void NodalVolumeTerm::add_patch_blocks(const std::vector<int>& part, double* values) const {
+  for (int n : part) {
+    const int m = patch_nodes_[n];
+    const auto b = patch_gradient_.middleCols(patch_column_[n], m);
+    const double w = weight_[n];
     const int* slot = pair_slots_.data() + pair_start_[n];
     for (int i = 0; i < m; ++i) {
       const Eigen::Vector3d wb = w * b.col(i);
@@ -224,6 +269,7 @@ void NodalVolumeTerm::add_volume_stiffness(double scale, const std::vector<int>&
 
 void NodalVolumeTerm::add_pressure_stiffness(const Eigen::Matrix3Xd& x, double scale,
                                              double* values) const {
+  if (empty()) return;
   const TetMesh& mesh = model_.mesh();
   for (size_t i = 0; i < elements_.size(); ++i) {
     const int e = elements_[i];
@@ -248,8 +294,8 @@ void NodalVolumeTerm::add_pressure_stiffness(const Eigen::Matrix3Xd& x, double s
       H[a][0] = -(H[a][1] + H[a][2] + H[a][3]);
       H[0][a] = -H[a][0];  // the Hessian is symmetric and each off-diagonal block skew
     }
-    for (int k = 4; k < 10; ++k) {  // the six off-diagonal pairs (the diagonal blocks are zero)
-      const int slot = model_.block_slot(e, k);
+    for (int k = kFirstEdgePair; k < 10; ++k) {  // the diagonal blocks are zero
+      const int slot = edge_slots_[kEdgePairs * i + k - kFirstEdgePair];
       if (slot < 0) continue;
       const auto [a, b] = kTetBlockPairs[k];
       if (transposed(slot)) {

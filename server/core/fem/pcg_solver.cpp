@@ -1,6 +1,7 @@
 #include "fem/pcg_solver.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include <Eigen/LU>
 
@@ -21,8 +22,17 @@ std::string PcgSolver::name() const {
   return "pcg-jacobi";
 }
 
+void PcgSolver::set_matrix_free_term(const MatrixFreeTerm& term,
+                                     const BlockSparseMatrix& full_pattern) {
+  if (!takes_matrix_free_term())
+    throw std::logic_error(name() + " does not take a matrix-free term");
+  term_ = &term;
+  full_ = full_pattern;
+}
+
 void PcgSolver::analyze(const BlockSparseMatrix& A) {
   const int n = A.rows();
+  if (term_ != nullptr) in_full_ = A.blocks_in(full_);
   r_.resize(n);
   z_.resize(n);
   p_.resize(n);
@@ -32,8 +42,9 @@ void PcgSolver::analyze(const BlockSparseMatrix& A) {
     if (kind_ == Preconditioner::kTwoLevel)
       cycle_.analyze(A, positions_);  // its coarse pattern, to analyse, comes with A's values
     else
-      analyze_factors(A);
-    if (options_.refresh_lag_solves > 0) snapshot_ = std::make_unique<BlockSparseMatrix>(A);
+      analyze_factors(term_ != nullptr ? full_ : A);
+    if (options_.refresh_lag_solves > 0)
+      snapshot_ = std::make_unique<BlockSparseMatrix>(term_ != nullptr ? full_ : A);
   }
   refresh_.store(kIdle, std::memory_order_release);
   stale_ = true;
@@ -70,7 +81,8 @@ void PcgSolver::prepare(const BlockSparseMatrix& A, SolveReport* report) {
         *c = {cycle_.coarse_space().coarse_pattern(), cycle_.coarse_space().make_workspace()};
       analyze_factors(coarse_step_.matrix);
     }
-    if (!factorize_into(active_, A, coarse_step_)) report->ok = false;
+    const BlockSparseMatrix& F = factor_matrix(A, &full_);
+    if (!factorize_into(active_, F, coarse_step_)) report->ok = false;
     stale_ = false;
     if (options_.refresh_lag_solves > 0 && !spare_allocated_) {
       // The spare's first factorisation allocates its numeric storage: do it here, at start-up,
@@ -79,11 +91,25 @@ void PcgSolver::prepare(const BlockSparseMatrix& A, SolveReport* report) {
       spare_allocated_ = true;
       r_.setZero();
       for (int i = 0; i < 3; ++i) {
-        if (i == active_ || !factorize_into(i, A, coarse_step_)) continue;
+        if (i == active_ || !factorize_into(i, F, coarse_step_)) continue;
         factors_[i].solve_single(r_.data(), z_.data());
       }
     }
   }
+}
+
+const BlockSparseMatrix& PcgSolver::factor_matrix(const BlockSparseMatrix& A,
+                                                  BlockSparseMatrix* full) const {
+  if (term_ == nullptr) return A;
+  std::fill(full->values().begin(), full->values().end(), 0.0);
+  A.add_into(in_full_, full);
+  term_->add_blocks(full->values().data());
+  return *full;
+}
+
+void PcgSolver::multiply(const BlockSparseMatrix& A, const double* x, double* y) const {
+  A.multiply(x, y);
+  if (term_ != nullptr) term_->multiply_add(x, y);
 }
 
 bool PcgSolver::factorize_into(int target, const BlockSparseMatrix& A, CoarseScratch& scratch) {
@@ -116,7 +142,7 @@ int PcgSolver::iterate(const BlockSparseMatrix& A, const Eigen::Map<const Eigen:
     return 0;
   }
   const double stop = options_.tolerance * bn;
-  A.multiply(x.data(), ap_.data());
+  multiply(A, x.data(), ap_.data());
   r_ = b - ap_;
   double rn = r_.norm();
   int it = 0;
@@ -125,7 +151,7 @@ int PcgSolver::iterate(const BlockSparseMatrix& A, const Eigen::Map<const Eigen:
     p_ = z_;
     double rz = r_.dot(z_);
     while (it < options_.max_iterations) {
-      A.multiply(p_.data(), ap_.data());
+      multiply(A, p_.data(), ap_.data());
       const double alpha = rz / p_.dot(ap_);
       x += alpha * p_;
       r_ -= alpha * ap_;
@@ -165,7 +191,11 @@ SolveReport PcgSolver::solve(const BlockSparseMatrix& A, const double* b, double
       stale_ = true;
     } else if (refresh_.load(std::memory_order_acquire) == kIdle) {
       // Idle: no thread holds the snapshot or the spare, and a discarded refresh is over.
-      std::copy(A.values().begin(), A.values().end(), snapshot_->values().begin());
+      if (term_ != nullptr) {
+        factor_matrix(A, snapshot_.get());
+      } else {
+        std::copy(A.values().begin(), A.values().end(), snapshot_->values().begin());
+      }
       swap_at_ = solves_ + options_.refresh_lag_solves;
       refresh_target_ = spare();
       discard_refresh_ = false;

@@ -30,6 +30,10 @@ class PcgSolver final : public LinearSolver {
   std::string name() const override;
   void set_tasks(ParallelTasks& tasks) override { tasks_ = &tasks; }
   void set_node_positions(const Eigen::Matrix3Xd& positions) override { positions_ = positions; }
+  bool takes_matrix_free_term() const override { return kind_ == Preconditioner::kFactor; }
+  /// @throws std::logic_error unless takes_matrix_free_term().
+  void set_matrix_free_term(const MatrixFreeTerm& term,
+                            const BlockSparseMatrix& full_pattern) override;
 
   /// Forces a refactorisation of the kFactor preconditioner on the next solve.
   void invalidate_preconditioner() { stale_ = true; }
@@ -69,6 +73,10 @@ class PcgSolver final : public LinearSolver {
   /// Symbolic analysis of the factors (the active one, and the refresh's with a lag) for A.
   void analyze_factors(const BlockSparseMatrix& A);
   void apply_preconditioner(const BlockSparseMatrix& A, const double* r, double* z);
+  /// y = (A + term) x.
+  void multiply(const BlockSparseMatrix& A, const double* x, double* y) const;
+  /// What a factor is of: A, or with a term A + term assembled into `full` (returned).
+  const BlockSparseMatrix& factor_matrix(const BlockSparseMatrix& A, BlockSparseMatrix* full) const;
   /// kTwoLevel: where one thread forms Galerkin matrices (the solving thread and the
   /// refresh thread each have one).
   struct CoarseScratch {
@@ -102,6 +110,11 @@ class PcgSolver final : public LinearSolver {
   bool stale_ = true;
   bool spare_allocated_ = false;
   std::unique_ptr<BlockSparseMatrix> snapshot_;
+  // With a matrix-free term: it, the full pattern's matrix the solving thread factorises, and
+  // where A's blocks sit in it.
+  const MatrixFreeTerm* term_ = nullptr;
+  BlockSparseMatrix full_;
+  std::vector<int> in_full_;
   std::atomic<int> refresh_{kIdle};
   long solves_ = 0, swap_at_ = 0;
   long deferred_swaps_ = 0, inline_refactors_ = 0, late_swaps_ = 0;

@@ -15,7 +15,7 @@ StaticSolver::StaticSolver(const FemModel& model, std::unique_ptr<LinearSolver> 
   dx_.setZero(model.free_dof_count());
   reactions_.setZero(3, static_cast<int>(model.fixed_nodes().size()));
   solver_->set_node_positions(model.free_rest_positions());
-  solver_->analyze(model.pattern());
+  solver_->analyze(assembly_.system());
 }
 
 double StaticSolver::residual(const Eigen::Matrix3Xd& external, const Eigen::Matrix3Xd& x,
@@ -74,17 +74,16 @@ StaticReport StaticSolver::solve(const Eigen::Matrix3Xd& external, FemState* s) 
       report.converged = true;
       break;
     }
+    const BlockSparseMatrix& A = assembly_.finish_system(rhs_.data());
     if (shift0 == 0.0) {
       // Stiffness-to-mass ratio of the assembled system (1/s^2).
       double k = 0, m = 0;
-      const auto& A = assembly_.matrix();
       for (int I = 0; I < A.block_rows(); ++I) k += A.block(A.diagonal(I)).trace();
       for (double c : model_.mass_coefficients()) m += 3 * c;
       shift0 = 1e-5 * k / std::max(m, 1e-300);
     }
-    assembly_.project_sliding(rhs_.data());
     dx_.setZero();
-    const SolveReport sr = solver_->solve(assembly_.matrix(), rhs_.data(), dx_.data());
+    const SolveReport sr = solver_->solve(A, rhs_.data(), dx_.data());
     if (!sr.refactored && !sr.ok && !(sr.relative_residual < 1e-3)) break;
     if (sr.refactored && !sr.ok) {
       // Not positive definite (compression makes the geometric term indefinite): damp more.

@@ -3,9 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include <Eigen/Geometry>
 
 #include "fem/element_assembly.hpp"
+#include "fem/implicit_euler.hpp"
 #include "fem/nodal_volume_term.hpp"
 #include "support/box_mesh.hpp"
 
@@ -49,16 +52,19 @@ TEST(NodalVolumeTerm, TheElementKeepsOnlyTheDeviatoricPart) {
                    lame_parameters(corotational).lambda);
 }
 
-TEST(NodalVolumeTerm, OnlyNearlyIncompressibleRegionsWidenThePattern) {
+TEST(NodalVolumeTerm, OnlyNearlyIncompressibleRegionsWidenTheFullPattern) {
   const FemModel corotational = free_box({.poisson_ratio = 0.45});
   const FemModel incompressible = free_box();
   EXPECT_TRUE(NodalVolumeTerm(corotational).empty());
   ASSERT_FALSE(NodalVolumeTerm(incompressible).empty());
-  EXPECT_GT(incompressible.pattern().block_count(), corotational.pattern().block_count());
-  // Every node pair of a patch is in the pattern: nodes 0 and 2, (0, 0, 0) and (2, 0, 0), share
-  // no tet but both lie in the patch of node 1, (1, 0, 0).
-  EXPECT_GE(incompressible.pattern().find(0, 2), 0);
-  EXPECT_LT(corotational.pattern().find(0, 2), 0);
+  EXPECT_GT(incompressible.full_pattern().block_count(), corotational.pattern().block_count());
+  // The assembled part keeps the tets' pattern; without the term the full pattern is it.
+  EXPECT_EQ(incompressible.pattern().block_count(), corotational.pattern().block_count());
+  EXPECT_EQ(&corotational.full_pattern(), &corotational.pattern());
+  // Every node pair of a patch is in the full pattern: nodes 0 and 2, (0, 0, 0) and (2, 0, 0),
+  // share no tet but both lie in the patch of node 1, (1, 0, 0).
+  EXPECT_GE(incompressible.full_pattern().find(0, 2), 0);
+  EXPECT_LT(incompressible.pattern().find(0, 2), 0);
 }
 
 TEST(NodalVolumeTerm, ARigidMotionGivesNoForce) {
@@ -109,8 +115,10 @@ TEST(NodalVolumeTerm, TheTangentIsTheDerivativeOfTheForce) {
   const Eigen::Matrix3Xd dx = direction(model, 3.1, 1.7);
   Eigen::Matrix3Xd f = Eigen::Matrix3Xd::Zero(3, model.node_count());
   term.add_forces(x, nullptr, 0.0, 1.0, &f);
-  BlockSparseMatrix K = model.pattern();
-  term.add_stiffness(x, 1.0, true, K.values().data());
+  BlockSparseMatrix K = model.full_pattern();
+  term.update_tangent(1.0);
+  term.add_blocks(K.values().data());
+  term.add_pressure_stiffness(x, 1.0, K.values().data());
   Eigen::Matrix3Xd Kdx(3, model.node_count());
   K.multiply(dx.data(), Kdx.data());
   // Central differences: -(f(x + h dx) - f(x - h dx)) / 2h = K dx + O(h^2).
@@ -121,9 +129,10 @@ TEST(NodalVolumeTerm, TheTangentIsTheDerivativeOfTheForce) {
   const Eigen::Matrix3Xd fd = -(fp - fm) / (2 * h);
   EXPECT_LT((fd - Kdx).norm(), 1e-6 * Kdx.norm());
   // Without the pressure part the tangent is only the volume part: measurably different here.
-  BlockSparseMatrix K0 = model.pattern();
+  BlockSparseMatrix K0 = model.full_pattern();
   term.add_forces(x, nullptr, 0.0, 1.0, &f);
-  term.add_stiffness(x, 1.0, false, K0.values().data());
+  term.update_tangent(1.0);
+  term.add_blocks(K0.values().data());
   Eigen::Matrix3Xd K0dx(3, model.node_count());
   K0.multiply(dx.data(), K0dx.data());
   EXPECT_GT((fd - K0dx).norm(), 1e-4 * Kdx.norm());
@@ -143,11 +152,81 @@ TEST(NodalVolumeTerm, TheForceIsMinusTheEnergyGradientAndDampingIsMinusCKv) {
   const double c = 0.01;
   Eigen::Matrix3Xd fd = Eigen::Matrix3Xd::Zero(3, model.node_count());
   term.add_forces(x, &dx, c, 1.0, &fd);
-  BlockSparseMatrix K = model.pattern();
-  term.add_stiffness(x, 1.0, false, K.values().data());
+  BlockSparseMatrix K = model.full_pattern();
+  term.update_tangent(1.0);
+  term.add_blocks(K.values().data());
   Eigen::Matrix3Xd Kv(3, model.node_count());
   K.multiply(dx.data(), Kv.data());
   EXPECT_LT((fd - f + c * Kv).norm(), 1e-9 * (c * Kv).norm());
+}
+
+// Two threads, each running its task on the caller's request (the halves at once).
+class ThreadPairTasks final : public ParallelTasks {
+ public:
+  int threads() const override { return 2; }
+  void run(int count, TaskRef task) override {
+    std::thread other([&] { task(count - 1); });
+    for (int i = 0; i + 1 < count; ++i) task(i);
+    other.join();
+  }
+};
+
+// The box held at its z = 0 face, under `gravity` (m/s^2).
+FemModel held_box(const Eigen::Vector3d& gravity) {
+  const TetMesh mesh = test::make_box_mesh(0.02, 0.02, 0.03, 2, 2, 3);
+  std::vector<int> fixed;
+  for (int n = 0; n < mesh.node_count(); ++n)
+    if (mesh.rest(2, n) < 1e-9) fixed.push_back(n);
+  return FemModel(mesh, {.muscle = kIncompressible}, fixed, {.gravity = gravity});
+}
+
+TEST(NodalVolumeTerm, TheMatrixFreeProductIsTheAssembledBlocksProduct) {
+  // Fixed nodes drop out of the patches' products as they drop out of the blocks.
+  const FemModel model = held_box(Eigen::Vector3d::Zero());
+  NodalVolumeTerm term(model);
+  Eigen::Matrix3Xd f = Eigen::Matrix3Xd::Zero(3, model.node_count());
+  term.add_forces(perturbed(model, 1e-3), nullptr, 0.0, 1.0, &f);
+  const double scale = 0.37;  // a step's h^2 + h beta, say
+  term.update_tangent(scale);
+  BlockSparseMatrix K = model.full_pattern();
+  term.add_blocks(K.values().data());
+  const int n = model.free_dof_count();
+  Eigen::VectorXd x(n), blocks(n), matrix_free = Eigen::VectorXd::Constant(n, 0.5);
+  for (int i = 0; i < n; ++i) x[i] = std::cos(1.3 * i + 0.2);
+  K.multiply(x.data(), blocks.data());
+  term.multiply_add(x.data(), matrix_free.data());  // adds to what y holds
+  EXPECT_GT(blocks.norm(), 0.0);
+  EXPECT_LT((matrix_free.array() - 0.5 - blocks.array()).matrix().norm(), 1e-12 * blocks.norm());
+  // Two threads give the same bits.
+  ThreadPairTasks two;
+  NodalVolumeTerm threaded(model);
+  threaded.set_tasks(two);
+  Eigen::Matrix3Xd f2 = Eigen::Matrix3Xd::Zero(3, model.node_count());
+  threaded.add_forces(perturbed(model, 1e-3), nullptr, 0.0, 1.0, &f2);
+  threaded.update_tangent(scale);
+  Eigen::VectorXd y2 = Eigen::VectorXd::Constant(n, 0.5);
+  threaded.multiply_add(x.data(), y2.data());
+  EXPECT_EQ(y2, matrix_free);
+}
+
+TEST(NodalVolumeTerm, AStepWithTheTangentMatrixFreeMatchesTheStepWithItAssembled) {
+  // pcg-factor applies the volume tangent matrix-free; CHOLMOD factorises the full-pattern
+  // system each step. Both solve the same system: 50 steps of a box bending under a sideways
+  // 200 g agree to the CG tolerance.
+  const FemModel model = held_box(Eigen::Vector3d(2000.0, 0.0, 0.0));
+  ImplicitEulerStepper matrix_free(
+      model, make_linear_solver(SolverKind::kPcgFactor, {.tolerance = 1e-10}));
+  ImplicitEulerStepper assembled(model, make_linear_solver(SolverKind::kCholmod));
+  FemState a = FemState::at_rest(model), b = a;
+  const Eigen::Matrix3Xd none = Eigen::Matrix3Xd::Zero(3, model.node_count());
+  constexpr double kStep = 1e-3;  // s
+  for (int k = 0; k < 50; ++k) {
+    ASSERT_TRUE(matrix_free.step(kStep, none, &a).ok);
+    ASSERT_TRUE(assembled.step(kStep, none, &b).ok);
+  }
+  const double moved = (b.x - model.mesh().rest).norm();
+  EXPECT_GT(moved, 1e-4);  // it did bend (m)
+  EXPECT_LT((a.x - b.x).norm(), 1e-7 * moved);
 }
 
 }  // namespace
