@@ -81,7 +81,7 @@ add_executable(allocation_tests core/fem/step_allocation_test.cpp support/malloc
 target_link_libraries(allocation_tests PRIVATE myofem_test_support myofem_runtime)
 gtest_discover_tests(allocation_tests DISCOVERY_TIMEOUT 60)
 
-myofem_test(validation_tests validation/paper_figures_test.cpp)
+myofem_test(validation_tests validation/paper_figures_test.cpp validation/moving_muscle_test.cpp)
 target_compile_definitions(validation_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The daemon's parts, driven directly.

@@ -9,7 +9,9 @@ namespace myofem {
 
 struct FemState {
   Eigen::Matrix3Xd x;  ///< node positions (m), 3 x nodes; fixed nodes hold their prescribed place
-  Eigen::Matrix3Xd v;  ///< node velocities (m/s), 3 x nodes; zero at fixed nodes
+  /// node velocities (m/s), 3 x nodes; at fixed nodes the prescribed one (zero for a support,
+  /// the attachment's for a driven one), with which the step moves them
+  Eigen::Matrix3Xd v;
 
   /// The model's rest configuration, at rest.
   static FemState at_rest(const FemModel& model) {

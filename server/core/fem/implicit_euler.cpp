@@ -81,6 +81,8 @@ StepReport ImplicitEulerStepper::step(double h, const Eigen::Matrix3Xd& external
     s->v.col(node) += dv_.segment<3>(3 * I);
     s->x.col(node) = x_start_.col(node) + h * s->v.col(node);
   }
+  // Fixed nodes at their prescribed velocity (a support's zero leaves x as it is, bit for bit).
+  for (int node : model_.fixed_nodes()) s->x.col(node) = x_start_.col(node) + h * s->v.col(node);
 
   // Newton: G(v') = M (v' - v_n) - h f(x_n + h v', v') = 0 with the same tangent.
   for (int it = 0; it < options_.newton_iterations && report.solve.ok; ++it) {

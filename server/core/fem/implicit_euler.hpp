@@ -4,8 +4,10 @@
 // with C = alpha M + beta K(R) and f the total force (elastic, damping, gravity, external).
 // Optional Newton iterations then re-linearise at the new state and solve
 //   M (v' - v_n) = h f(x_n + h v', v')
-// to the stated tolerance. Fixed nodes are eliminated: they keep their positions and zero
-// velocity, and their reaction forces are computed from the end-of-step state.
+// to the stated tolerance. Fixed nodes are eliminated: each moves with the velocity the state
+// holds for it at the start of the step (zero for a support; a driven attachment's prescribed
+// velocity), x += h v, which enters the step through f(x + (beta + h) v) as the free nodes' do,
+// and their reaction forces are computed from the end-of-step state.
 
 #include <memory>
 

@@ -19,6 +19,12 @@ std::vector<int> MuscleDefinition::fixed_nodes() const {
   return out;
 }
 
+bool MuscleDefinition::moves() const {
+  for (const Attachment& a : attachments)
+    if (a.kind != AttachmentKind::kFixed) return true;
+  return false;
+}
+
 Eigen::Vector3d centroid_direction(const TetMesh& mesh, const std::vector<int>& from,
                                    const std::vector<int>& to) {
   auto centroid = [&](const std::vector<int>& nodes) {
@@ -52,6 +58,14 @@ void validate_attachments(const MuscleDefinition& d) {
                                     std::to_string(n) + " (attachments must be disjoint)");
       owner[n] = static_cast<int>(a);
     }
+    if (at.kind == AttachmentKind::kTranslation && a != 1)
+      throw std::invalid_argument("attachments." + at.name +
+                                  ": only the insertion is driven along the line of action "
+                                  "(drive another attachment by a rotation)");
+    if (at.kind == AttachmentKind::kRotation &&
+        !(std::abs(at.joint_axis.norm() - 1.0) < 1e-9 && at.joint_center.allFinite()))
+      throw std::invalid_argument("attachments." + at.name +
+                                  ": a rotation needs a unit joint axis and a finite joint centre");
   }
 }
 

@@ -22,10 +22,22 @@ struct MaterialRegion {
   Region tissue = Region::kMuscle;
 };
 
-/// A named set of surface nodes held fixed (the next step drives them).
+/// How an attachment's nodes move: held where they are, or driven rigidly by a motion (a
+/// muscle-tendon length change or a joint angle: MuscleSimulator::set_motion).
+enum class AttachmentKind {
+  kFixed,        ///< held at rest
+  kTranslation,  ///< the insertion only: moved along the line of action by the length change
+  kRotation,     ///< turned about joint_axis through joint_center by the angle change
+};
+
+/// A named set of surface nodes, held or driven (either way eliminated from the FEM system as
+/// fixed nodes whose velocity is prescribed).
 struct Attachment {
   std::string name;
   std::vector<int> nodes;  ///< mesh node indices, increasing
+  AttachmentKind kind = AttachmentKind::kFixed;
+  Eigen::Vector3d joint_axis = Eigen::Vector3d::UnitX();   ///< kRotation: unit axis
+  Eigen::Vector3d joint_center = Eigen::Vector3d::Zero();  ///< kRotation: a point on it (m)
 };
 
 /// The contractile fibers: polylines at rest (m), each pair of consecutive points one Hill
@@ -56,6 +68,8 @@ struct MuscleDefinition {
   std::vector<Material> tet_materials() const;
   /// Every attachment's nodes, attachment by attachment (the FEM's fixed nodes).
   std::vector<int> fixed_nodes() const;
+  /// Whether an attachment is driven (not kFixed).
+  bool moves() const;
 };
 
 /// Unit vector from the centroid of `from`'s nodes to that of `to`'s (rest positions).
@@ -64,7 +78,8 @@ Eigen::Vector3d centroid_direction(const TetMesh& mesh, const std::vector<int>& 
                                    const std::vector<int>& to);
 
 /// Checks the attachments alone: at least an origin and an insertion, each non-empty with node
-/// indices in range, no node in two. @throws std::invalid_argument naming the attachments.
+/// indices in range, no node in two, translation on the insertion alone, a unit joint axis and
+/// a finite joint centre for a rotation. @throws std::invalid_argument naming the attachments.
 void validate_attachments(const MuscleDefinition& d);
 
 /// Checks everything a simulation relies on: the mesh (validate_mesh), one region per tet,

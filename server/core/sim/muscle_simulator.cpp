@@ -1,5 +1,7 @@
 #include "sim/muscle_simulator.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -53,6 +55,8 @@ MuscleSimulator::MuscleSimulator(const MuscleDefinition& muscle, const Simulator
       state_(FemState::at_rest(*model_)),
       no_external_(Eigen::Matrix3Xd::Zero(3, model_->node_count())),
       rest_volume_(mesh_volume(model_->mesh(), model_->mesh().rest)) {
+  rest_mtu_length_ = axial_centroid(muscle_.insertion().nodes, model_->mesh().rest) -
+                     axial_centroid(muscle_.origin().nodes, model_->mesh().rest);
   // One step at rest with zero excitation factorises the preconditioner (and sizes every
   // workspace); pinned, it is where every run, and every run after reset(), starts from: no
   // 20 ms factorisation on the first step of a live stream, and the same start offline.
@@ -89,6 +93,7 @@ const MuscleOutputs& MuscleSimulator::step(double excitation) {
   double a = activate(u);
   if (override_ >= 0) a = override_ > 1 ? 1 : override_;
   fibers_->set_activation(a);
+  drive_attachments();
   if (config_.fiber_jacobian) {
     out_.report = stepper_->step(config_.step, no_external_, &state_, fibers_.get());
   } else {
@@ -108,6 +113,7 @@ const MuscleOutputs& MuscleSimulator::step(double excitation) {
     // Diverged: back to rest, reported; the caller counts it.
     ++failures_;
     state_.set_rest(*model_);
+    place_attachments();
   }
   out_.force_vector = stepper_->reaction_sum(muscle_.insertion().nodes);
   out_.force = out_.force_vector.dot(muscle_.line_of_action);
@@ -115,7 +121,44 @@ const MuscleOutputs& MuscleSimulator::step(double excitation) {
   out_.axial_fiber_force = fibers_->axial_force();
   out_.fibers = fibers_->stats();
   out_.volume_ratio = mesh_volume(model_->mesh(), state_.x) / rest_volume_;
+  out_.mtu_length = axial_centroid(muscle_.insertion().nodes, state_.x) -
+                    axial_centroid(muscle_.origin().nodes, state_.x);
+  out_.mtu_velocity = axial_centroid(muscle_.insertion().nodes, state_.v) -
+                      axial_centroid(muscle_.origin().nodes, state_.v);
   return out_;
+}
+
+double MuscleSimulator::axial_centroid(const std::vector<int>& nodes,
+                                       const Eigen::Matrix3Xd& x) const {
+  double sum = 0;
+  for (int n : nodes) sum += x.col(n).dot(muscle_.line_of_action);
+  return sum / static_cast<double>(nodes.size());
+}
+
+Eigen::Vector3d MuscleSimulator::driven_position(const Attachment& a, int node,
+                                                 double change) const {
+  const Eigen::Vector3d rest = model_->mesh().rest.col(node);
+  if (a.kind == AttachmentKind::kTranslation) return rest + change * muscle_.line_of_action;
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(change, a.joint_axis).toRotationMatrix();
+  return a.joint_center + turn * (rest - a.joint_center);
+}
+
+void MuscleSimulator::drive_attachments() {
+  const double h = config_.step;
+  for (const Attachment& a : muscle_.attachments) {
+    if (a.kind == AttachmentKind::kFixed) continue;
+    for (int n : a.nodes) state_.v.col(n) = (driven_position(a, n, motion_) - state_.x.col(n)) / h;
+  }
+}
+
+void MuscleSimulator::place_attachments() {
+  for (const Attachment& a : muscle_.attachments) {
+    if (a.kind == AttachmentKind::kFixed) continue;
+    for (int n : a.nodes) {
+      state_.x.col(n) = driven_position(a, n, motion_);
+      state_.v.col(n).setZero();
+    }
+  }
 }
 
 void MuscleSimulator::reset() {
@@ -123,7 +166,9 @@ void MuscleSimulator::reset() {
   std::visit([](auto& a) { a.reset(); }, activation_);
   stepper_->reset();
   time_ = 0;
+  motion_ = 0;
   out_ = {};
+  out_.mtu_length = rest_mtu_length_;
 }
 
 }  // namespace myofem

@@ -52,8 +52,14 @@ struct MuscleOutputs {
   Eigen::Vector3d force_vector = Eigen::Vector3d::Zero();  ///< N: the insertion's whole reaction
   double contractile_force = 0;  ///< N: the fibers' force, sum of Fce / elements per fiber
   double axial_fiber_force = 0;  ///< N: the same, of the components along the line of action
-  FiberStats fibers;             ///< contractile strain (unitless) and rate (1/s)
-  double volume_ratio = 1;       ///< V / V0 (unitless)
+  /// contractile strain (unitless) and rate (1/s: the fibers' mean velocity in optimal lengths
+  /// per second)
+  FiberStats fibers;
+  double volume_ratio = 1;  ///< V / V0 (unitless)
+  /// m: the muscle-tendon length, the insertion's centroid minus the origin's along the line of
+  /// action (MuscleSimulator::rest_mtu_length() at rest), and its rate (m/s)
+  double mtu_length = 0;
+  double mtu_velocity = 0;
   StepReport report;
 };
 
@@ -103,6 +109,18 @@ class MuscleSimulator {
   /// negative value returns to the activation dynamics.
   void set_activation_override(double a) { override_ = a; }
 
+  /// The motion of the driven attachments from the next step on: its change since the start,
+  /// m of muscle-tendon length for a translation (the insertion moves that far along the line
+  /// of action), rad of joint angle for a rotation (each rotation attachment turns that far
+  /// about its axis). Each step ends with them at the pose of the value then set, moved there
+  /// at the velocity that does it (positions and velocities consistent: a change that ramps
+  /// gives its rate, one that jumps a quick release). reset() returns to 0. No effect without
+  /// driven attachments. Does not allocate.
+  void set_motion(double change) { motion_ = change; }
+  double motion() const { return motion_; }
+  /// The muscle-tendon length at rest (m; see MuscleOutputs::mtu_length).
+  double rest_mtu_length() const { return rest_mtu_length_; }
+
   const MuscleOutputs& outputs() const { return out_; }
   const FemState& state() const { return state_; }
   FemState& mutable_state() { return state_; }
@@ -113,6 +131,14 @@ class MuscleSimulator {
 
  private:
   double activate(double u);
+  /// Pose of driven node `node` for motion change `change` (m or rad).
+  Eigen::Vector3d driven_position(const Attachment& a, int node, double change) const;
+  /// Sets the driven nodes' velocities that bring them to their pose for motion_ in one step.
+  void drive_attachments();
+  /// Places the driven nodes at their pose for motion_, at rest (after a failed step's reset).
+  void place_attachments();
+  /// The centroid of `nodes` in `x` projected on the line of action (m, or m/s for velocities).
+  double axial_centroid(const std::vector<int>& nodes, const Eigen::Matrix3Xd& x) const;
 
   SimulatorConfig config_;
   MuscleDefinition muscle_;
@@ -124,6 +150,7 @@ class MuscleSimulator {
   FemState state_;
   Eigen::Matrix3Xd no_external_;
   double rest_volume_ = 0, time_ = 0, override_ = -1;
+  double motion_ = 0, rest_mtu_length_ = 0;
   long failures_ = 0;
   MuscleOutputs out_;
 };

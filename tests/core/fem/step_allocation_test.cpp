@@ -77,6 +77,21 @@ TEST(StepAllocation, NearlyIncompressibleMuscleStepAllocatesNothing) {
   EXPECT_EQ(counter.count(), 0);
 }
 
+// Driven attachments: the insertion moved along the line of action, the origin turned.
+TEST(StepAllocation, AMovingMuscleStepAllocatesNothing) {
+  MuscleDefinition d = make_paper_definition();
+  d.attachments[0].kind = AttachmentKind::kRotation;
+  d.attachments[1].kind = AttachmentKind::kTranslation;
+  MuscleSimulator sim(d, {});
+  for (int k = 0; k < 5; ++k) sim.step(0.5);
+  test::MallocCounter counter;
+  for (int k = 0; k < 300; ++k) {
+    sim.set_motion(1e-5 * k);  // m of length and rad of angle
+    sim.step(k % 100 < 50 ? 1.0 : 0.0);
+  }
+  EXPECT_EQ(counter.count(), 0);
+}
+
 // pcg-amg through the simulator: the deferred refresh's snapshot and its Galerkin product.
 TEST(StepAllocation, MuscleSimulatorStepWithTheTwoLevelSolverAllocatesNothing) {
   SimulatorConfig config;

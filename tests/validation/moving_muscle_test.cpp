@@ -1,0 +1,244 @@
+// The muscle moves: the paper muscle with its insertion driven along the line of action (or both
+// ends turned about a joint), against the Hill force-velocity curve, the static passive
+// force-length curve, a quick release and frame indifference.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "fiber/hill_curves.hpp"
+#include "fiber/hill_muscle_tendon.hpp"
+#include "io/simulation_config.hpp"
+#include "sim/paper_experiments.hpp"
+#include "sim/paper_muscle.hpp"
+
+namespace myofem {
+namespace {
+
+constexpr double kOptimalLength = 0.10;  // m: the paper's contractile length (10 x 1 cm)
+
+SimulatorConfig moving_config() {
+  SimulatorConfig c =
+      io::load_run_config(std::string(MYOFEM_SOURCE_DIR) + "/config/paper.yaml").sim;
+  c.fem.gravity.setZero();
+  c.step = 0.001;
+  return c;
+}
+
+MuscleDefinition driven_insertion() {
+  MuscleDefinition d = make_paper_definition();
+  d.attachments[1].kind = AttachmentKind::kTranslation;
+  return d;
+}
+
+// Moves the insertion by `change` (m) from where it is, at a constant speed over `seconds`.
+void move_to(MuscleSimulator& sim, double change, double seconds) {
+  const int steps = static_cast<int>(std::lround(seconds / sim.config().step));
+  const double from = sim.motion();
+  for (int k = 1; k <= steps; ++k) {
+    sim.set_motion(from + (change - from) * k / steps);
+    ASSERT_TRUE(sim.step(0.0).report.ok);
+  }
+}
+
+struct Ramp {
+  double force = 0;       // N: the tendon force at the ramp's end
+  double fiber_rate = 0;  // optimal lengths per second: the fibers' mean at its end
+  double mtu_speed = 0;   // m/s: the muscle-tendon unit's rate at its end
+  double iso_force = 0;   // N: the isometric force at the ramp's end length
+};
+
+// At `activation`, settled, ramped at `speed` (m/s) for T; and the isometric force at the
+// ramp's end length, settled. A shortening ramp runs from +|speed| T / 2 to -|speed| T / 2, a
+// lengthening one from -speed T to the rest length: the ends stay off the descending limb of
+// force-length at full activation, where an isometric muscle does not settle (its uniform state
+// is unstable; PaperFigures.Fig3).
+Ramp ramp(const MuscleDefinition& d, const SimulatorConfig& c, double activation, double speed) {
+  constexpr double kRampTime = 0.1;  // s: four of the force's time constants (about 25 ms)
+  const double end = std::min(0.0, 0.5 * speed * kRampTime), start = end - speed * kRampTime;
+  Ramp r;
+  {
+    MuscleSimulator sim(d, c);
+    sim.set_activation_override(activation);
+    move_to(sim, start, 0.2);
+    settle(sim, activation);
+    const int steps = static_cast<int>(std::lround(kRampTime / c.step));
+    for (int k = 1; k <= steps; ++k) {
+      sim.set_motion(start + speed * k * c.step);
+      EXPECT_TRUE(sim.step(0.0).report.ok);
+    }
+    r.force = sim.outputs().force;
+    r.fiber_rate = sim.outputs().fibers.strain_rate_mean;
+    r.mtu_speed = sim.outputs().mtu_velocity;
+  }
+  MuscleSimulator sim(d, c);
+  sim.set_activation_override(activation);
+  move_to(sim, end, 0.2);
+  const SettledPoint p = settle(sim, activation);
+  EXPECT_TRUE(p.settled);
+  r.iso_force = p.tendon_force;
+  return r;
+}
+
+TEST(MovingMuscle, RampsAtFullActivationFollowTheForceVelocityCurveWithin5Percent) {
+  const SimulatorConfig c = moving_config();
+  const MuscleDefinition d = driven_insertion();
+  for (double speed_lopt : {-2.0, -1.0, -0.5, 0.5, 1.0, 2.0}) {
+    const double speed = speed_lopt * kOptimalLength;  // m/s
+    const Ramp active = ramp(d, c, 1.0, speed);
+    // The passive solid's share (its elasticity and stiffness damping) at the same length and
+    // speed, taken out of both: what is left is the fibers'.
+    const Ramp passive = ramp(d, c, 0.0, speed);
+    const double ratio = (active.force - passive.force) / (active.iso_force - passive.iso_force);
+    const double curve = force_velocity(c.hill, active.fiber_rate);
+    std::printf(
+        "ramp %+.1f l_opt/s: MTU %+.4f m/s, fibers %+.3f l_opt/s, force %.1f N (passive %.1f), "
+        "isometric %.1f N (passive %.1f): ratio %.4f, fv %.4f\n",
+        speed_lopt, active.mtu_speed, active.fiber_rate, active.force, passive.force,
+        active.iso_force, passive.iso_force, ratio, curve);
+    EXPECT_NEAR(active.mtu_speed, speed, 1e-6 * std::abs(speed));
+    // The stiff tendons pass nearly all of the unit's speed to the fibers.
+    EXPECT_NEAR(active.fiber_rate, speed_lopt, 0.25 * std::abs(speed_lopt));
+    EXPECT_NEAR(ratio, curve, 0.05 * curve) << speed_lopt << " l_opt/s";
+  }
+}
+
+TEST(MovingMuscle, The1DHillUnitRampedTheSameWayFollowsTheCurve) {
+  // The classical unit, moved as the 3D insertion is: its steady ramp force over its isometric
+  // force at the same length is fv of its fiber rate. Lengthening faster than the eccentric
+  // plateau's rate (0.6 l_opt/s here) has no steady state in 1D (the unit's inverse of fv stops
+  // there and its tendon takes the rest), so only +0.5 lengthens.
+  const SimulatorConfig c = moving_config();
+  HillMuscleTendonParams p;
+  p.hill = c.hill;
+  for (double speed_lopt : {-2.0, -1.0, -0.5, 0.5}) {
+    const double speed = speed_lopt * kOptimalLength, h = c.step;
+    constexpr double kRampTime = 0.1;  // s
+    const double end = std::min(0.0, 0.5 * speed * kRampTime), start = end - speed * kRampTime;
+    HillMuscleTendon ramped(p), held(p);
+    const double rest = ramped.length();
+    ramped.set_length(rest + start);
+    held.set_length(rest + end);
+    for (int k = 0; k < 2000; ++k) ramped.step(1.0, h), held.step(1.0, h);  // settled
+    for (int k = 1; k <= static_cast<int>(std::lround(kRampTime / h)); ++k) {
+      ramped.set_length(rest + start + speed * k * h);
+      ramped.step(1.0, h);
+    }
+    const double ratio = ramped.force() / held.force();
+    const double curve = force_velocity(c.hill, ramped.fiber_rate(1.0));
+    std::printf("1D ramp %+.1f l_opt/s: fibers %+.3f l_opt/s, ratio %.4f, fv %.4f\n", speed_lopt,
+                ramped.fiber_rate(1.0), ratio, curve);
+    EXPECT_NEAR(ratio, curve, 0.05 * curve) << speed_lopt << " l_opt/s";
+  }
+}
+
+TEST(MovingMuscle, ASlowPassiveStretchGivesFig5sStaticPassiveForceWithin2Percent) {
+  // Stretched at 0.5 mm/s (0.005 l_opt/s) with no activation, through the muscle-tendon lengths
+  // of Fig. 5's points 1.02 and 1.05 (myofemd paper: both ends moved apart, settled). The solid's
+  // stiffness damping adds beta K v, beta (0.1 s) times the speed over the stretch: 1.1 % and
+  // 0.5 % of the elastic force there.
+  SimulatorConfig c = moving_config();
+  c.step = 0.005;  // s: the biceps' live step; 22 s of stretch
+  const MuscleDefinition d = driven_insertion();
+  constexpr double kSpeed = 0.0005;  // m/s
+  const std::vector<double> stretches = {1.02, 1.05};
+  // Fig. 5's muscle has both ends fixed (a driven insertion would go back to its motion's pose).
+  const std::vector<SettledPoint> fig5 =
+      sweep_initial_length(make_paper_definition(), c, stretches, 0.0);
+  MuscleSimulator slow(d, c);
+  slow.set_activation_override(0.0);
+  for (size_t i = 0; i < stretches.size(); ++i) {
+    const double change = (stretches[i] - 1.0) * slow.rest_mtu_length();
+    move_to(slow, change, (change - slow.motion()) / kSpeed);
+    ASSERT_TRUE(fig5[i].settled);
+    std::printf("passive stretch %.2f (+%.1f mm): moving %.2f N, Fig. 5 %.2f N\n", stretches[i],
+                1e3 * change, slow.outputs().force, fig5[i].tendon_force);
+    EXPECT_GT(fig5[i].tendon_force, 10.0);  // N: the stretched solid pulls back
+    EXPECT_NEAR(slow.outputs().force, fig5[i].tendon_force, 0.02 * fig5[i].tendon_force)
+        << stretches[i];
+  }
+}
+
+TEST(MovingMuscle, AQuickReleaseDropsTheForceThenItRecovers) {
+  // At full activation, isometric, the insertion moves 2 mm (2 % of l_opt) toward the origin in
+  // one step: the tendons and fibers shorten at once, the force falls, and the fibers' shortening
+  // (force-velocity) brings it back to the isometric force of the new length.
+  SimulatorConfig c = moving_config();
+  // A length step in one 1 ms step moves the insertion at 2 m/s: the paper's stiffness damping
+  // (beta = 0.1 s) would meet it with 50 kN and buckle the tendons; a tenth of a millisecond
+  // keeps the solid's own viscosity out of what this checks.
+  c.fem.rayleigh_stiffness = 1e-4;
+  const MuscleDefinition d = driven_insertion();
+  constexpr double kRelease = -0.002;  // m
+  MuscleSimulator sim(d, c);
+  const double before = settle(sim, 1.0).tendon_force;
+  sim.set_motion(kRelease);
+  const double dropped = sim.step(0.0).force;
+  double lowest = dropped;
+  for (int k = 0; k < 20; ++k) lowest = std::min(lowest, sim.step(0.0).force);
+  const double recovered = settle(sim, 1.0).tendon_force;
+  MuscleSimulator held(d, c);
+  move_to(held, kRelease, 0.2);
+  const double isometric = settle(held, 1.0).tendon_force;
+  std::printf(
+      "quick release: %.1f N -> %.1f N (lowest %.1f), recovers to %.1f N (isometric there %.1f)\n",
+      before, dropped, lowest, recovered, isometric);
+  EXPECT_LT(lowest, 0.7 * before);
+  EXPECT_NEAR(recovered, isometric, 0.01 * isometric);
+  EXPECT_GT(recovered, 0.9 * before);
+}
+
+// Both attachments of the paper muscle turned about one joint axis (or the insertion alone),
+// 0.6 rad in 1 s from rest to rest; the largest insertion reaction (N) on the way.
+double largest_force_turning(bool both_ends, SimulatorConfig c) {
+  MuscleDefinition d = make_paper_definition();
+  for (size_t i = both_ends ? 0 : 1; i < 2; ++i) {
+    d.attachments[i].kind = AttachmentKind::kRotation;
+    d.attachments[i].joint_axis = Eigen::Vector3d::UnitX();
+    d.attachments[i].joint_center = Eigen::Vector3d(0.0, 0.0, -0.05);
+  }
+  MuscleSimulator sim(d, c);
+  sim.set_activation_override(0.0);
+  double largest = 0;
+  const int steps = static_cast<int>(std::lround(1.0 / c.step));
+  for (int k = 1; k <= steps; ++k) {
+    // theta = 0.6 (s - sin(2 pi s) / 2 pi), s = t / 1 s: no jerk at either end.
+    const double s = static_cast<double>(k) / steps;
+    sim.set_motion(0.6 * (s - std::sin(2 * M_PI * s) / (2 * M_PI)));
+    const MuscleOutputs& out = sim.step(0.0);
+    EXPECT_TRUE(out.report.ok);
+    largest = std::max(largest, out.force_vector.norm());
+  }
+  return largest;
+}
+
+TEST(MovingMuscle, TurningBothEndsTogetherMakesNoForceButTheStepsOwnError) {
+  // A rigid motion strains nothing: the corotational solid and the fibers are frame
+  // indifferent. The step is not quite: x += h v moves each node along a chord, and a chord
+  // velocity field (R_h - I) x / h has a symmetric part, a radial strain rate -h w^2 / 2, which
+  // the stiffness damping (beta K v, and the step's own h K v) meets with a stress. So the
+  // reaction of a turned muscle is that error alone: it vanishes as h (beta + h) -> 0, while
+  // turning the insertion alone bends the muscle whatever the step.
+  SimulatorConfig c = moving_config();
+  c.step = 0.005;
+  const double bent = largest_force_turning(false, c);
+  const double coarse = largest_force_turning(true, c);  // h 5 ms, beta 0.1 s
+  c.step = 0.001;
+  const double fine = largest_force_turning(true, c);
+  c.fem.rayleigh_stiffness = 0.0;
+  const double undamped = largest_force_turning(true, c);
+  std::printf(
+      "turned 0.6 rad: insertion alone %.1f N; both ends %.2f N (h 5 ms), %.2f N (h 1 ms), "
+      "%.3f N (h 1 ms, beta 0)\n",
+      bent, coarse, fine, undamped);
+  // h (beta + h): 0.525e-3 -> 0.101e-3 -> 1e-6 s^2.
+  EXPECT_NEAR(coarse / fine, 0.525 / 0.101, 0.2 * 0.525 / 0.101);
+  EXPECT_LT(undamped, 1.0);  // N, a thousandth of F0
+  EXPECT_GT(bent, 100 * undamped);
+}
+
+}  // namespace
+}  // namespace myofem
