@@ -26,7 +26,8 @@ myofem_test(fiber_tests
   core/fiber/embedded_fibers_test.cpp
   core/fiber/hill_muscle_tendon_test.cpp
   core/fiber/fiber_field_test.cpp
-  core/sim/muscle_simulator_test.cpp)
+  core/sim/muscle_simulator_test.cpp
+  core/sim/motion_track_test.cpp)
 myofem_test(fem_tests
   core/fem/material_test.cpp
   core/fem/corotational_element_test.cpp
@@ -45,6 +46,7 @@ myofem_test(io_tests
   io/gmsh_mesh_test.cpp
   io/tetgen_mesh_test.cpp
   io/emg_recording_test.cpp
+  io/motion_recording_test.cpp
   io/biosig_header_test.cpp
   io/biosig_records_test.cpp
   io/file_limits_test.cpp

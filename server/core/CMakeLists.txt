@@ -72,6 +72,7 @@ add_library(myofem_sim
   sim/muscle_definition.cpp
   sim/paper_muscle.cpp
   sim/muscle_simulator.cpp
+  sim/motion_track.cpp
   sim/paper_experiments.cpp)
 target_link_libraries(myofem_sim PUBLIC myofem_fem myofem_fiber myofem_activation myofem_emg)
 target_link_libraries(myofem_core INTERFACE myofem_sim)

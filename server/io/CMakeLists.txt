@@ -4,6 +4,7 @@ add_library(myofem_io
   tetgen_mesh.cpp
   vtk_writer.cpp
   emg_recording.cpp
+  motion_recording.cpp
   biosig_header.cpp
   biosig_records.cpp
   file_limits.cpp

@@ -231,7 +231,10 @@ LoadedMuscle load_muscle(const RunConfig& cfg, const std::string& name) {
     for (const AttachmentSpec& a : spec.attachments)
       d.attachments.push_back(
           {.name = a.name,
-           .nodes = select_attachment(a, l, surface.node_of_vertex, spec.scale, spec)});
+           .nodes = select_attachment(a, l, surface.node_of_vertex, spec.scale, spec),
+           .kind = a.kind,
+           .joint_axis = a.joint_axis,
+           .joint_center = spec.scale * a.joint_center});
     validate_attachments(d);
     // The generator's axis is exactly +z; elsewhere the line joins the attachments' centroids.
     const auto& given = spec.attachments[1].line_of_action;

@@ -57,8 +57,9 @@ NodeSelection read_geometry(YamlReader& r, const YAML::Node& a, const std::strin
 
 AttachmentSpec read_attachment(YamlReader& r, const YAML::Node& atts, const std::string& name) {
   const std::string p = "attachments." + name;
-  const YAML::Node a =
-      r.section(atts, name, p, {"surface", "plane", "box", "sphere", "kind", "line_of_action"});
+  const YAML::Node a = r.section(atts, name, p,
+                                 {"surface", "plane", "box", "sphere", "kind", "line_of_action",
+                                  "motion", "joint_axis", "joint_center"});
   if (!a) r.fail(atts, "'" + p + "' is required");
   AttachmentSpec spec;
   spec.name = name;
@@ -87,8 +88,30 @@ AttachmentSpec read_attachment(YamlReader& r, const YAML::Node& atts, const std:
     if (!(spec.line_of_action->norm() > 0))
       r.fail(a["line_of_action"], "'" + p + ".line_of_action' must not be zero");
   }
-  const std::string kind = r.choice(a, "kind", p, "fixed", {"fixed"});
-  (void)kind;  // the only kind for now; driven attachments come with moving muscles
+  const bool driven = r.choice(a, "kind", p, "fixed", {"fixed", "driven"}) == "driven";
+  for (const char* key : {"motion", "joint_axis", "joint_center"})
+    if (!driven && a[key])
+      r.fail(a[key], "'" + p + "." + key + "': only a driven attachment (kind: driven) takes one");
+  if (!driven) return spec;
+  const bool turns =
+      r.choice(a, "motion", p, "translation", {"translation", "rotation"}) == "rotation";
+  if (!turns) {
+    if (name != "insertion")
+      r.fail(a, "'" + p + "': only the insertion is driven along the line of action (motion: " +
+                    "translation); turn another attachment with motion: rotation");
+    for (const char* key : {"joint_axis", "joint_center"})
+      if (a[key]) r.fail(a[key], "'" + p + "." + key + "': only a rotation takes one");
+    spec.kind = AttachmentKind::kTranslation;
+    return spec;
+  }
+  spec.kind = AttachmentKind::kRotation;
+  for (const char* key : {"joint_axis", "joint_center"})
+    if (!a[key]) r.fail(a, "'" + p + "." + key + "' is required with motion: rotation");
+  spec.joint_axis = read_vector(r, a["joint_axis"], p + ".joint_axis");
+  if (!(spec.joint_axis.norm() > 0))
+    r.fail(a["joint_axis"], "'" + p + ".joint_axis' must not be zero");
+  spec.joint_axis.normalize();
+  spec.joint_center = read_vector(r, a["joint_center"], p + ".joint_center");
   return spec;
 }
 

@@ -13,6 +13,7 @@
 #include "fem/material.hpp"
 #include "mesh/node_selection.hpp"
 #include "mesh/tet_mesh.hpp"
+#include "sim/muscle_definition.hpp"
 
 namespace myofem::io {
 
@@ -34,6 +35,11 @@ struct AttachmentSpec {
   /// insertion only: the tendon's direction (any length), when it is not the line joining the
   /// attachments' centroids (a pennate block pulls on a tendon at an angle to its fibers).
   std::optional<Eigen::Vector3d> line_of_action;
+  /// kind: fixed | driven; motion (driven): translation (the insertion, along the line of
+  /// action) | rotation (about joint_axis through joint_center, in the mesh file's units).
+  AttachmentKind kind = AttachmentKind::kFixed;
+  Eigen::Vector3d joint_axis = Eigen::Vector3d::UnitX();
+  Eigen::Vector3d joint_center = Eigen::Vector3d::Zero();
 };
 
 enum class FiberSource {

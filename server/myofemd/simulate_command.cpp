@@ -9,20 +9,24 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "commands.hpp"
 #include "emg/emg_excitation.hpp"
 #include "installed_paths.hpp"
 #include "io/emg_recording.hpp"
+#include "io/motion_recording.hpp"
 #include "io/muscle_loader.hpp"
 #include "io/simulation_config.hpp"
 #include "io/vtk_writer.hpp"
 #include "mesh/surface_extraction.hpp"
 #include "sim/emg_step_schedule.hpp"
+#include "sim/motion_track.hpp"
 #include "sim/muscle_simulator.hpp"
 #include "step_threads.hpp"
 
@@ -34,7 +38,45 @@ struct SimulateOptions {
   std::string emg;
   std::string out = "out/simulate";
   std::string channel;
+  std::string motion, motion_column;
 };
+
+// The driven attachments' motion from `path`, on the recording's clock: it must cover the
+// steps' times. Lengths are taken in m, angles in rad (an OpenSim file's degrees converted).
+MotionTrack load_motion(const SimulateOptions& o, const MuscleDefinition& muscle,
+                        const io::EmgRecording& rec, double step_s) {
+  bool turns = false, slides = false;
+  for (const Attachment& a : muscle.attachments) {
+    turns = turns || a.kind == AttachmentKind::kRotation;
+    slides = slides || a.kind == AttachmentKind::kTranslation;
+  }
+  if (!turns && !slides)
+    throw std::runtime_error("--motion " + o.motion + ": no attachment of " + o.config +
+                             " is driven (attachments.<name>.kind: driven)");
+  if (turns && slides)
+    throw std::runtime_error(o.config +
+                             ": driven attachments take one motion, a length or an angle: "
+                             "translation and rotation together are not accepted");
+  const io::MotionRecording m = io::read_motion(o.motion, o.motion_column);
+  if (slides && m.in_degrees)
+    throw std::runtime_error(o.motion + ": column '" + m.column +
+                             "' is in degrees, but the insertion is driven by a length (m)");
+  const double first_end = rec.start_time_s + step_s;
+  const double last_end =
+      rec.start_time_s + static_cast<double>(rec.sample_count()) / rec.sample_rate_hz;
+  const MotionTrack track(m.time_s, m.value, m.in_degrees ? M_PI / 180.0 : 1.0);
+  // The step ending at t takes the motion at t - one interval (held at the first sample before
+  // it): the motion must start by the first step's end and reach the last's less an interval.
+  if (track.start_s() > first_end + 1e-9 || track.end_s() + track.interval_s() < last_end - 1e-9) {
+    char what[256];
+    std::snprintf(what, sizeof what,
+                  ": the motion runs from %.6g to %.6g s and the EMG from %.6g to %.6g s: the "
+                  "motion must cover the EMG's time, on its clock",
+                  m.time_s.front(), m.time_s.back(), rec.start_time_s, last_end);
+    throw std::runtime_error(o.motion + what);
+  }
+  return track;
+}
 
 void run_simulate(const SimulateOptions& o) {
   namespace fs = std::filesystem;
@@ -67,6 +109,8 @@ void run_simulate(const SimulateOptions& o) {
   fs::create_directories(o.out);
   const io::LoadedMuscle muscle = io::load_muscle(cfg);
   for (const std::string& w : muscle.warnings) std::cerr << "warning: " << w << "\n";
+  std::optional<MotionTrack> motion;
+  if (!o.motion.empty()) motion = load_motion(o, muscle.definition, rec, cfg.sim.step);
   MuscleSimulator sim(muscle.definition, cfg.sim);
   StepThreads threads(cfg.threads > 0 ? cfg.threads : StepThreads::machine_default());
   sim.set_tasks(threads);
@@ -75,7 +119,8 @@ void run_simulate(const SimulateOptions& o) {
   io::PvdSeries series((fs::path(o.out) / "surface.pvd").string());
   std::ofstream csv(fs::path(o.out) / "state.csv");
   csv << "time_s,excitation,activation,force_N,ce_strain_mean,ce_strain_min,ce_strain_max,"
-         "ce_strain_rate_mean,volume_ratio,contractile_force_N,cg_iterations,relative_residual\n";
+         "ce_strain_rate_mean,volume_ratio,contractile_force_N,cg_iterations,relative_residual,"
+         "mtu_length_m,mtu_velocity_m_s\n";
 
   const double h = cfg.sim.step;
   const double duration = emg.size() / fs_emg;
@@ -92,14 +137,17 @@ void run_simulate(const SimulateOptions& o) {
     while (next_sample < emg.size() &&
            sample_due_before_step_end(static_cast<long>(next_sample), k, fs_emg, h))
       u = chain.step(static_cast<float>(emg[next_sample++]));  // the wire's precision
+    if (motion) sim.set_motion(motion->change_at(rec.start_time_s + (k + 1) * h));
     const MuscleOutputs& out = sim.step(u);
     failures += !out.report.ok;
-    std::snprintf(row, sizeof row,
-                  "%.6f,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.3g\n",
-                  rec.start_time_s + out.time, out.excitation, out.activation, out.force,
-                  out.fibers.strain_mean, out.fibers.strain_min, out.fibers.strain_max,
-                  out.fibers.strain_rate_mean, out.volume_ratio, out.contractile_force,
-                  out.report.solve.iterations, out.report.solve.relative_residual);
+    std::snprintf(
+        row, sizeof row,
+        "%.6f,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.3g,%.17g,%.17g\n",
+        rec.start_time_s + out.time, out.excitation, out.activation, out.force,
+        out.fibers.strain_mean, out.fibers.strain_min, out.fibers.strain_max,
+        out.fibers.strain_rate_mean, out.volume_ratio, out.contractile_force,
+        out.report.solve.iterations, out.report.solve.relative_residual, out.mtu_length,
+        out.mtu_velocity);
     csv << row;
     if ((k + 1) % frame_every == 0) {
       char name[40];
@@ -139,6 +187,11 @@ void add_simulate_command(CLI::App& app) {
       ->required();
   c->add_option("--out", opt->out, "Output folder")->capture_default_str();
   c->add_option("--channel", opt->channel, "EMG channel (default: the config's, else the first)");
+  c->add_option("--motion", opt->motion,
+                "Motion of the driven attachments, on the EMG's clock: .csv (time_s,<column>: a "
+                "muscle-tendon length in m, or an angle in rad, or *_deg) or OpenSim .sto/.mot");
+  c->add_option("--motion-column", opt->motion_column,
+                "The motion file's column (default: its only one after time)");
   c->callback([opt] { run_simulate(*opt); });
 }
 

@@ -210,8 +210,10 @@ TEST(MyofemdCli, ThePaperConfigInItsNewWordsGivesTheEarlierReleasesStatesByteFor
           &text),
       0)
       << text;
-  ASSERT_EQ(std::system(("sha256sum " + (dir / "out" / "state.csv").string() +
-                         " | cut -d' ' -f1 > " + (dir / "sha").string())
+  // Its first 12 columns: those the earlier releases wrote (the muscle-tendon length and
+  // velocity came after, with driven attachments).
+  ASSERT_EQ(std::system(("cut -d, -f1-12 " + (dir / "out" / "state.csv").string() +
+                         " | sha256sum | cut -d' ' -f1 > " + (dir / "sha").string())
                             .c_str()),
             0);
   const std::string golden = std::string(MYOFEM_SOURCE_DIR) + "/tests/data/paper_golden/";
@@ -222,10 +224,67 @@ TEST(MyofemdCli, ThePaperConfigInItsNewWordsGivesTheEarlierReleasesStatesByteFor
   for (int row = 0; std::getline(got, g); ++row) {
     if (row % 50 != 0) continue;
     ASSERT_TRUE(std::getline(want, w));
-    ASSERT_EQ(g, w) << "state.csv row " << row;
+    size_t end = 0;
+    for (int c = 0; c < 12 && end != std::string::npos; ++c) end = g.find(',', end + (c > 0));
+    ASSERT_EQ(g.substr(0, end), w) << "state.csv row " << row;
   }
 }
 #endif  // MYOFEM_GOLDEN_BUILD
+
+// A driven insertion follows the --motion file (one sample late: causal), and pulls.
+TEST(MyofemdCli, SimulateDrivesTheInsertionFromAMotionFile) {
+  const fs::path dir = fs::temp_directory_path() / "myofemd_cli_motion";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path emg = bundled_emg_cut(dir, 0.5);
+  // The muscle-tendon unit from 0.22 m, lengthened 4 mm/s, at 100 Hz (and a file that starts
+  // too late for the EMG: another clock).
+  std::ofstream motion(dir / "motion.csv"), late(dir / "late.csv");
+  motion << "time_s,mtu_length_m\n";
+  late << "time_s,mtu_length_m\n";
+  for (int i = 0; i <= 60; ++i) {
+    motion << 0.01 * i << "," << 0.22 + 0.004 * 0.01 * i << "\n";
+    late << 10 + 0.01 * i << ",0.22\n";
+  }
+  motion.close();
+  late.close();
+  const fs::path driven = paper_variant(
+      dir, {{"insertion: {surface: insertion}", "insertion: {surface: insertion, kind: driven}"}});
+  std::string text;
+  ASSERT_EQ(run("simulate --config " + driven.string() + " --emg " + emg.string() + " --motion " +
+                    (dir / "motion.csv").string() + " --out " + (dir / "moved").string(),
+                &text),
+            0)
+      << text;
+  ASSERT_EQ(run("simulate --config " + std::string(MYOFEM_SOURCE_DIR) + "/config/paper.yaml" +
+                    " --emg " + emg.string() + " --out " + (dir / "held").string(),
+                &text),
+            0)
+      << text;
+  const std::string moved = slurp(dir / "moved" / "state.csv");
+  const std::vector<double> t = column(moved, 0), length = column(moved, 12),
+                            speed = column(moved, 13), force = column(moved, 3),
+                            held = column(slurp(dir / "held" / "state.csv"), 3);
+  ASSERT_EQ(t.size(), 500u);
+  const double rest = length.front() - 0.004 * std::max(0.0, t.front() - 0.01);
+  for (size_t k = 0; k < t.size(); k += 50)
+    EXPECT_NEAR(length[k] - rest, 0.004 * std::max(0.0, t[k] - 0.01), 1e-9) << "t " << t[k];
+  EXPECT_NEAR(speed.back(), 0.004, 1e-6);
+  // Stretched 2 mm by the end, the passive solid adds its pull to the held muscle's force.
+  EXPECT_GT(force.back() - held.back(), 5.0);
+  // Refused: a motion for a muscle with nothing driven, and one on another clock.
+  EXPECT_NE(run("simulate --config " + std::string(MYOFEM_SOURCE_DIR) + "/config/paper.yaml" +
+                    " --emg " + emg.string() + " --motion " + (dir / "motion.csv").string() +
+                    " --out " + (dir / "no").string(),
+                &text),
+            0);
+  EXPECT_NE(text.find("is driven (attachments.<name>.kind: driven)"), std::string::npos) << text;
+  EXPECT_NE(run("simulate --config " + driven.string() + " --emg " + emg.string() + " --motion " +
+                    (dir / "late.csv").string() + " --out " + (dir / "no").string(),
+                &text),
+            0);
+  EXPECT_NE(text.find("the motion must cover the EMG's time"), std::string::npos) << text;
+}
 
 // fem.threads changes how fast, never what: the states are the same bytes with 1 and 2.
 TEST(MyofemdCli, ThreadCountDoesNotChangeTheStates) {

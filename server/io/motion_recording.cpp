@@ -1,0 +1,136 @@
+#include "io/motion_recording.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "io/file_limits.hpp"
+
+namespace myofem::io {
+namespace {
+
+// Samples must be this even: each interval within 1 % of the mean (as EMG recordings).
+constexpr double kEvenTolerance = 0.01;
+
+std::string trim(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t\r"), b = s.find_last_not_of(" \t\r");
+  return a == std::string::npos ? "" : s.substr(a, b - a + 1);
+}
+
+// Cells of a CSV row (comma-separated) or a storage row (tabs or spaces).
+std::vector<std::string> cells_of(const std::string& line, bool storage) {
+  std::vector<std::string> cells;
+  if (storage) {
+    std::istringstream s(line);
+    std::string cell;
+    while (s >> cell) cells.push_back(cell);
+    return cells;
+  }
+  std::istringstream s(line);
+  std::string cell;
+  while (std::getline(s, cell, ',')) cells.push_back(trim(cell));
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+bool is_storage(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  return ext == ".sto" || ext == ".mot";
+}
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+}  // namespace
+
+MotionRecording read_motion(const std::string& path, const std::string& column) {
+  checked_file_size(path, kMaxRecordingFileBytes, "motion recording");
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open for reading");
+  const auto fail = [&](int line, const std::string& what) {
+    throw std::runtime_error(path + ":" + std::to_string(line) + ": " + what);
+  };
+  const bool storage = is_storage(path);
+  MotionRecording rec;
+  rec.source = path;
+  std::string line;
+  int n = 0;
+  if (storage) {
+    // OpenSim's header: a name, version, nRows, nColumns, inDegrees, ..., endheader.
+    bool ended = false;
+    while (std::getline(in, line)) {
+      ++n;
+      const std::string t = trim(line);
+      if (t == "endheader") {
+        ended = true;
+        break;
+      }
+      if (t == "inDegrees=yes") rec.in_degrees = true;
+    }
+    if (!ended) fail(n, "no 'endheader' line: not an OpenSim storage file (.sto, .mot)");
+    do {
+      if (!std::getline(in, line)) fail(n, "no column labels after 'endheader'");
+      ++n;
+    } while (trim(line).empty());
+  } else if (!std::getline(in, line)) {
+    fail(1, "empty file: expected a header 'time_s,<column>...'");
+  } else {
+    ++n;
+  }
+  const std::vector<std::string> labels = cells_of(line, storage);
+  const std::string time_label = storage ? "time" : "time_s";
+  if (labels.size() < 2 || labels[0] != time_label)
+    fail(n, "the header must start with '" + time_label + "' and name at least one column");
+  size_t pick = 0;
+  std::string list;
+  for (size_t i = 1; i < labels.size(); ++i) {
+    list += (list.empty() ? "" : ", ") + labels[i];
+    if (labels[i] == column) pick = i;
+  }
+  if (column.empty() && labels.size() == 2) pick = 1;
+  if (pick == 0)
+    fail(n, (column.empty() ? std::string("several columns: name one (--motion-column)")
+                            : "no column '" + column + "'") +
+                "; columns are: " + list);
+  rec.column = labels[pick];
+  if (!storage && ends_with(rec.column, "_deg")) rec.in_degrees = true;
+
+  while (std::getline(in, line)) {
+    ++n;
+    if (trim(line).empty()) continue;
+    const std::vector<std::string> cells = cells_of(line, storage);
+    if (cells.size() != labels.size())
+      fail(n, std::to_string(cells.size()) + " cells, the header has " +
+                  std::to_string(labels.size()));
+    double t = 0, v = 0;
+    for (size_t i : {size_t{0}, pick}) {
+      const std::string& c = cells[i];
+      double x = 0;
+      const auto [end, ec] = std::from_chars(c.data(), c.data() + c.size(), x);
+      if (ec != std::errc() || end != c.data() + c.size() || !std::isfinite(x))
+        fail(n, "'" + c + "' in column '" + labels[i] + "' is not a finite number");
+      (i == 0 ? t : v) = x;
+    }
+    if (!rec.time_s.empty() && !(t > rec.time_s.back()))
+      fail(n, "time " + cells[0] + " s does not follow the previous row's (times must increase)");
+    if (static_cast<long long>(rec.time_s.size()) >= kMaxRecordingSamples)
+      fail(n, "more than " + std::to_string(kMaxRecordingSamples) + " samples");
+    rec.time_s.push_back(t);
+    rec.value.push_back(v);
+  }
+  if (rec.time_s.size() < 2) fail(n, "fewer than 2 samples: no motion");
+  const double mean = rec.sample_interval_s();
+  for (size_t i = 1; i < rec.time_s.size(); ++i)
+    if (std::abs(rec.time_s[i] - rec.time_s[i - 1] - mean) > kEvenTolerance * mean)
+      throw std::runtime_error(
+          path + ": samples " + std::to_string(i - 1) + " and " + std::to_string(i) + " are " +
+          std::to_string(rec.time_s[i] - rec.time_s[i - 1]) + " s apart, the mean interval " +
+          std::to_string(mean) + " s: motion must be evenly sampled (within 1 %)");
+  return rec;
+}
+
+}  // namespace myofem::io

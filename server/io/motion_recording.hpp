@@ -1,0 +1,36 @@
+#pragma once
+// Recorded motion for driven attachments: a muscle-tendon length or a joint angle over time,
+// from a CSV (`time_s,<columns>`, e.g. `time_s,mtu_length_m` or `time_s,angle_rad`) or an
+// OpenSim storage file (.sto, .mot: a muscle's length from MuscleAnalysis, or a coordinate
+// from inverse kinematics), one column picked by name. Uniformly sampled, on the EMG's clock.
+
+#include <string>
+#include <vector>
+
+namespace myofem::io {
+
+struct MotionRecording {
+  std::string source;          ///< the file
+  std::string column;          ///< the column read
+  std::vector<double> time_s;  ///< s, strictly increasing, evenly spaced
+  std::vector<double> value;   ///< the column's values as the file has them
+  /// The values are angles in degrees: an OpenSim file's `inDegrees=yes` (for its angle
+  /// columns), or a CSV column named `*_deg`.
+  bool in_degrees = false;
+
+  double sample_interval_s() const {
+    return (time_s.back() - time_s.front()) / static_cast<double>(time_s.size() - 1);
+  }
+};
+
+/// Reads `path`: .sto and .mot as OpenSim storage (header lines up to `endheader`, then a
+/// labels line whose first label is `time`, then rows of numbers separated by tabs or spaces),
+/// anything else as CSV (`time_s,<names>` then rows). `column` names the column; empty picks
+/// the only one after time.
+/// @throws std::runtime_error "FILE:LINE: what" for a missing header or `endheader`, an
+///   unknown column (listing those there are), a cell that is not a finite number, a wrong cell
+///   count, times that do not increase or are uneven (beyond 1 % of the mean interval), fewer
+///   than 2 samples, or a file past kMaxRecordingFileBytes or kMaxRecordingSamples.
+MotionRecording read_motion(const std::string& path, const std::string& column = "");
+
+}  // namespace myofem::io
