@@ -11,7 +11,7 @@
 
 #include "fiber/hill_curves.hpp"
 #include "fiber/hill_muscle_tendon.hpp"
-#include "io/simulation_config.hpp"
+#include "paper_config.hpp"
 #include "sim/paper_experiments.hpp"
 #include "sim/paper_muscle.hpp"
 
@@ -20,13 +20,7 @@ namespace {
 
 constexpr double kOptimalLength = 0.10;  // m: the paper's contractile length (10 x 1 cm)
 
-SimulatorConfig moving_config() {
-  SimulatorConfig c =
-      io::load_run_config(std::string(MYOFEM_SOURCE_DIR) + "/config/paper.yaml").sim;
-  c.fem.gravity.setZero();
-  c.step = 0.001;
-  return c;
-}
+SimulatorConfig moving_config() { return test::paper_config_without_gravity(0.001); }
 
 MuscleDefinition driven_insertion() {
   MuscleDefinition d = make_paper_definition();

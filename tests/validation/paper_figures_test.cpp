@@ -9,19 +9,14 @@
 #include "io/emg_recording.hpp"
 #include "io/simulation_config.hpp"
 #include "mesh/fusiform_muscle.hpp"
+#include "paper_config.hpp"
 #include "sim/paper_experiments.hpp"
 #include "sim/paper_muscle.hpp"
 
 namespace myofem {
 namespace {
 
-SimulatorConfig statics() {
-  SimulatorConfig c =
-      io::load_run_config(std::string(MYOFEM_SOURCE_DIR) + "/config/paper.yaml").sim;
-  c.fem.gravity.setZero();
-  c.step = 0.005;
-  return c;
-}
+SimulatorConfig statics() { return test::paper_config_without_gravity(0.005); }
 
 void expect_on_gaussian(const std::vector<SettledPoint>& pts, double b, const char* method) {
   for (const SettledPoint& p : pts) {
