@@ -67,7 +67,9 @@ MotionTrack load_motion(const SimulateOptions& o, const MuscleDefinition& muscle
   const MotionTrack track(m.time_s, m.value, m.in_degrees ? M_PI / 180.0 : 1.0);
   // The step ending at t takes the motion at t - one interval (held at the first sample before
   // it): the motion must start by the first step's end and reach the last's less an interval.
-  if (track.start_s() > first_end + 1e-9 || track.end_s() + track.interval_s() < last_end - 1e-9) {
+  constexpr double kClockSlack = 1e-9;  // s: rounding of the times, far below any step
+  if (track.start_s() > first_end + kClockSlack ||
+      track.end_s() + track.interval_s() < last_end - kClockSlack) {
     char what[256];
     std::snprintf(what, sizeof what,
                   ": the motion runs from %.6g to %.6g s and the EMG from %.6g to %.6g s: the "

@@ -125,6 +125,8 @@ TEST(MovingMuscle, The1DHillUnitRampedTheSameWayFollowsTheCurve) {
     const double curve = force_velocity(c.hill, ramped.fiber_rate(1.0));
     std::printf("1D ramp %+.1f l_opt/s: fibers %+.3f l_opt/s, ratio %.4f, fv %.4f\n", speed_lopt,
                 ramped.fiber_rate(1.0), ratio, curve);
+    // The unit did move: its fibers take most of its speed (0.91-0.95 of it), not none.
+    EXPECT_NEAR(ramped.fiber_rate(1.0), speed_lopt, 0.1 * std::abs(speed_lopt));
     EXPECT_NEAR(ratio, curve, 0.05 * curve) << speed_lopt << " l_opt/s";
   }
 }

@@ -55,8 +55,7 @@ MuscleSimulator::MuscleSimulator(const MuscleDefinition& muscle, const Simulator
       state_(FemState::at_rest(*model_)),
       no_external_(Eigen::Matrix3Xd::Zero(3, model_->node_count())),
       rest_volume_(mesh_volume(model_->mesh(), model_->mesh().rest)) {
-  rest_mtu_length_ = axial_centroid(muscle_.insertion().nodes, model_->mesh().rest) -
-                     axial_centroid(muscle_.origin().nodes, model_->mesh().rest);
+  rest_mtu_length_ = mtu_separation(model_->mesh().rest);
   // One step at rest with zero excitation factorises the preconditioner (and sizes every
   // workspace); pinned, it is where every run, and every run after reset(), starts from: no
   // 20 ms factorisation on the first step of a live stream, and the same start offline.
@@ -121,10 +120,8 @@ const MuscleOutputs& MuscleSimulator::step(double excitation) {
   out_.axial_fiber_force = fibers_->axial_force();
   out_.fibers = fibers_->stats();
   out_.volume_ratio = mesh_volume(model_->mesh(), state_.x) / rest_volume_;
-  out_.mtu_length = axial_centroid(muscle_.insertion().nodes, state_.x) -
-                    axial_centroid(muscle_.origin().nodes, state_.x);
-  out_.mtu_velocity = axial_centroid(muscle_.insertion().nodes, state_.v) -
-                      axial_centroid(muscle_.origin().nodes, state_.v);
+  out_.mtu_length = mtu_separation(state_.x);
+  out_.mtu_velocity = mtu_separation(state_.v);
   return out_;
 }
 
@@ -135,11 +132,19 @@ double MuscleSimulator::axial_centroid(const std::vector<int>& nodes,
   return sum / static_cast<double>(nodes.size());
 }
 
-Eigen::Vector3d MuscleSimulator::driven_position(const Attachment& a, int node,
-                                                 double change) const {
+double MuscleSimulator::mtu_separation(const Eigen::Matrix3Xd& x) const {
+  return axial_centroid(muscle_.insertion().nodes, x) - axial_centroid(muscle_.origin().nodes, x);
+}
+
+Eigen::Matrix3d MuscleSimulator::turn_of(const Attachment& a, double change) {
+  if (a.kind != AttachmentKind::kRotation) return Eigen::Matrix3d::Identity();
+  return Eigen::AngleAxisd(change, a.joint_axis).toRotationMatrix();
+}
+
+Eigen::Vector3d MuscleSimulator::driven_position(const Attachment& a, const Eigen::Matrix3d& turn,
+                                                 int node, double change) const {
   const Eigen::Vector3d rest = model_->mesh().rest.col(node);
   if (a.kind == AttachmentKind::kTranslation) return rest + change * muscle_.line_of_action;
-  const Eigen::Matrix3d turn = Eigen::AngleAxisd(change, a.joint_axis).toRotationMatrix();
   return a.joint_center + turn * (rest - a.joint_center);
 }
 
@@ -147,15 +152,18 @@ void MuscleSimulator::drive_attachments() {
   const double h = config_.step;
   for (const Attachment& a : muscle_.attachments) {
     if (a.kind == AttachmentKind::kFixed) continue;
-    for (int n : a.nodes) state_.v.col(n) = (driven_position(a, n, motion_) - state_.x.col(n)) / h;
+    const Eigen::Matrix3d turn = turn_of(a, motion_);
+    for (int n : a.nodes)
+      state_.v.col(n) = (driven_position(a, turn, n, motion_) - state_.x.col(n)) / h;
   }
 }
 
 void MuscleSimulator::place_attachments() {
   for (const Attachment& a : muscle_.attachments) {
     if (a.kind == AttachmentKind::kFixed) continue;
+    const Eigen::Matrix3d turn = turn_of(a, motion_);
     for (int n : a.nodes) {
-      state_.x.col(n) = driven_position(a, n, motion_);
+      state_.x.col(n) = driven_position(a, turn, n, motion_);
       state_.v.col(n).setZero();
     }
   }

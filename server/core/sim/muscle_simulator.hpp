@@ -131,14 +131,22 @@ class MuscleSimulator {
 
  private:
   double activate(double u);
-  /// Pose of driven node `node` for motion change `change` (m or rad).
-  Eigen::Vector3d driven_position(const Attachment& a, int node, double change) const;
+  /// Pose of driven node `node` of `a` for motion change `change` (m or rad); `turn` is the
+  /// rotation by `change` about a's joint axis (unused for a translation), made once per
+  /// attachment.
+  Eigen::Vector3d driven_position(const Attachment& a, const Eigen::Matrix3d& turn, int node,
+                                  double change) const;
+  /// The rotation of `a` by `change` (identity for a translation).
+  static Eigen::Matrix3d turn_of(const Attachment& a, double change);
   /// Sets the driven nodes' velocities that bring them to their pose for motion_ in one step.
   void drive_attachments();
   /// Places the driven nodes at their pose for motion_, at rest (after a failed step's reset).
   void place_attachments();
   /// The centroid of `nodes` in `x` projected on the line of action (m, or m/s for velocities).
   double axial_centroid(const std::vector<int>& nodes, const Eigen::Matrix3Xd& x) const;
+  /// The insertion's axial centroid minus the origin's: the muscle-tendon length for positions
+  /// (m), its rate for velocities (m/s).
+  double mtu_separation(const Eigen::Matrix3Xd& x) const;
 
   SimulatorConfig config_;
   MuscleDefinition muscle_;
