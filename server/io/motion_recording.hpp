@@ -21,6 +21,12 @@ struct MotionRecording {
   double sample_interval_s() const {
     return (time_s.back() - time_s.front()) / static_cast<double>(time_s.size() - 1);
   }
+  /// The rate a stream of these samples carries (Hz): what myofem-replay publishes and what
+  /// `myofemd simulate` times the samples by, so the two agree to the bit.
+  double sample_rate_hz() const { return 1.0 / sample_interval_s(); }
+  /// The value in the unit a driven attachment takes (m, or rad for degrees), rounded to the
+  /// wire's float32 as myofem-replay sends it.
+  float wire_value(size_t i) const;
 };
 
 /// Reads `path`: .sto and .mot as OpenSim storage (header lines up to `endheader`, then a

@@ -14,7 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <optional>
+#include <memory>
 
 #include "commands.hpp"
 #include "emg/emg_excitation.hpp"
@@ -41,10 +41,24 @@ struct SimulateOptions {
   std::string motion, motion_column;
 };
 
-// The driven attachments' motion from `path`, on the recording's clock: it must cover the
-// steps' times. Lengths are taken in m, angles in rad (an OpenSim file's degrees converted).
-MotionTrack load_motion(const SimulateOptions& o, const MuscleDefinition& muscle,
-                        const io::EmgRecording& rec, double step_s) {
+// The driven attachments' motion from a file, pushed to the track as a punctual live stream
+// would bring it: each step gets the samples up to its end, as float32 values (the wire's).
+struct MotionFeed {
+  io::MotionRecording file;
+  MotionTrack track;
+  size_t next = 0;
+
+  /// The change for the step ending at `t_ns` (source clock).
+  double change_at(int64_t t_ns) {
+    while (!track.covers(t_ns) && next < file.value.size()) track.push(file.wire_value(next++));
+    return track.change_at(t_ns);
+  }
+};
+
+// The motion of `o.motion`, on the recording's clock: it must cover the steps' times. Lengths
+// are taken in m, angles in rad (an OpenSim file's degrees converted).
+std::unique_ptr<MotionFeed> load_motion(const SimulateOptions& o, const MuscleDefinition& muscle,
+                                        const io::EmgRecording& rec, double step_s) {
   bool turns = false, slides = false;
   for (const Attachment& a : muscle.attachments) {
     turns = turns || a.kind == AttachmentKind::kRotation;
@@ -57,19 +71,20 @@ MotionTrack load_motion(const SimulateOptions& o, const MuscleDefinition& muscle
     throw std::runtime_error(o.config +
                              ": driven attachments take one motion, a length or an angle: "
                              "translation and rotation together are not accepted");
-  const io::MotionRecording m = io::read_motion(o.motion, o.motion_column);
+  auto feed = std::make_unique<MotionFeed>();
+  feed->file = io::read_motion(o.motion, o.motion_column);
+  const io::MotionRecording& m = feed->file;
   if (slides && m.in_degrees)
     throw std::runtime_error(o.motion + ": column '" + m.column +
                              "' is in degrees, but the insertion is driven by a length (m)");
   const double first_end = rec.start_time_s + step_s;
   const double last_end =
       rec.start_time_s + static_cast<double>(rec.sample_count()) / rec.sample_rate_hz;
-  const MotionTrack track(m.time_s, m.value, m.in_degrees ? M_PI / 180.0 : 1.0);
   // The step ending at t takes the motion at t - one interval (held at the first sample before
   // it): the motion must start by the first step's end and reach the last's less an interval.
   constexpr double kClockSlack = 1e-9;  // s: rounding of the times, far below any step
-  if (track.start_s() > first_end + kClockSlack ||
-      track.end_s() + track.interval_s() < last_end - kClockSlack) {
+  if (m.time_s.front() > first_end + kClockSlack ||
+      m.time_s.back() + m.sample_interval_s() < last_end - kClockSlack) {
     char what[256];
     std::snprintf(what, sizeof what,
                   ": the motion runs from %.6g to %.6g s and the EMG from %.6g to %.6g s: the "
@@ -77,7 +92,8 @@ MotionTrack load_motion(const SimulateOptions& o, const MuscleDefinition& muscle
                   m.time_s.front(), m.time_s.back(), rec.start_time_s, last_end);
     throw std::runtime_error(o.motion + what);
   }
-  return track;
+  feed->track.begin(std::llround(m.time_s.front() * 1e9), m.sample_rate_hz());
+  return feed;
 }
 
 void run_simulate(const SimulateOptions& o) {
@@ -111,7 +127,7 @@ void run_simulate(const SimulateOptions& o) {
   fs::create_directories(o.out);
   const io::LoadedMuscle muscle = io::load_muscle(cfg);
   for (const std::string& w : muscle.warnings) std::cerr << "warning: " << w << "\n";
-  std::optional<MotionTrack> motion;
+  std::unique_ptr<MotionFeed> motion;
   if (!o.motion.empty()) motion = load_motion(o, muscle.definition, rec, cfg.sim.step);
   MuscleSimulator sim(muscle.definition, cfg.sim);
   StepThreads threads(cfg.threads > 0 ? cfg.threads : StepThreads::machine_default());
@@ -129,6 +145,7 @@ void run_simulate(const SimulateOptions& o) {
   const long steps = static_cast<long>(duration / h + 1e-9);
   const long frame_every = std::max(1L, std::lround(1.0 / (cfg.surface_rate_hz * h)));
   const bool tty = isatty(STDERR_FILENO);
+  const int64_t start_ns = std::llround(rec.start_time_s * 1e9);
   size_t next_sample = 0;
   double u = 0;
   long failures = 0, frame = 0;
@@ -139,7 +156,8 @@ void run_simulate(const SimulateOptions& o) {
     while (next_sample < emg.size() &&
            sample_due_before_step_end(static_cast<long>(next_sample), k, fs_emg, h))
       u = chain.step(static_cast<float>(emg[next_sample++]));  // the wire's precision
-    if (motion) sim.set_motion(motion->change_at(rec.start_time_s + (k + 1) * h));
+    // The step's end on the source clock in ns, as the daemon's stream timeline has it.
+    if (motion) sim.set_motion(motion->change_at(start_ns + std::llround((k + 1) * h * 1e9)));
     const MuscleOutputs& out = sim.step(u);
     failures += !out.report.ok;
     std::snprintf(

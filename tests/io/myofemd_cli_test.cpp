@@ -266,10 +266,13 @@ TEST(MyofemdCli, SimulateDrivesTheInsertionFromAMotionFile) {
                             speed = column(moved, 13), force = column(moved, 3),
                             held = column(slurp(dir / "held" / "state.csv"), 3);
   ASSERT_EQ(t.size(), 500u);
+  // The lengths travel as float32, as on the wire: 0.22 m to half of 2^-26 m, so a change
+  // (a difference of two) to 1.5e-8 m, and a rate over one 10 ms interval to 1.5e-6 m/s.
+  constexpr double kWireLength = 1.5e-8, kWireRate = 1.5e-6;
   const double rest = length.front() - 0.004 * std::max(0.0, t.front() - 0.01);
   for (size_t k = 0; k < t.size(); k += 50)
-    EXPECT_NEAR(length[k] - rest, 0.004 * std::max(0.0, t[k] - 0.01), 1e-9) << "t " << t[k];
-  EXPECT_NEAR(speed.back(), 0.004, 1e-6);
+    EXPECT_NEAR(length[k] - rest, 0.004 * std::max(0.0, t[k] - 0.01), kWireLength) << "t " << t[k];
+  EXPECT_NEAR(speed.back(), 0.004, kWireRate);
   // Stretched 2 mm by the end, the passive solid adds its pull to the held muscle's force.
   EXPECT_GT(force.back() - held.back(), 5.0);
   // Refused: a motion for a muscle with nothing driven, and one on another clock.

@@ -1,26 +1,47 @@
 #include "sim/motion_track.hpp"
 
-#include <algorithm>
-#include <stdexcept>
+#include <cmath>
 
 namespace myofem {
 
-MotionTrack::MotionTrack(std::vector<double> time_s, std::vector<double> value, double scale)
-    : time_(std::move(time_s)), value_(std::move(value)) {
-  if (time_.size() < 2 || time_.size() != value_.size())
-    throw std::invalid_argument("motion: at least 2 samples, one value per time");
-  for (double& v : value_) v *= scale;
-  interval_ = (time_.back() - time_.front()) / static_cast<double>(time_.size() - 1);
+void MotionTrack::clear() { *this = MotionTrack(); }
+
+void MotionTrack::begin(int64_t anchor_ns, double rate_hz) {
+  begun_ = true;
+  anchor_ns_ = anchor_ns;
+  rate_hz_ = rate_hz;
+  count_ = 0;
 }
 
-double MotionTrack::change_at(double t) const {
-  const double at = t - interval_;  // one sample late: every sample used is at or before t
-  if (at <= time_.front()) return 0.0;
-  if (at >= time_.back()) return value_.back() - value_.front();
-  const size_t i =
-      static_cast<size_t>(std::upper_bound(time_.begin(), time_.end(), at) - time_.begin()) - 1;
-  const double w = (at - time_[i]) / (time_[i + 1] - time_[i]);
-  return value_[i] + w * (value_[i + 1] - value_[i]) - value_.front();
+void MotionTrack::push(double value) {
+  if (!have_reference_) reference_ = value;
+  have_reference_ = true;
+  if (count_ == 0) first_ = value;
+  previous_ = last_;
+  last_ = value;
+  ++count_;
+}
+
+double MotionTrack::place(int64_t t_ns) const {
+  return static_cast<double>(t_ns - anchor_ns_) * 1e-9 * rate_hz_ - 1.0;
+}
+
+bool MotionTrack::covers(int64_t t_ns) const {
+  if (!begun_) return false;
+  const double p = place(t_ns);
+  return p < 0 ? count_ > 0 : std::floor(p) + 1 < static_cast<double>(count_);
+}
+
+double MotionTrack::change_at(int64_t t_ns) const {
+  if (count_ == 0) return have_reference_ ? last_ - reference_ : 0.0;
+  const double p = place(t_ns);
+  if (p < 0) return first_ - reference_;
+  const double i = std::floor(p);
+  // Covered: samples i and i + 1 are the last two pushed (the caller pushes no further ahead
+  // than the step needs). Not covered: the stream lags, and the latest sample is held.
+  if (i + 2 != static_cast<double>(count_)) return last_ - reference_;
+  const double w = p - i;
+  return previous_ + w * (last_ - previous_) - reference_;
 }
 
 }  // namespace myofem
