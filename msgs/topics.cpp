@@ -15,6 +15,8 @@ std::string reply_topic(std::string_view m) {
   return "rt/myofem/" + std::string(m) + "/command_reply";
 }
 
+std::string motion_topic(std::string_view m) { return "rt/myofem/" + std::string(m) + "/motion"; }
+
 uint64_t rejected_total(const RejectCounts& r) {
   return r.non_finite + r.channel_count + r.sample_rate + r.too_large + r.empty +
          r.seq_not_increasing + r.time_not_increasing + r.queue_full + r.out_of_range;

@@ -7,6 +7,7 @@
 #include "Command.h"
 #include "EmgFrame.h"
 #include "EmgStreamInfo.h"
+#include "MotionFrame.h"
 #include "MuscleInfo.h"
 #include "MuscleState.h"
 #include "ServerStatus.h"
@@ -18,6 +19,7 @@
 namespace myofem::msgs {
 
 using EmgFrame = myofem_msg_dds__EmgFrame_;
+using MotionFrame = myofem_msg_dds__MotionFrame_;
 using EmgStreamInfo = myofem_msg_dds__EmgStreamInfo_;
 using HostedMuscle = myofem_msg_dds__HostedMuscle_;
 using MuscleInfo = myofem_msg_dds__MuscleInfo_;
@@ -35,6 +37,7 @@ using CommandReply = myofem_msg_dds__CommandReply_;
     static const dds_topic_descriptor_t* descriptor() { return &myofem_msg_dds__##T##_desc; } \
   };
 MYOFEM_TOPIC_TRAITS(EmgFrame_)
+MYOFEM_TOPIC_TRAITS(MotionFrame_)
 MYOFEM_TOPIC_TRAITS(EmgStreamInfo_)
 MYOFEM_TOPIC_TRAITS(MuscleInfo_)
 MYOFEM_TOPIC_TRAITS(MuscleState_)
@@ -54,6 +57,7 @@ std::string mesh_topic(std::string_view muscle);      ///< rt/myofem/<muscle>/me
 std::string status_topic(std::string_view muscle);    ///< rt/myofem/<muscle>/status
 std::string command_topic(std::string_view muscle);   ///< rt/myofem/<muscle>/command
 std::string reply_topic(std::string_view muscle);     ///< rt/myofem/<muscle>/command_reply
+std::string motion_topic(std::string_view muscle);    ///< rt/myofem/<muscle>/motion
 
 /// Frames rejected for any reason.
 uint64_t rejected_total(const RejectCounts& r);

@@ -2,12 +2,16 @@
 // rt/myofem/emg/<stream>, at the recording's pace, N times faster, or as fast as the readers
 // acknowledge. Frames carry exactly the file's samples (as float32 volts) and its times; a
 // myofem recording (.db) is replayed as the frames it holds, seq, times and samples unchanged.
+// With --motion, a motion file (a muscle-tendon length or a joint angle, on the EMG's clock) is
+// published beside it on rt/myofem/<muscle>/motion, one sample per frame, each at its own time
+// (so before the EMG that completes the step taking it).
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <vector>
 
 #include <cstring>
@@ -16,6 +20,7 @@
 #include "build_info.hpp"
 #include "client_options.hpp"
 #include "io/emg_recording.hpp"
+#include "io/motion_recording.hpp"
 #include "msgs/topics.hpp"
 #include "sqlite_db.hpp"
 
@@ -33,6 +38,7 @@ struct ReplayOptions {
   std::vector<std::string> channels;
   double wait_s = 10;
   std::string from;  // a recording's stream
+  std::string motion, motion_column, muscle;
   msgs::DomainSettings domain;
 };
 
@@ -150,8 +156,63 @@ int run_recording(const ReplayOptions& o) {
   return failed ? 1 : 0;
 }
 
+// The motion file's samples as MotionFrame_s, one per frame, from the last sample at or before
+// the EMG's first (the daemon's muscle starts at rest at it, as offline at the file's first).
+class MotionPublisher {
+ public:
+  MotionPublisher(const ReplayOptions& o, const msgs::Participant& participant, double emg_start_s)
+      : file_(io::read_motion(o.motion, o.motion_column)),
+        writer_(participant, msgs::motion_topic(o.muscle), msgs::QosProfile::kEmg) {
+    while (next_ + 1 < file_.time_s.size() && file_.time_s[next_ + 1] <= emg_start_s) ++next_;
+    first_ = next_;
+  }
+  const msgs::Writer<msgs::MotionFrame>& writer() const { return writer_; }
+
+  /// Publishes the samples at or before source time `until_s`, each after `wait(its time)`.
+  /// @returns the writes that failed.
+  template <class Wait>
+  long publish_until(double until_s, Wait&& wait) {
+    constexpr double kSameTime = 1e-9;  // s: rounding of the file's times, far below a sample
+    long failed = 0;
+    const double rate = file_.sample_rate_hz();
+    while (next_ < file_.value.size() && file_.time_s[next_] <= until_s + kSameTime) {
+      wait(file_.time_s[next_]);
+      float value = file_.wire_value(next_);
+      msgs::MotionFrame f{};
+      f.seq = seq_++;
+      // On the file's uniform grid: the daemon times samples by count and rate, as offline.
+      f.t0_ns = std::llround((file_.time_s.front() + static_cast<double>(next_) / rate) * 1e9);
+      f.sample_rate_hz = rate;
+      msgs::borrow(f.values, &value, 1);
+      if (!writer_.write(f)) ++failed;
+      ++next_;
+    }
+    return failed;
+  }
+  long sent() const { return static_cast<long>(next_ - first_); }
+
+ private:
+  io::MotionRecording file_;
+  msgs::Writer<msgs::MotionFrame> writer_;
+  size_t next_ = 0, first_ = 0;
+  uint64_t seq_ = 0;
+};
+
 int run(const ReplayOptions& o) {
-  if (std::filesystem::path(o.emg).extension() == ".db") return run_recording(o);
+  if (!o.motion.empty() && !msgs::valid_name(o.muscle))
+    throw std::invalid_argument(
+        "--motion needs --muscle, the <muscle> of rt/myofem/<muscle>/motion (accepted 1..64 of "
+        "A-Z a-z 0-9 _ -)");
+  if (!o.motion.empty() && o.loop)
+    throw std::invalid_argument(
+        "--motion with --loop: not accepted (the motion would jump back to its start at each "
+        "pass)");
+  if (std::filesystem::path(o.emg).extension() == ".db") {
+    if (!o.motion.empty())
+      throw std::invalid_argument(
+          "--motion with a recording (.db): not accepted; its frames are replayed as recorded");
+    return run_recording(o);
+  }
   const io::EmgRecording rec = io::read_emg(o.emg);
   if (!msgs::valid_name(o.stream))
     throw std::invalid_argument("--stream '" + o.stream + "': accepted 1..64 of A-Z a-z 0-9 _ -");
@@ -184,13 +245,22 @@ int run(const ReplayOptions& o) {
   info.units = const_cast<char*>("V");
   info.device = msgs::borrow(rec.source);
   info_writer.write(info);
+  std::unique_ptr<MotionPublisher> motion;
+  if (!o.motion.empty())
+    motion = std::make_unique<MotionPublisher>(o, participant,
+                                               rec.start_time_s + static_cast<double>(first) / fs);
 
-  // Frames written before a reader matched would be lost: wait for one.
+  // Frames written before a reader matched would be lost: wait for one (on each topic).
   const int64_t wait_until = monotonic_ns() + static_cast<int64_t>(o.wait_s * 1e9);
-  while (writer.matched_readers() == 0 && monotonic_ns() < wait_until)
-    sleep_until_ns(monotonic_ns() + 10'000'000);
+  const auto unmatched = [&] {
+    return writer.matched_readers() == 0 || (motion && motion->writer().matched_readers() == 0);
+  };
+  while (unmatched() && monotonic_ns() < wait_until) sleep_until_ns(monotonic_ns() + 10'000'000);
   if (writer.matched_readers() == 0)
     std::cerr << "myofem-replay: no reader on " << writer.topic() << " after " << o.wait_s
+              << " s; publishing anyway\n";
+  if (motion && motion->writer().matched_readers() == 0)
+    std::cerr << "myofem-replay: no reader on " << motion->writer().topic() << " after " << o.wait_s
               << " s; publishing anyway\n";
 
   const size_t nc = chans.size();
@@ -207,6 +277,15 @@ int run(const ReplayOptions& o) {
       const double t_file = rec.start_time_s + static_cast<double>(i) / fs;
       const double t_played =
           static_cast<double>(pass) * span_s + static_cast<double>(i - first) / fs;
+      if (motion) {
+        // The motion samples up to this frame's end, each due at its own time: all are out
+        // before the frame, which is due at its end.
+        const double t_begin = rec.start_time_s + static_cast<double>(first) / fs;
+        failed += motion->publish_until(t_file + static_cast<double>(n) / fs, [&](double t) {
+          if (o.speed > 0 && t > t_begin)
+            sleep_until_ns(t_start + std::llround((t - t_begin) / o.speed * 1e9));
+        });
+      }
       if (o.speed > 0) {
         // The frame is due once its last sample has been "acquired".
         const int64_t due =
@@ -232,6 +311,9 @@ int run(const ReplayOptions& o) {
   const double wall = static_cast<double>(monotonic_ns() - t_start) * 1e-9;
   std::printf("replayed %ld frames (%ld samples x %zu channels) of %s in %.3f s", frames,
               last - first, nc, o.emg.c_str(), wall);
+  if (motion)
+    std::printf(", and %ld motion samples of %s on rt/myofem/%s/motion", motion->sent(),
+                o.motion.c_str(), o.muscle.c_str());
   if (!lateness_us.empty())
     std::printf("; pacing lateness p50 %.0f us, p99 %.0f us, max %.0f us",
                 percentile(lateness_us, 0.5), percentile(lateness_us, 0.99),
@@ -262,6 +344,13 @@ int main(int argc, char** argv) {
   app.add_option("--channels", o.channels, "Channels by index or label (default: all)")
       ->delimiter(',');
   app.add_option("--from", o.from, "A recording's EMG stream to replay (default: its only one)");
+  app.add_option("--motion", o.motion,
+                 "Motion of the muscle's driven attachments, on the EMG's clock: .csv "
+                 "(time_s,<column>: m, rad or *_deg) or OpenSim .sto/.mot, published on "
+                 "rt/myofem/<muscle>/motion");
+  app.add_option("--motion-column", o.motion_column,
+                 "The motion file's column (default: its only one after time)");
+  app.add_option("--muscle", o.muscle, "The <muscle> the motion drives");
   app.add_option("--wait", o.wait_s, "Seconds to wait for a reader before publishing")
       ->capture_default_str();
   myofem::clients::add_domain_options(app, &o.domain);

@@ -63,7 +63,7 @@ DaemonConfig load_daemon_config(const std::string& path, KeyLog* log) {
   const YAML::Node d =
       r.section(root, "daemon", "daemon",
                 {"mesh_rate_hz", "status_rate_hz", "stale_timeout_s", "max_lag_s", "max_gap_s",
-                 "max_frame_samples", "queue_frames", "realtime", "log_level"});
+                 "max_frame_samples", "queue_frames", "motion_wait_s", "realtime", "log_level"});
   r.number(d, "mesh_rate_hz", "daemon", &cfg.mesh_rate_hz);
   r.number(d, "status_rate_hz", "daemon", &cfg.status_rate_hz);
   r.number(d, "stale_timeout_s", "daemon", &cfg.stale_timeout_s);
@@ -71,6 +71,7 @@ DaemonConfig load_daemon_config(const std::string& path, KeyLog* log) {
   r.number(d, "max_gap_s", "daemon", &cfg.max_gap_s);
   r.integer(d, "max_frame_samples", "daemon", &cfg.max_frame_samples);
   r.integer(d, "queue_frames", "daemon", &cfg.queue_frames);
+  r.number(d, "motion_wait_s", "daemon", &cfg.motion_wait_s);
   r.boolean(d, "realtime", "daemon", &cfg.realtime);
   cfg.log_level = r.choice(d, "log_level", "daemon", cfg.log_level,
                            {"trace", "debug", "info", "warn", "error", "off"});
@@ -94,7 +95,7 @@ DaemonConfig load_daemon_config(const std::string& path, KeyLog* log) {
     const YAML::Node m =
         r.section(holder, p, p,
                   {"name", "simulation", "emg_stream", "channel", "channel_count", "sample_rate_hz",
-                   "mvc", "mvc_calibration", "step_s", "threads"});
+                   "motion_rate_hz", "mvc", "mvc_calibration", "step_s", "threads"});
     if (!m) r.fail(ms[i], "'" + p + "' must be a map");
     MuscleHostConfig h;
     std::string sim = "paper.yaml";
@@ -104,6 +105,7 @@ DaemonConfig load_daemon_config(const std::string& path, KeyLog* log) {
     r.integer(m, "channel", p, &h.channel);
     r.integer(m, "channel_count", p, &h.channel_count);
     r.number(m, "sample_rate_hz", p, &h.sample_rate_hz);
+    r.number(m, "motion_rate_hz", p, &h.motion_rate_hz);
     r.number(m, "mvc", p, &h.mvc);
     r.get(m, "mvc_calibration", p, &h.mvc_calibration, "a file name");
     if (!msgs::valid_name(h.name))
@@ -148,6 +150,9 @@ DaemonConfig load_daemon_config(const std::string& path, KeyLog* log) {
       if (!(h.sample_rate_hz >= 100 && h.sample_rate_hz <= 100000))
         throw std::invalid_argument(p + ".sample_rate_hz = " + std::to_string(h.sample_rate_hz) +
                                     ": accepted 100..100000 Hz");
+      if (!(h.motion_rate_hz >= 1 && h.motion_rate_hz <= 10000))
+        throw std::invalid_argument(p + ".motion_rate_hz = " + std::to_string(h.motion_rate_hz) +
+                                    ": accepted 1..10000 Hz");
       if (cfg.lines.count(p + ".mvc") && !(h.mvc > 0))
         throw std::invalid_argument(p + ".mvc = " + std::to_string(h.mvc) + ": must be > 0");
     } catch (const std::invalid_argument& e) {
@@ -190,6 +195,7 @@ DaemonConfig load_daemon_config(const std::string& path, KeyLog* log) {
     positive("daemon.max_gap_s", cfg.max_gap_s, 0, 60, "s");
     positive("daemon.max_frame_samples", cfg.max_frame_samples, 1, 1 << 20, "samples");
     positive("daemon.queue_frames", cfg.queue_frames, 4, 1 << 16, "frames");
+    positive("daemon.motion_wait_s", cfg.motion_wait_s, 0, 1, "s");
     if (!cfg.dds_config.empty() && !fs::exists(cfg.dds_config))
       throw std::invalid_argument("dds.config = " + cfg.dds_config + ": no such file");
   } catch (const std::invalid_argument& e) {

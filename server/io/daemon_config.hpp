@@ -20,6 +20,9 @@ struct MuscleHostConfig {
   int channel = 0;         ///< channel index in the stream's frames
   int channel_count = 1;   ///< channels the stream's frames must carry
   double sample_rate_hz = 2000;  ///< Hz the stream's frames must carry
+  /// Hz the motion stream's frames (rt/myofem/<name>/motion) must carry; read by a muscle with
+  /// driven attachments only
+  double motion_rate_hz = 100;
   /// Envelope at MVC (signal units): muscles[i].mvc, else the simulation config's emg.mvc
   /// when it is a number, else calibrated from `mvc_calibration` (a recording of an MVC trial
   /// over the simulation config's emg.mvc_window_s).
@@ -37,6 +40,9 @@ struct DaemonConfig {
   double max_gap_s = 1.0;        ///< gaps up to this are filled with zeros; longer: restart
   int max_frame_samples = 4096;  ///< samples per frame (all channels), larger frames rejected
   int queue_frames = 512;        ///< EMG frames buffered per muscle between DDS and stepping
+  /// A step whose motion sample has not come waits this long for it (the motion stream still
+  /// live), then holds the last pose and says motion-stale
+  double motion_wait_s = 0.02;
   /// SCHED_FIFO step threads and locked memory when permitted. Off by default: on a shared VM
   /// it did not lower the latency tail and locked 530 MB (docs/performance.md, "Real time").
   bool realtime = false;

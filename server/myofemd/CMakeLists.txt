@@ -5,6 +5,7 @@ add_library(myofemd_service STATIC
   command_check.cpp
   realtime.cpp
   step_timing.cpp
+  motion_feed.cpp
   emg_reception.cpp
   step_loop.cpp
   state_publisher.cpp

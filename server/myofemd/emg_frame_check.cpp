@@ -2,8 +2,6 @@
 
 #include <cmath>
 
-#include "io/emg_recording.hpp"
-
 namespace myofem::daemon {
 
 const char* reject_reason_name(RejectReason r) {
@@ -48,7 +46,7 @@ FrameVerdict EmgFrameCheck::check(const FrameView& f, int64_t arrival_ns) const 
     return reject(RejectReason::kSampleRate);
   for (size_t i = 0; i < f.sample_count; ++i) {
     if (!std::isfinite(f.samples[i])) return reject(RejectReason::kNonFinite);
-    if (std::abs(f.samples[i]) > io::kMaxSampleVolts) return reject(RejectReason::kOutOfRange);
+    if (std::abs(f.samples[i]) > limits_.max_abs_sample) return reject(RejectReason::kOutOfRange);
   }
 
   v.accept = true;

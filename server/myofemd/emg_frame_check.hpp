@@ -4,7 +4,7 @@
 //
 //   reject  empty, too_large, channel_count, sample_rate, non_finite: the frame is malformed;
 //           out_of_range: a sample beyond any amplifier's range (|x| > kMaxSampleVolts, the
-//           limit recordings are held to: frames carry volts);
+//           limit recordings are held to: frames carry volts; a motion stream has its own);
 //           seq_not_increasing (a repeat or a reordering), time_not_increasing (t0 before the
 //           end of the previous frame, by more than half a sample): replaying them would feed
 //           samples twice or out of order.
@@ -43,6 +43,9 @@ struct FrameCheckLimits {
   int max_frame_samples = 4096;  ///< all channels
   double max_gap_s = 1.0;
   int64_t stale_timeout_ns = 500'000'000;
+  /// |sample| above this is out_of_range: io::kMaxSampleVolts for EMG (volts), the motion
+  /// stream's own bound for its metres or radians.
+  double max_abs_sample = 10.0;
 };
 
 struct FrameVerdict {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "io/emg_recording.hpp"
 #include "realtime.hpp"
 
 namespace myofem::daemon {
@@ -14,16 +15,35 @@ namespace {
 constexpr int64_t kWaitNs = 100'000'000;
 // Frames taken per wake-up before the commands get their turn.
 constexpr int kFrameBatches = 16;
+// |motion sample| above this is out_of_range: 10 m of muscle-tendon length, or 10 rad (over a
+// turn and a half) of joint angle, is no body's.
+constexpr double kMaxMotionValue = 10.0;
+
+FrameCheckLimits motion_limits(const io::MuscleHostConfig& m, const io::DaemonConfig& d) {
+  return FrameCheckLimits{.channel_count = 1,
+                          .sample_rate_hz = m.motion_rate_hz,
+                          .max_frame_samples = d.max_frame_samples,
+                          .max_gap_s = d.max_gap_s,
+                          .stale_timeout_ns = std::llround(d.stale_timeout_s * 1e9),
+                          .max_abs_sample = kMaxMotionValue};
+}
 
 }  // namespace
 
 EmgReception::EmgReception(const io::MuscleHostConfig& muscle, const io::DaemonConfig& d,
-                           const msgs::Participant& participant, HostChannels& channels)
+                           const msgs::Participant& participant, HostChannels& channels,
+                           bool driven)
     : cfg_(muscle),
       ch_(channels),
-      intake_(FrameCheckLimits{muscle.channel_count, muscle.sample_rate_hz, d.max_frame_samples,
-                               d.max_gap_s, std::llround(d.stale_timeout_s * 1e9)},
+      intake_(FrameCheckLimits{.channel_count = muscle.channel_count,
+                               .sample_rate_hz = muscle.sample_rate_hz,
+                               .max_frame_samples = d.max_frame_samples,
+                               .max_gap_s = d.max_gap_s,
+                               .stale_timeout_ns = std::llround(d.stale_timeout_s * 1e9),
+                               .max_abs_sample = io::kMaxSampleVolts},
               muscle.channel),
+      motion_intake_(motion_limits(muscle, d), 0),
+      driven_(driven),
       scope_{muscle.name, muscle.emg_stream, muscle.channel, {}},
       emg_reader_(participant, msgs::emg_topic(muscle.emg_stream), msgs::QosProfile::kEmg),
       info_reader_(participant, msgs::emg_info_topic(muscle.emg_stream),
@@ -33,11 +53,17 @@ EmgReception::EmgReception(const io::MuscleHostConfig& muscle, const io::DaemonC
   waitset_.attach(emg_reader_.get());
   waitset_.attach(info_reader_.get());
   waitset_.attach(cmd_reader_.get());
+  if (driven_) {
+    motion_reader_ = msgs::Reader<msgs::MotionFrame>(participant, msgs::motion_topic(muscle.name),
+                                                     msgs::QosProfile::kEmg);
+    waitset_.attach(motion_reader_.get());
+  }
 }
 
 void EmgReception::run() {
   while (!ch_.stop.load()) {
     if (waitset_.wait(kWaitNs) < 0) ch_.last_error.set("DDS wait failed");
+    receive_motion();  // first: a step due on the EMG takes the motion sample of its time
     receive_frames();
     receive_commands();
     receive_stream_info();
@@ -60,9 +86,23 @@ void EmgReception::receive_frames() {
     const int got = emg_reader_.take([&](const msgs::EmgFrame& f, const dds_sample_info_t&) {
       const FrameView v{f.seq,           f.t0_ns,           f.sample_rate_hz,
                         f.channel_count, f.samples._buffer, f.samples._length};
-      any |= intake_.offer(v, monotonic_ns(), ch_.emg, ch_.counters);
+      any |= intake_.offer(v, monotonic_ns(), ch_.emg, ch_.counters.emg);
     });
     if (got < 0) ch_.last_error.set("DDS take on " + emg_reader_.topic() + " failed");
+    if (got <= 0) break;
+  }
+  if (any) ch_.step_bell.ring();
+}
+
+void EmgReception::receive_motion() {
+  if (!driven_) return;
+  bool any = false;
+  for (int batch = 0; batch < kFrameBatches; ++batch) {
+    const int got = motion_reader_.take([&](const msgs::MotionFrame& f, const dds_sample_info_t&) {
+      const FrameView v{f.seq, f.t0_ns, f.sample_rate_hz, 1, f.values._buffer, f.values._length};
+      any |= motion_intake_.offer(v, monotonic_ns(), ch_.motion, ch_.counters.motion);
+    });
+    if (got < 0) ch_.last_error.set("DDS take on " + motion_reader_.topic() + " failed");
     if (got <= 0) break;
   }
   if (any) ch_.step_bell.ring();

@@ -3,7 +3,7 @@
 namespace myofem::daemon {
 
 bool FrameIntake::offer(const FrameView& f, int64_t arrival_ns, SpscQueue<EmgSlot>& emg,
-                        HostCounters& counters) {
+                        StreamCounters& counters) {
   const FrameVerdict verdict = check_.check(f, arrival_ns);
   count_lost(f.seq, verdict.restart, counters);
   auto& rejected = counters.rejected;
@@ -23,6 +23,7 @@ bool FrameIntake::offer(const FrameView& f, int64_t arrival_ns, SpscQueue<EmgSlo
   s->restart = verdict.restart;
   s->fill = verdict.fill_samples;
   s->t0_ns = f.t0_ns;
+  s->sample_rate_hz = f.sample_rate_hz;
   s->arrival_ns = arrival_ns;
   s->count = per_channel;
   for (size_t i = 0; i < per_channel; ++i)
@@ -40,7 +41,7 @@ bool FrameIntake::offer(const FrameView& f, int64_t arrival_ns, SpscQueue<EmgSlo
   return true;
 }
 
-void FrameIntake::count_lost(uint64_t seq, bool new_timeline, HostCounters& counters) {
+void FrameIntake::count_lost(uint64_t seq, bool new_timeline, StreamCounters& counters) {
   if (seen_any_ && seq > highest_seq_ + 1)
     counters.frames_lost.fetch_add(seq - highest_seq_ - 1, std::memory_order_relaxed);
   if (!seen_any_ || seq > highest_seq_ || new_timeline) highest_seq_ = seq;

@@ -1,6 +1,7 @@
 #pragma once
-// The reception thread's handling of one EMG frame, without DDS: checked (EmgFrameCheck), its
-// muscle's channel copied into the step loop's queue, and counted by outcome. Its own piece so
+// The reception thread's handling of one EMG frame (or motion frame: one channel), without DDS:
+// checked (EmgFrameCheck), its muscle's channel copied into the step loop's queue, and counted
+// by outcome. Its own piece so
 // that the path every frame off the network takes can be driven (and fuzzed) byte by byte.
 
 #include <cstdint>
@@ -23,12 +24,12 @@ class FrameIntake {
   /// nothing. Called by one thread, the queue's producer.
   /// @returns whether the frame was queued.
   bool offer(const FrameView& f, int64_t arrival_ns, SpscQueue<EmgSlot>& emg,
-             HostCounters& counters);
+             StreamCounters& counters);
 
  private:
   /// Counts the seq numbers skipped before `seq` (not for the first frame, nor for one that
   /// starts a new timeline below the last seq: a new publisher).
-  void count_lost(uint64_t seq, bool new_timeline, HostCounters& counters);
+  void count_lost(uint64_t seq, bool new_timeline, StreamCounters& counters);
 
   EmgFrameCheck check_;
   int channel_;

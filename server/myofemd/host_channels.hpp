@@ -2,7 +2,8 @@
 // What a hosted muscle's three threads share: the queues and doorbells between them and the
 // counters the status reports. Each queue has one producer and one consumer thread:
 //
-//   emg, commands   reception -> step loop
+//   emg, motion,    reception -> step loop
+//   commands
 //   refusals        reception -> publisher (commands refused on arrival)
 //   states, mesh,   step loop -> publisher
 //   replies
@@ -23,11 +24,13 @@ namespace myofem::daemon {
 
 enum class RunMode : int { kWaiting, kStream, kStale, kPaused };
 
-/// A frame's samples of the muscle's channel, as queued for the step loop.
+/// A frame's samples of the muscle's channel (or of its motion stream), as queued for the step
+/// loop.
 struct EmgSlot {
   bool restart = false;
-  long fill = 0;           // zeros before the samples
-  int64_t t0_ns = 0;       // source time of the first sample
+  long fill = 0;      // samples missing before these (EMG: zeros; motion: the last held)
+  int64_t t0_ns = 0;  // source time of the first sample
+  double sample_rate_hz = 0;
   int64_t arrival_ns = 0;  // monotonic
   size_t count = 0;
   std::vector<float> samples;  // sized at start-up
@@ -58,16 +61,24 @@ struct MeshSlot {
   std::vector<float> positions, strain;
 };
 
-/// Counters shared between the threads (relaxed atomics), each with one writer thread:
-/// reception (frames, rejections, gaps, restarts, losses), step loop (steps, misses, resets,
-/// refreshes, sim time, mode, mvc, state_queue_full), publisher (publish_errors). step_us_max is
-/// raised by the step loop by compare-exchange and taken by the publisher's exchange, so neither
-/// loses the other's update.
-struct HostCounters {
-  std::atomic<uint64_t> steps{0}, deadline_misses{0}, frames_accepted{0}, samples_accepted{0};
+/// What the reception thread counts of one input stream (EMG or motion), its only writer.
+struct StreamCounters {
+  std::atomic<uint64_t> frames_accepted{0}, samples_accepted{0};
   std::array<std::atomic<uint64_t>, static_cast<int>(RejectReason::kCount)> rejected{};
   std::atomic<uint64_t> gaps_filled{0}, samples_filled{0}, stream_restarts{0}, frames_lost{0};
+};
+
+/// Counters shared between the threads (relaxed atomics), each with one writer thread:
+/// reception (emg, motion), step loop (steps, misses, resets, refreshes, motion holds, sim time,
+/// mode, mvc, state_queue_full), publisher (publish_errors). step_us_max is raised by the step
+/// loop by compare-exchange and taken by the publisher's exchange, so neither loses the other's
+/// update.
+struct HostCounters {
+  StreamCounters emg, motion;
+  std::atomic<uint64_t> steps{0}, deadline_misses{0};
   std::atomic<uint64_t> simulation_resets{0}, refreshes{0}, late_refreshes{0};
+  std::atomic<uint64_t> motion_holds{0};
+  std::atomic<bool> motion_stale{false};
   std::atomic<uint64_t> publish_errors{0}, state_queue_full{0};
   std::atomic<double> step_us_max{0};
   std::atomic<int64_t> sim_time_ns{0};
@@ -96,6 +107,8 @@ class LastError {
 struct ChannelSizes {
   size_t emg_frames = 64;
   size_t samples_per_frame = 64;  // of the muscle's channel
+  size_t motion_frames = 1;       // 1 (unused) for a muscle with nothing driven
+  size_t motion_samples_per_frame = 1;
   size_t surface_vertices = 0;
 };
 
@@ -107,6 +120,12 @@ struct HostChannels {
               s.samples.resize(sizes.samples_per_frame);
               return s;
             }),
+        motion(sizes.motion_frames,
+               [&] {
+                 EmgSlot s;
+                 s.samples.resize(sizes.motion_samples_per_frame);
+                 return s;
+               }),
         mesh(3, [&] {
           MeshSlot m;
           m.positions.resize(3 * sizes.surface_vertices);
@@ -115,6 +134,7 @@ struct HostChannels {
         }) {}
 
   SpscQueue<EmgSlot> emg;
+  SpscQueue<EmgSlot> motion;
   SpscQueue<CommandSlot> commands{32};
   SpscQueue<ReplySlot> refusals{32};
   SpscQueue<StateSlot> states{1024};

@@ -13,6 +13,24 @@ namespace {
 // Longest sleep between passes when nothing rings.
 constexpr int64_t kMaxSleepNs = 100'000'000;
 
+// One input stream's frame counts into a ServerStatus_'s fields for it.
+void fill_stream_counts(const StreamCounters& c, uint64_t* accepted, msgs::RejectCounts* rejected,
+                        uint64_t* gaps_filled, uint64_t* lost) {
+  *accepted = c.frames_accepted.load();
+  const auto at = [&](RejectReason x) { return c.rejected[static_cast<int>(x)].load(); };
+  rejected->non_finite = at(RejectReason::kNonFinite);
+  rejected->channel_count = at(RejectReason::kChannelCount);
+  rejected->sample_rate = at(RejectReason::kSampleRate);
+  rejected->too_large = at(RejectReason::kTooLarge);
+  rejected->empty = at(RejectReason::kEmpty);
+  rejected->seq_not_increasing = at(RejectReason::kSeqNotIncreasing);
+  rejected->time_not_increasing = at(RejectReason::kTimeNotIncreasing);
+  rejected->queue_full = at(RejectReason::kQueueFull);
+  rejected->out_of_range = at(RejectReason::kOutOfRange);
+  *gaps_filled = c.gaps_filled.load();
+  *lost = c.frames_lost.load();
+}
+
 }  // namespace
 
 StatePublisher::StatePublisher(std::string muscle, const msgs::Participant& participant,
@@ -119,22 +137,24 @@ void StatePublisher::publish_status(int64_t period_ns) {
   last_sim_time_ns_ = sim_ns;
   s.steps = c.steps.load();
   s.deadline_misses = c.deadline_misses.load();
-  s.frames_accepted = c.frames_accepted.load();
-  s.samples_accepted = c.samples_accepted.load();
-  const auto at = [&](RejectReason x) { return c.rejected[static_cast<int>(x)].load(); };
-  s.rejected.non_finite = at(RejectReason::kNonFinite);
-  s.rejected.channel_count = at(RejectReason::kChannelCount);
-  s.rejected.sample_rate = at(RejectReason::kSampleRate);
-  s.rejected.too_large = at(RejectReason::kTooLarge);
-  s.rejected.empty = at(RejectReason::kEmpty);
-  s.rejected.seq_not_increasing = at(RejectReason::kSeqNotIncreasing);
-  s.rejected.time_not_increasing = at(RejectReason::kTimeNotIncreasing);
-  s.rejected.queue_full = at(RejectReason::kQueueFull);
-  s.rejected.out_of_range = at(RejectReason::kOutOfRange);
-  s.gaps_filled = c.gaps_filled.load();
-  s.samples_filled = c.samples_filled.load();
-  s.stream_restarts = c.stream_restarts.load();
-  s.frames_lost = c.frames_lost.load();
+  fill_stream_counts(c.emg, &s.frames_accepted, &s.rejected, &s.gaps_filled, &s.frames_lost);
+  s.samples_accepted = c.emg.samples_accepted.load();
+  s.samples_filled = c.emg.samples_filled.load();
+  s.stream_restarts = c.emg.stream_restarts.load();
+  fill_stream_counts(c.motion, &s.motion_frames_accepted, &s.motion_rejected, &s.motion_gaps_filled,
+                     &s.motion_frames_lost);
+  s.motion_holds = c.motion_holds.load();
+  s.motion_stale = c.motion_stale.load();
+  if (s.motion_stale != last_motion_stale_) {
+    if (s.motion_stale)
+      spdlog::warn(
+          "[{}] motion-stale: no motion sample came for the step's time; the driven "
+          "attachments hold their last pose ({} steps held so far)",
+          name_, s.motion_holds);
+    else
+      spdlog::info("[{}] the motion stream covers the steps again", name_);
+    last_motion_stale_ = s.motion_stale;
+  }
   s.simulation_resets = resets;
   s.preconditioner_refreshes = c.refreshes.load();
   s.late_refreshes = c.late_refreshes.load();

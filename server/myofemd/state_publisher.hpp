@@ -39,6 +39,7 @@ class StatePublisher {
   uint64_t status_seq_ = 0, last_resets_ = 0, last_late_refreshes_ = 0;
   int64_t last_sim_time_ns_ = 0;
   int last_mode_ = -1;
+  bool last_motion_stale_ = false;
 };
 
 }  // namespace myofem::daemon

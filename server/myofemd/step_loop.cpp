@@ -22,7 +22,9 @@ StepLoop::StepLoop(MuscleSimulator& sim, const Surface& surface, const EmgFilter
       ch_(channels),
       refresh_bell_(refresh_bell),
       timing_(sim.config().step, s.sample_rate_hz, s.stale_timeout_ns, s.max_lag_ns),
-      mesh_every_(s.mesh_every) {}
+      mesh_every_(s.mesh_every) {
+  if (s.driven) motion_.emplace(ch_.motion, s.stale_timeout_ns, s.motion_wait_ns, s.max_lag_ns);
+}
 
 void StepLoop::reply(const CommandSlot& c, bool ok, const char* message) {
   ReplySlot* r = ch_.replies.begin_push();
@@ -100,6 +102,8 @@ void StepLoop::take_step(double u, int64_t arrival_ns, int64_t source_time_ns) {
     m.step_ok = o.report.ok;
     m.step_compute_us = compute_us;
     m.latency_us = 0;  // set by the publisher
+    m.mtu_length_m = o.mtu_length;
+    m.mtu_velocity_m_s = o.mtu_velocity;
     s->arrival_ns = arrival_ns;
     ch_.states.end_push();
   } else {
@@ -110,6 +114,17 @@ void StepLoop::take_step(double u, int64_t arrival_ns, int64_t source_time_ns) {
     emit_mesh();
   }
   ch_.publish_bell.ring();
+}
+
+void StepLoop::apply_motion(int64_t source_ns) {
+  if (!motion_) return;
+  bool held = false;
+  sim_.set_motion(motion_->take(source_ns, &held));
+  if (held) ch_.counters.motion_holds.fetch_add(1, std::memory_order_relaxed);
+  if (held != ch_.counters.motion_stale.load(std::memory_order_relaxed)) {
+    ch_.counters.motion_stale.store(held, std::memory_order_relaxed);
+    ch_.publish_bell.ring();
+  }
 }
 
 void StepLoop::skip_steps(long steps) {
@@ -189,7 +204,13 @@ void StepLoop::run() {
       continue;
     }
     if (feed_samples()) {
+      // A driven muscle's step waits (briefly) for the motion sample of its time.
+      if (motion_ && !motion_->ready(timing_.due_source_ns(), monotonic_ns())) {
+        ch_.step_bell.wait(ticket, motion_->wait_left_ns(monotonic_ns()));
+        continue;
+      }
       const StepTiming::StreamStep s = timing_.take_stream_step(monotonic_ns(), ch_.emg.size());
+      apply_motion(s.source_ns);  // a skipped step's too: the next step moves on from it
       if (s.skip)
         skip_steps(1);
       else

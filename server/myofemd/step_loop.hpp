@@ -5,10 +5,12 @@
 // publisher, woken by a futex doorbell. When to step is StepTiming's to say.
 
 #include <memory>
+#include <optional>
 
 #include "emg/emg_excitation.hpp"
 #include "host_channels.hpp"
 #include "mesh/tet_mesh.hpp"
+#include "motion_feed.hpp"
 #include "outputs/surface_strain.hpp"
 #include "sim/muscle_simulator.hpp"
 #include "step_timing.hpp"
@@ -20,6 +22,8 @@ struct StepLoopSettings {
   long mesh_every = 33;          ///< steps between surface frames
   int64_t stale_timeout_ns = 0;
   int64_t max_lag_ns = 0;
+  bool driven = false;         ///< the muscle has driven attachments: it follows the motion queue
+  int64_t motion_wait_ns = 0;  ///< MotionFeed's wait for a lagging motion sample
 };
 
 class StepLoop {
@@ -36,6 +40,8 @@ class StepLoop {
   /// Feeds samples until the due step has all of its own or the queue runs dry; returns
   /// whether a step is due.
   bool feed_samples();
+  /// Sets the driven attachments' motion for the stream step ending at `source_ns`.
+  void apply_motion(int64_t source_ns);
   void take_step(double u, int64_t arrival_ns, int64_t source_time_ns);
   void skip_steps(long steps);
   void emit_mesh();
@@ -50,6 +56,7 @@ class StepLoop {
   HostChannels& ch_;
   Doorbell* refresh_bell_;
   StepTiming timing_;
+  std::optional<MotionFeed> motion_;  // a driven muscle's
   long mesh_every_;
 
   EmgSlot* cur_ = nullptr;  // the frame being fed, still in the queue

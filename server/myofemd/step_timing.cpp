@@ -41,9 +41,13 @@ bool StepTiming::step_due() const {
   return mode_ == RunMode::kStream && !sample_due_before_step_end(n_, k_, fs_, h_);
 }
 
+int64_t StepTiming::due_source_ns() const {
+  return t0_ns_ + std::llround(static_cast<double>(k_ + 1) * h_ * 1e9);
+}
+
 StepTiming::StreamStep StepTiming::take_stream_step(int64_t now_ns, size_t frames_queued) {
   StreamStep s;
-  s.source_ns = t0_ns_ + std::llround(static_cast<double>(k_ + 1) * h_ * 1e9);
+  s.source_ns = due_source_ns();
   s.arrival_ns = step_arrival_;
   // Behind real time by more than max_lag: skip up to the newest frame, then step on from it.
   if (!catching_up_ && now_ns - step_arrival_ > max_lag_ns_) catching_up_ = true;

@@ -41,6 +41,8 @@ class StepTiming {
     int64_t source_ns = 0;   ///< source time of the step's end
     int64_t arrival_ns = 0;  ///< arrival of the frame that gave its last sample
   };
+  /// Source time of the due step's end (@pre step_due()).
+  int64_t due_source_ns() const;
   /// The due step (@pre step_due()), given the time and the frames still queued; advances k.
   StreamStep take_stream_step(int64_t now_ns, size_t frames_queued);
 

@@ -34,7 +34,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     s.samples.resize(slot_samples);
     return s;
   });
-  HostCounters counters;
+  StreamCounters counters;
   FrameIntake intake(limits, channel);
   std::vector<float> samples;
   int64_t arrival_ns = 0;

@@ -353,17 +353,27 @@ std::string cut_recording(const std::string& dir, double seconds) {
 
 // Runs `simulation` offline on dir/cut.csv and live through a daemon fed by myofem-replay of
 // the same file, and checks that the live states are the offline rows, every value exactly.
+// With `motion`, a file that drives the muscle's driven attachments, given to both runs.
 void expect_live_equals_offline(const std::string& dir, int domain, const std::string& simulation,
-                                size_t steps) {
+                                size_t steps, const std::string& motion = "") {
   const std::string cut = dir + "/cut.csv";
   Daemon d(dir.substr(dir.rfind('/') + 1) + "_daemon", domain,
            {HostedSpec("m", "emg0", "mvc_calibration: " + cut, simulation)});
   auto p = participant(domain);
   MusclePeer peer(p, "m");
   ASSERT_TRUE(wait_status(peer, myofem_msg_dds__EMG_STALE, 30s)) << read_file(d.log);
-  Process replay({program("MYOFEM_REPLAY"), "--emg", cut, "--domain-id", std::to_string(domain),
-                  "--dds-config", loopback_config()},
-                 dir + "/replay.log");
+  std::vector<std::string> replay_args = {
+      program("MYOFEM_REPLAY"), "--emg",          cut, "--domain-id", std::to_string(domain),
+      "--dds-config",           loopback_config()};
+  std::vector<std::string> offline_args = {
+      program("MYOFEM_BIN"), "simulate", "--config", simulation, "--emg", cut, "--out",
+      dir + "/offline"};
+  if (!motion.empty()) {
+    for (const char* a : {"--motion", motion.c_str(), "--muscle", "m"}) replay_args.push_back(a);
+    offline_args.push_back("--motion");
+    offline_args.push_back(motion);
+  }
+  Process replay(replay_args, dir + "/replay.log");
   // Take states as they come (a reader keeps the last 64) until the replay is done.
   ASSERT_TRUE(eventually(
       [&] {
@@ -386,9 +396,12 @@ void expect_live_equals_offline(const std::string& dir, int domain, const std::s
   // late one is not waited for, and the run leaves offline's from there). So the offline run
   // comes after the live one, not beside it on the same two cores.
   EXPECT_EQ(peer.status.late_refreshes, 0u) << read_file(d.log);
-  Process offline({program("MYOFEM_BIN"), "simulate", "--config", simulation, "--emg", cut, "--out",
-                   dir + "/offline"},
-                  dir + "/simulate.log");
+  if (!motion.empty()) {
+    EXPECT_EQ(peer.status.motion_holds, 0u) << "a held motion makes the runs differ";
+    EXPECT_FALSE(peer.status.motion_stale);
+    EXPECT_EQ(msgs::rejected_total(peer.status.motion_rejected), 0u);
+  }
+  Process offline(offline_args, dir + "/simulate.log");
   ASSERT_EQ(offline.wait(120s), 0) << read_file(dir + "/simulate.log");
 
   std::ifstream csv(dir + "/offline/state.csv");
@@ -402,9 +415,10 @@ void expect_live_equals_offline(const std::string& dir, int domain, const std::s
     for (std::string cell; std::getline(s, cell, ',');) v.push_back(std::stod(cell));
     const msgs::MuscleState& m = peer.states[k++];
     const double pairs[][2] = {
-        {v[1], m.excitation},          {v[2], m.activation},    {v[3], m.force_n},
-        {v[4], m.ce_strain_mean},      {v[5], m.ce_strain_min}, {v[6], m.ce_strain_max},
-        {v[7], m.ce_strain_rate_mean}, {v[8], m.volume_ratio},  {v[9], m.contractile_force_n}};
+        {v[1], m.excitation},          {v[2], m.activation},       {v[3], m.force_n},
+        {v[4], m.ce_strain_mean},      {v[5], m.ce_strain_min},    {v[6], m.ce_strain_max},
+        {v[7], m.ce_strain_rate_mean}, {v[8], m.volume_ratio},     {v[9], m.contractile_force_n},
+        {v[12], m.mtu_length_m},       {v[13], m.mtu_velocity_m_s}};
     for (const auto& pr : pairs)
       worst = std::max(worst, std::abs(pr[0] - pr[1]) / std::max(1e-12, std::abs(pr[0])));
     ASSERT_EQ(m.sim_time_ns, std::llround(v[0] * 1e9)) << "step " << k;
@@ -455,6 +469,17 @@ TEST(Daemon, ANearlyIncompressibleMuscleLiveGivesItsOfflineStatesExactly) {
   const std::string cfg =
       edited_config(dir, "paper-incompressible.yaml", {{"  step_s: 0.001", "  step_s: 0.005"}});
   expect_live_equals_offline(dir, 31, cfg, 600);
+}
+
+TEST(Daemon, ADrivenMuscleLiveWithItsMotionStreamGivesItsOfflineStatesExactly) {
+  // The paper muscle's insertion driven by the bundled length cycle (+-4 mm at 0.25 Hz), the
+  // motion replayed on rt/myofem/m/motion beside the EMG, at 5 ms steps.
+  const std::string dir = make_temp_dir("replay_equivalence_driven");
+  cut_recording(dir, 3.0);
+  const std::string cfg =
+      edited_config(dir, "paper-driven.yaml", {{"  step_s: 0.001", "  step_s: 0.005"}});
+  expect_live_equals_offline(dir, 32, cfg, 600,
+                             std::string(MYOFEM_SOURCE_DIR) + "/data/motion/sample_mtu_length.csv");
 }
 
 TEST(Daemon, TwoMusclesInOneDaemonAndTwoDaemonsOnOneDomainKeepApart) {

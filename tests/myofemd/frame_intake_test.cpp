@@ -32,7 +32,7 @@ const FrameCheckLimits kLimits{3, 2000, 60, 0.05, 500'000'000};
 
 TEST(FrameIntake, QueuesTheMusclesChannelOfAnAcceptedFrame) {
   auto q = queue_of(4, 20);
-  HostCounters counters;
+  StreamCounters counters;
   FrameIntake intake(kLimits, /*channel=*/2);
   const std::vector<float> s = interleaved();
   ASSERT_TRUE(intake.offer({1, 0, 2000, 3, s.data(), s.size()}, 0, q, counters));
@@ -48,7 +48,7 @@ TEST(FrameIntake, QueuesTheMusclesChannelOfAnAcceptedFrame) {
 
 TEST(FrameIntake, RejectionsAreCountedByReasonAndQueueNothing) {
   auto q = queue_of(4, 20);
-  HostCounters counters;
+  StreamCounters counters;
   FrameIntake intake(kLimits, 0);
   std::vector<float> s = interleaved();
   s[7] = std::numeric_limits<float>::infinity();
@@ -61,7 +61,7 @@ TEST(FrameIntake, RejectionsAreCountedByReasonAndQueueNothing) {
 
 TEST(FrameIntake, AFullQueueDropsTheFrameAndTheNextOneRepairsItsGap) {
   auto q = queue_of(1, 20);
-  HostCounters counters;
+  StreamCounters counters;
   FrameIntake intake(kLimits, 0);
   const std::vector<float> s = interleaved();
   ASSERT_TRUE(intake.offer({1, 0, 2000, 3, s.data(), s.size()}, 0, q, counters));
@@ -78,7 +78,7 @@ TEST(FrameIntake, AFullQueueDropsTheFrameAndTheNextOneRepairsItsGap) {
 // Frames are offered with their seq, t0 (consecutive frames of kFrameNs) and arrival time.
 struct Frames {
   SpscQueue<EmgSlot> q = queue_of(64, 20);
-  HostCounters counters;
+  StreamCounters counters;
   FrameIntake intake{kLimits, 0};
   std::vector<float> s = interleaved();
   bool offer(uint64_t seq, int64_t index, int64_t arrival_ns) {
@@ -122,7 +122,7 @@ TEST(FrameIntake, ANewPublisherStartingOverLosesNothing) {
 
 TEST(FrameIntake, ASlotSmallerThanTheFrameIsNeverOverrun) {
   auto q = queue_of(2, 10);  // sized for 10 samples per channel; the frame has 20
-  HostCounters counters;
+  StreamCounters counters;
   FrameIntake intake(kLimits, 0);
   const std::vector<float> s = interleaved();
   EXPECT_FALSE(intake.offer({1, 0, 2000, 3, s.data(), s.size()}, 0, q, counters));

@@ -1,5 +1,6 @@
 #include "sim/motion_track.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace myofem {
@@ -26,10 +27,12 @@ double MotionTrack::place(int64_t t_ns) const {
   return static_cast<double>(t_ns - anchor_ns_) * 1e-9 * rate_hz_ - 1.0;
 }
 
-bool MotionTrack::covers(int64_t t_ns) const {
-  if (!begun_) return false;
+long MotionTrack::missing(int64_t t_ns) const {
+  if (!begun_) return 1;
   const double p = place(t_ns);
-  return p < 0 ? count_ > 0 : std::floor(p) + 1 < static_cast<double>(count_);
+  // Samples floor(p) and floor(p) + 1 are taken; before the first plus dt, the first alone.
+  const double needed = p < 0 ? 1.0 : std::floor(p) + 2.0;
+  return static_cast<long>(std::max(0.0, needed - static_cast<double>(count_)));
 }
 
 double MotionTrack::change_at(int64_t t_ns) const {

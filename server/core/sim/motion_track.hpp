@@ -31,7 +31,10 @@ class MotionTrack {
 
   bool begun() const { return begun_; }
   /// Whether the step ending at `t_ns` has every sample it takes (false before begin()).
-  bool covers(int64_t t_ns) const;
+  bool covers(int64_t t_ns) const { return missing(t_ns) == 0; }
+  /// How many samples the step ending at `t_ns` still needs (1 before begin()): how far the
+  /// stream lags, in sample intervals.
+  long missing(int64_t t_ns) const;
   /// The change from the reference for the step ending at `t_ns` (0 before any sample). Does
   /// not allocate.
   double change_at(int64_t t_ns) const;
