@@ -93,6 +93,7 @@ myofem_test(daemon_unit_tests
   myofemd/command_check_test.cpp
   myofemd/spsc_queue_test.cpp
   myofemd/step_timing_test.cpp
+  myofemd/motion_feed_test.cpp
   io/daemon_config_test.cpp
   io/synthetic_emg_test.cpp)
 target_link_libraries(daemon_unit_tests PRIVATE myofemd_service)

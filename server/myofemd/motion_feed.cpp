@@ -36,7 +36,7 @@ bool MotionFeed::ready(int64_t t_ns, int64_t now_ns) {
   if (track_.covers(t_ns)) return true;
   const bool silent = !track_.begun() || now_ns - last_arrival_ns_ > stale_timeout_ns_;
   const double behind_ns = static_cast<double>(track_.missing(t_ns)) * 1e9 / rate_hz_;
-  if (silent || behind_ns > static_cast<double>(max_lag_ns_)) return true;
+  if (silent || held_ || behind_ns > static_cast<double>(max_lag_ns_)) return true;
   if (wait_since_ns_ == 0) wait_since_ns_ = now_ns;
   return now_ns - wait_since_ns_ >= wait_ns_;
 }
@@ -51,7 +51,7 @@ int64_t MotionFeed::wait_left_ns(int64_t now_ns) const {
 
 double MotionFeed::take(int64_t t_ns, bool* held) {
   wait_since_ns_ = 0;
-  *held = !track_.covers(t_ns);
+  *held = held_ = !track_.covers(t_ns);
   return track_.change_at(t_ns);
 }
 

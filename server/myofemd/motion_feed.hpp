@@ -8,7 +8,9 @@
 //            pose (a muscle driven by no stream must still follow its EMG in real time);
 //   lagging  the stream is live and behind the EMG by less than max_lag: it waits up to
 //            motion_wait for the sample, then steps holding the last pose (further behind, a
-//            stream on another clock, it does not wait).
+//            stream on another clock, it does not wait); once a step has held, the next ones
+//            do not wait either until the samples cover a step again, so a stream that stopped
+//            costs one wait, not one a step.
 //
 // A step that held says so (motion_stale, motion_holds). Gap samples (a frame later than the
 // previous one's end, repaired by the intake) hold the last value; a restarted timeline keeps
@@ -54,6 +56,7 @@ class MotionFeed {
   double rate_hz_ = 1;           // the stream's (the intake checked it)
   int64_t last_arrival_ns_ = 0;  // of the latest frame pulled
   int64_t wait_since_ns_ = 0;    // when the due step began to wait (0: not waiting)
+  bool held_ = false;            // the last step taken held the last pose
 };
 
 }  // namespace myofem::daemon

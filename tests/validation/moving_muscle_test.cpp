@@ -11,6 +11,7 @@
 
 #include "fiber/hill_curves.hpp"
 #include "fiber/hill_muscle_tendon.hpp"
+#include "mesh/tet_mesh.hpp"
 #include "paper_config.hpp"
 #include "sim/paper_experiments.hpp"
 #include "sim/paper_muscle.hpp"
@@ -185,6 +186,42 @@ TEST(MovingMuscle, AQuickReleaseDropsTheForceThenItRecovers) {
   EXPECT_LT(lowest, 0.7 * before);
   EXPECT_NEAR(recovered, isometric, 0.01 * isometric);
   EXPECT_GT(recovered, 0.9 * before);
+}
+
+TEST(MovingMuscle, AJumpThatFailsTheStepRestartsTheMuscleAtItsNewLengthNotCrushed) {
+  // The insertion 10 cm (45 % of the unit) toward the origin in one step, at 100 m/s, and held
+  // there: the crushed unit buckles, and steps fail (inverted or diverged). Each is reported,
+  // every state is finite, and each restart is the rest shape shortened to the motion's length:
+  // no element inverted (the insertion's nodes alone at the pose would crush its elements, and
+  // every step after would fail).
+  const MuscleDefinition d = driven_insertion();
+  MuscleSimulator sim(d, moving_config());
+  for (int k = 0; k < 20; ++k) ASSERT_TRUE(sim.step(0.5).report.ok);
+  constexpr double kJump = -0.1;  // m
+  sim.set_motion(kJump);
+  int failed = 0, last_failed = -1, inverted_at_restart = 0;
+  double volume_after_failure = 1;
+  for (int k = 0; k < 200; ++k) {
+    const MuscleOutputs& o = sim.step(0.5);
+    ASSERT_TRUE(std::isfinite(o.force) && std::isfinite(o.volume_ratio)) << "step " << k;
+    if (!o.report.ok) {
+      ++failed;
+      last_failed = k;
+      volume_after_failure = o.volume_ratio;
+      EXPECT_NEAR(o.mtu_length, sim.rest_mtu_length() + kJump, 1e-12) << "at the motion's pose";
+      for (const Tet& t : sim.model().mesh().tets)
+        inverted_at_restart += signed_volume(sim.state().x, t) <= 0;
+    }
+  }
+  std::printf(
+      "a 10 cm jump: %d failed steps in 200, the last %d steps after it; V/V0 %.3f at "
+      "the restart\n",
+      failed, last_failed, volume_after_failure);
+  EXPECT_GE(failed, 1) << "45 % shorter is more than the paper muscle takes";
+  EXPECT_LE(failed, 20) << "the restarts take: most steps succeed";
+  EXPECT_EQ(inverted_at_restart, 0);
+  EXPECT_LT(volume_after_failure, 0.6);  // restarted shortened along the axis, not yet bulged
+  EXPECT_NEAR(sim.outputs().mtu_length, sim.rest_mtu_length() + kJump, 1e-12);
 }
 
 // Both attachments of the paper muscle turned about one joint axis (or the insertion alone),

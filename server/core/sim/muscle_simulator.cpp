@@ -1,7 +1,6 @@
 #include "sim/muscle_simulator.hpp"
 
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -159,6 +158,22 @@ void MuscleSimulator::drive_attachments() {
 }
 
 void MuscleSimulator::place_attachments() {
+  // A driven insertion away from rest: the whole unit stretched (or shortened) along the line
+  // of action, each node by its axial place between the origin and the insertion, so the
+  // muscle restarts smooth rather than with its insertion's elements crushed or torn (the state
+  // after a failure at a long or short length). Free nodes only: the driven ones are placed
+  // below, the fixed ones stay.
+  bool slides = false;
+  for (const Attachment& a : muscle_.attachments) slides |= a.kind == AttachmentKind::kTranslation;
+  if (slides && motion_ != 0) {
+    const Eigen::Vector3d& axis = muscle_.line_of_action;
+    const double origin = axial_centroid(muscle_.origin().nodes, model_->mesh().rest);
+    for (int n = 0; n < model_->node_count(); ++n) {
+      if (model_->fixed_slot(n) >= 0) continue;  // held, or driven: placed below
+      const double place = (model_->mesh().rest.col(n).dot(axis) - origin) / rest_mtu_length_;
+      state_.x.col(n) += std::clamp(place, 0.0, 1.0) * motion_ * axis;
+    }
+  }
   for (const Attachment& a : muscle_.attachments) {
     if (a.kind == AttachmentKind::kFixed) continue;
     const Eigen::Matrix3d turn = turn_of(a, motion_);

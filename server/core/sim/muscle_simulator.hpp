@@ -140,7 +140,8 @@ class MuscleSimulator {
   static Eigen::Matrix3d turn_of(const Attachment& a, double change);
   /// Sets the driven nodes' velocities that bring them to their pose for motion_ in one step.
   void drive_attachments();
-  /// Places the driven nodes at their pose for motion_, at rest (after a failed step's reset).
+  /// Places the driven nodes at their pose for motion_, at rest (after a failed step's reset);
+  /// a driven insertion's free nodes follow it, stretched along the line of action.
   void place_attachments();
   /// The centroid of `nodes` in `x` projected on the line of action (m, or m/s for velocities).
   double axial_centroid(const std::vector<int>& nodes, const Eigen::Matrix3Xd& x) const;
