@@ -473,13 +473,124 @@ TEST(Daemon, ANearlyIncompressibleMuscleLiveGivesItsOfflineStatesExactly) {
 
 TEST(Daemon, ADrivenMuscleLiveWithItsMotionStreamGivesItsOfflineStatesExactly) {
   // The paper muscle's insertion driven by the bundled length cycle (+-4 mm at 0.25 Hz), the
-  // motion replayed on rt/myofem/m/motion beside the EMG, at 5 ms steps.
+  // motion replayed on rt/myofem/m/motion beside the EMG, at 5 ms steps. The factor's refresh
+  // lag is the other 5 ms live tests' 0.15 s: 0.06 s is 12 steps there, which a step loop
+  // catching up on two frames runs in less than the 20 ms factorisation on a shared core (it
+  // came late in 3 of 4 runs, and the run then leaves offline's, as the daemon says).
   const std::string dir = make_temp_dir("replay_equivalence_driven");
   cut_recording(dir, 3.0);
-  const std::string cfg =
-      edited_config(dir, "paper-driven.yaml", {{"  step_s: 0.001", "  step_s: 0.005"}});
+  const std::string cfg = edited_config(
+      dir, "paper-driven.yaml",
+      {{"  step_s: 0.001", "  step_s: 0.005"}, {"refresh_lag_s: 0.06", "refresh_lag_s: 0.15"}});
   expect_live_equals_offline(dir, 32, cfg, 600,
                              std::string(MYOFEM_SOURCE_DIR) + "/data/motion/sample_mtu_length.csv");
+}
+
+TEST(Daemon, BadMotionFramesAreCountedByReasonAndASilentMotionIsHeldAndSaidStale) {
+  const std::string dir = make_temp_dir("motion_frames_config");
+  const std::string cfg =
+      edited_config(dir, "paper-driven.yaml", {{"  step_s: 0.001", "  step_s: 0.005"}});
+  Daemon d("motion_frames", 33, {{"leg", "s1", "", cfg}});
+  auto p = participant(33);
+  MusclePeer peer(p, "leg");
+  EmgSource emg(p, "s1");
+  msgs::Writer<msgs::MotionFrame> motion(p, msgs::motion_topic("leg"), msgs::QosProfile::kEmg);
+  ASSERT_TRUE(wait_status(peer, myofem_msg_dds__EMG_STALE, 20s)) << read_file(d.log);
+  ASSERT_TRUE(eventually(
+      [&] { return emg.writer.matched_readers() > 0 && motion.matched_readers() > 0; }, 5s));
+
+  const int64_t frame_ns = 10'000'000;  // 20 EMG samples at 2 kHz, one motion sample at 100 Hz
+  const std::vector<float> good(20, 0.0005f);
+  uint64_t seq = 0, motion_seq = 0;
+  int64_t t = 0;
+  const auto send_motion = [&](uint64_t s, int64_t t0, std::vector<float> values,
+                               double rate = 100.0) {
+    msgs::MotionFrame f{};
+    f.seq = s;
+    f.t0_ns = t0;
+    f.sample_rate_hz = rate;
+    msgs::borrow(f.values, values.data(), values.size());
+    return motion.write(f);
+  };
+  // The insertion 1 mm longer each 10 ms, from 0.22 m. The step ending at t takes the motion
+  // samples up to t: the one at a frame's end goes out before the frame, as a source would.
+  const auto length_at = [&](int64_t at) {
+    return std::vector<float>{0.22f + 0.001f * static_cast<float>(at / frame_ns)};
+  };
+  send_motion(motion_seq++, 0, length_at(0));
+  const auto send_both = [&](bool with_motion) {
+    if (with_motion) send_motion(motion_seq++, t + frame_ns, length_at(t + frame_ns));
+    emg.send(seq++, t, good);
+    t += frame_ns;
+    std::this_thread::sleep_for(std::chrono::nanoseconds(frame_ns));
+    peer.poll();
+  };
+  for (int i = 0; i < 10; ++i) send_both(true);
+  const int64_t next = t + frame_ns;                               // the next motion sample's time
+  send_motion(motion_seq, next, {std::nanf("")});                  // non_finite
+  send_motion(motion_seq, next, {11.0f});                          // out_of_range (10 m at most)
+  send_motion(motion_seq, next, {0.23f}, 50.0);                    // sample_rate (100 Hz set)
+  send_motion(motion_seq, next, std::vector<float>(5000, 0.23f));  // too_large
+  send_motion(motion_seq, next, {});                               // empty
+  send_motion(motion_seq - 1, next, {0.23f});                      // seq_not_increasing
+  send_motion(motion_seq, next - 5 * frame_ns, {0.23f});           // time_not_increasing
+  for (int i = 0; i < 10; ++i) send_both(true);
+  ASSERT_TRUE(eventually(
+      [&] {
+        peer.poll();
+        return peer.status.motion_frames_accepted == 21;
+      },
+      3s))
+      << peer.status.motion_frames_accepted << "\n"
+      << read_file(d.log);
+  const msgs::RejectCounts& r = peer.status.motion_rejected;
+  EXPECT_EQ(r.non_finite, 1u);
+  EXPECT_EQ(r.out_of_range, 1u);
+  EXPECT_EQ(r.sample_rate, 1u);
+  EXPECT_EQ(r.too_large, 1u);
+  EXPECT_EQ(r.empty, 1u);
+  EXPECT_EQ(r.seq_not_increasing, 1u);
+  EXPECT_EQ(r.time_not_increasing, 1u);
+  EXPECT_EQ(msgs::rejected_total(peer.status.rejected), 0u) << "the EMG's own counts apart";
+  EXPECT_FALSE(peer.status.motion_stale);
+  EXPECT_EQ(peer.status.motion_holds, 0u);
+  // The length followed the motion: 19 mm longer at 200 ms, one sample interval late.
+  ASSERT_TRUE(eventually(
+      [&] {
+        peer.poll();
+        return peer.states.size() >= 40;
+      },
+      3s));
+  const double rest = peer.states.front().mtu_length_m;
+  EXPECT_NEAR(peer.states[39].mtu_length_m - rest, 0.019, 1e-5);  // step at 200 ms: t - 10 ms
+
+  // The motion stops, the EMG goes on: the steps hold the last pose and the status says so.
+  for (int i = 0; i < 20; ++i) send_both(false);
+  ASSERT_TRUE(eventually(
+      [&] {
+        peer.poll();
+        return peer.status.motion_stale;
+      },
+      3s))
+      << read_file(d.log);
+  EXPECT_GT(peer.status.motion_holds, 0u);
+  EXPECT_EQ(peer.status.deadline_misses, 0u) << "a held motion is waited for once, not each step";
+  EXPECT_NEAR(peer.states.back().mtu_length_m - rest, 0.020, 1e-5);  // the last sample's
+  // It comes back: the steps follow it again.
+  for (int i = 0; i < 10; ++i) send_both(true);
+  ASSERT_TRUE(eventually(
+      [&] {
+        peer.poll();
+        return !peer.status.motion_stale;
+      },
+      3s))
+      << peer.status.motion_frames_accepted << " accepted, " << peer.status.motion_gaps_filled
+      << " gaps, " << peer.status.motion_holds << " held, last length "
+      << peer.states.back().mtu_length_m - rest << " at " << peer.states.back().source_time_ns
+      << "\n"
+      << read_file(d.log);
+  EXPECT_TRUE(d.process.running());
+  EXPECT_NE(read_file(d.log).find("motion-stale"), std::string::npos);
 }
 
 TEST(Daemon, TwoMusclesInOneDaemonAndTwoDaemonsOnOneDomainKeepApart) {
