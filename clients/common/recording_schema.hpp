@@ -5,9 +5,10 @@
 
 namespace myofem::clients {
 
-/// 2 added the gap table and server_status.frames_lost, rejected_out_of_range; readers take 1
-/// and 2.
-inline constexpr int kRecordingSchemaVersion = 2;
+/// 2 added the gap table and server_status.frames_lost, rejected_out_of_range; 3 the
+/// motion_frame table, muscle_state.mtu_length_m and mtu_velocity_m_s, and server_status's
+/// motion columns. Readers take 1 to 3.
+inline constexpr int kRecordingSchemaVersion = 3;
 inline constexpr int kOldestReadableSchemaVersion = 1;
 
 inline constexpr const char* kRecordingSchema = R"SQL(
@@ -20,6 +21,11 @@ CREATE TABLE IF NOT EXISTS emg_frame(
   topic_id INTEGER NOT NULL, seq INTEGER NOT NULL, t0_ns INTEGER NOT NULL,
   receive_ns INTEGER NOT NULL, sample_rate_hz REAL NOT NULL, channel_count INTEGER NOT NULL,
   sample_count INTEGER NOT NULL, samples BLOB NOT NULL);
+-- rt/myofem/<muscle>/motion: samples float32, m of muscle-tendon length or rad of joint angle.
+CREATE TABLE IF NOT EXISTS motion_frame(
+  topic_id INTEGER NOT NULL, seq INTEGER NOT NULL, t0_ns INTEGER NOT NULL,
+  receive_ns INTEGER NOT NULL, sample_rate_hz REAL NOT NULL, sample_count INTEGER NOT NULL,
+  samples BLOB NOT NULL);
 CREATE TABLE IF NOT EXISTS emg_stream_info(
   topic_id INTEGER NOT NULL, receive_ns INTEGER NOT NULL, stream TEXT, sample_rate_hz REAL,
   channel_count INTEGER, channel_labels TEXT, units TEXT, device TEXT);
@@ -30,7 +36,8 @@ CREATE TABLE IF NOT EXISTS muscle_state(
   excitation REAL, activation REAL, force_n REAL, force_x_n REAL, force_y_n REAL,
   force_z_n REAL, contractile_force_n REAL, ce_strain_mean REAL, ce_strain_min REAL,
   ce_strain_max REAL, ce_strain_rate_mean REAL, volume_ratio REAL, cg_iterations INTEGER,
-  step_ok INTEGER, step_compute_us REAL, latency_us REAL);
+  step_ok INTEGER, step_compute_us REAL, latency_us REAL, mtu_length_m REAL,
+  mtu_velocity_m_s REAL);
 -- rt/myofem/<muscle>/mesh: positions float32 xyz (m), strain float32 per vertex.
 CREATE TABLE IF NOT EXISTS surface_frame(
   topic_id INTEGER NOT NULL, mesh_version INTEGER NOT NULL, seq INTEGER NOT NULL,
@@ -51,7 +58,9 @@ CREATE TABLE IF NOT EXISTS server_status(
   rejected_time INTEGER, rejected_queue_full INTEGER, gaps_filled INTEGER,
   samples_filled INTEGER, stream_restarts INTEGER, simulation_resets INTEGER,
   publish_errors INTEGER, step_compute_us_max REAL, mvc REAL, last_error TEXT,
-  frames_lost INTEGER, rejected_out_of_range INTEGER);
+  frames_lost INTEGER, rejected_out_of_range INTEGER, motion_frames_accepted INTEGER,
+  motion_rejected INTEGER, motion_frames_lost INTEGER, motion_holds INTEGER,
+  motion_stale INTEGER);
 -- rt/myofem/muscles.
 CREATE TABLE IF NOT EXISTS muscle_info(
   topic_id INTEGER NOT NULL, receive_ns INTEGER NOT NULL, daemon TEXT, version TEXT,
@@ -65,6 +74,7 @@ CREATE TABLE IF NOT EXISTS gap(
   seq_after INTEGER NOT NULL, receive_before_ns INTEGER NOT NULL,
   receive_after_ns INTEGER NOT NULL, lost INTEGER NOT NULL);
 CREATE INDEX IF NOT EXISTS emg_frame_time ON emg_frame(topic_id, t0_ns);
+CREATE INDEX IF NOT EXISTS motion_frame_time ON motion_frame(topic_id, t0_ns);
 CREATE INDEX IF NOT EXISTS muscle_state_time ON muscle_state(topic_id, sim_time_ns);
 CREATE INDEX IF NOT EXISTS surface_frame_time ON surface_frame(topic_id, sim_time_ns);
 CREATE INDEX IF NOT EXISTS server_status_time ON server_status(topic_id, wall_time_ns);

@@ -129,6 +129,25 @@ size_t export_emg(Database& db, int topic_id, const fs::path& out) {
   return rows;
 }
 
+// Motion frames as samples: time_s (source clock), value (m or rad, as the motion's topic).
+size_t export_motion(Database& db, int topic_id, const fs::path& out) {
+  Statement q(db,
+              "SELECT t0_ns, sample_rate_hz, samples FROM motion_frame WHERE topic_id = ? ORDER BY "
+              "t0_ns, seq");
+  q.bind(1, int64_t{topic_id});
+  std::ofstream f = open_out(out);
+  f << "time_s,value\n";
+  size_t rows = 0;
+  while (q.next()) {
+    std::vector<float> x(q.bytes(2) / sizeof(float));
+    std::memcpy(x.data(), q.blob(2), x.size() * sizeof(float));
+    for (size_t i = 0; i < x.size(); ++i, ++rows)
+      f << static_cast<double>(q.integer(0)) * 1e-9 + static_cast<double>(i) / q.real(1) << ","
+        << x[i] << "\n";
+  }
+  return rows;
+}
+
 // OpenSim storage (version 1): time, <muscle>_activation, <muscle>_force.
 size_t export_sto(Database& db, int topic_id, const std::string& muscle, const fs::path& out) {
   Statement n(db, "SELECT COUNT(*) FROM muscle_state WHERE topic_id = ?");
@@ -190,6 +209,8 @@ int run(const std::string& recording, const std::string& out_dir, bool sto_only)
       continue;
     } else if (t.type == "EmgFrame_") {
       rows = export_emg(db, t.id, csv);
+    } else if (t.type == "MotionFrame_") {
+      rows = export_motion(db, t.id, csv);
     } else if (t.type == "ServerStatus_") {
       rows = export_scalars(db, "server_status", "wall_time_ns, seq", t.id, csv);
     } else if (t.type == "SurfaceFrame_") {

@@ -40,6 +40,14 @@ struct EmgRow {
   std::vector<uint8_t> samples;
   int64_t rx;
 };
+struct MotionRow {
+  int topic;
+  uint64_t seq;
+  int64_t t0_ns;
+  double fs;
+  std::vector<uint8_t> samples;
+  int64_t rx;
+};
 struct InfoRow {
   int topic;
   int64_t rx;
@@ -78,7 +86,8 @@ struct MusclesRow {
   std::string daemon, version, muscles;
   int64_t rx;
 };
-using Row = std::variant<EmgRow, InfoRow, StateRow, MeshRow, TopoRow, StatusRow, MusclesRow>;
+using Row =
+    std::variant<EmgRow, MotionRow, InfoRow, StateRow, MeshRow, TopoRow, StatusRow, MusclesRow>;
 
 // Readers of one muscle's or one stream's topics.
 struct Subscription {
@@ -86,9 +95,11 @@ struct Subscription {
   std::unique_ptr<msgs::Reader<msgs::SurfaceFrame>> mesh;
   std::unique_ptr<msgs::Reader<msgs::SurfaceTopology>> topology;
   std::unique_ptr<msgs::Reader<msgs::ServerStatus>> status;
+  std::unique_ptr<msgs::Reader<msgs::MotionFrame>> motion;
   std::unique_ptr<msgs::Reader<msgs::EmgFrame>> emg;
   std::unique_ptr<msgs::Reader<msgs::EmgStreamInfo>> info;
-  int state_id = 0, mesh_id = 0, topology_id = 0, status_id = 0, emg_id = 0, info_id = 0;
+  int state_id = 0, mesh_id = 0, topology_id = 0, status_id = 0, motion_id = 0, emg_id = 0,
+      info_id = 0;
 };
 
 class Recorder {
@@ -124,7 +135,12 @@ class Recorder {
     s.mesh_id = topic_id(msgs::mesh_topic(m), "SurfaceFrame_");
     s.topology_id = topic_id(msgs::topology_topic(m), "SurfaceTopology_");
     s.status_id = topic_id(msgs::status_topic(m), "ServerStatus_");
-    for (dds_entity_t r : {s.state->get(), s.mesh->get(), s.topology->get(), s.status->get()})
+    // The motion that drives its driven attachments, if anything publishes one.
+    s.motion = std::make_unique<msgs::Reader<msgs::MotionFrame>>(
+        participant_, msgs::motion_topic(m), msgs::QosProfile::kEmg);
+    s.motion_id = topic_id(msgs::motion_topic(m), "MotionFrame_");
+    for (dds_entity_t r :
+         {s.state->get(), s.mesh->get(), s.topology->get(), s.status->get(), s.motion->get()})
       ws_.attach(r);
     std::lock_guard lock(subs_mutex_);
     subs_.push_back(std::move(s));
@@ -195,6 +211,11 @@ class Recorder {
             r.s.last_error = nullptr;
             push(std::move(r));
           });
+          while (s.motion->take([&](const msgs::MotionFrame& v, const dds_sample_info_t&) {
+            push(MotionRow{s.motion_id, v.seq, v.t0_ns, v.sample_rate_hz,
+                           bytes_of(v.values._buffer, v.values._length), rx});
+          }) > 0) {
+          }
         }
         if (s.emg) {
           while (s.emg->take([&](const msgs::EmgFrame& v, const dds_sample_info_t&) {
@@ -338,6 +359,18 @@ class Recorder {
         .bind_blob(8, r.samples.data(), r.samples.size())
         .run();
   }
+  void insert(const MotionRow& r) {
+    count(r.topic, r.seq, r.rx, Losses::kNoted);
+    stmt("INSERT INTO motion_frame VALUES (?,?,?,?,?,?,?)")
+        .bind(1, int64_t{r.topic})
+        .bind(2, static_cast<int64_t>(r.seq))
+        .bind(3, r.t0_ns)
+        .bind(4, r.rx)
+        .bind(5, r.fs)
+        .bind(6, static_cast<int64_t>(r.samples.size() / 4))
+        .bind_blob(7, r.samples.data(), r.samples.size())
+        .run();
+  }
   void insert(const InfoRow& r) {
     stmt("INSERT INTO emg_stream_info VALUES (?,?,?,?,?,?,?,?)")
         .bind(1, int64_t{r.topic})
@@ -353,7 +386,7 @@ class Recorder {
   void insert(const StateRow& r) {
     count(r.topic, r.s.seq, r.rx, Losses::kNoted);
     const msgs::MuscleState& s = r.s;
-    stmt("INSERT INTO muscle_state VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)")
+    stmt("INSERT INTO muscle_state VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)")
         .bind(1, int64_t{r.topic})
         .bind(2, static_cast<int64_t>(s.seq))
         .bind(3, int64_t{s.sim_time_ns})
@@ -375,6 +408,8 @@ class Recorder {
         .bind(19, int64_t{s.step_ok})
         .bind(20, s.step_compute_us)
         .bind(21, s.latency_us)
+        .bind(22, s.mtu_length_m)
+        .bind(23, s.mtu_velocity_m_s)
         .run();
   }
   void insert(const MeshRow& r) {
@@ -406,7 +441,7 @@ class Recorder {
     const auto u = [](uint64_t v) { return static_cast<int64_t>(v); };
     stmt(
         "INSERT INTO server_status VALUES "
-        "(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)")
+        "(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)")
         .bind(1, int64_t{r.topic})
         .bind(2, u(s.seq))
         .bind(3, int64_t{s.wall_time_ns})
@@ -435,6 +470,11 @@ class Recorder {
         .bind(26, r.error)
         .bind(27, u(s.frames_lost))
         .bind(28, u(s.rejected.out_of_range))
+        .bind(29, u(s.motion_frames_accepted))
+        .bind(30, u(msgs::rejected_total(s.motion_rejected)))
+        .bind(31, u(s.motion_frames_lost))
+        .bind(32, u(s.motion_holds))
+        .bind(33, int64_t{s.motion_stale})
         .run();
   }
   void insert(const MusclesRow& r) {

@@ -175,6 +175,64 @@ TEST(Clients, RecordingOfADaemonRunExportsStateAndOpenSimStorage) {
             std::string::npos);
 }
 
+TEST(Clients, ADrivenRunRecordsAndExportsItsMotionAndTheMuscleTendonLength) {
+  // The paper muscle's insertion driven (5 ms steps), 1 s of the bundled EMG and length cycle
+  // replayed side by side: the recorder keeps the motion frames and the states' lengths, and
+  // the export gives the motion back as the file's values.
+  const std::string dir = make_temp_dir("record_driven");
+  std::string driven = slurp(std::string(MYOFEM_SOURCE_DIR) + "/config/paper-driven.yaml");
+  const std::string step = "  step_s: 0.001";
+  ASSERT_NE(driven.find(step), std::string::npos);
+  driven.replace(driven.find(step), step.size(), "  step_s: 0.005");
+  std::ofstream(dir + "/driven.yaml") << driven;
+  const std::string cfg =
+      write_daemon_config(dir, 34, {HostedSpec("leg", "emg0", "", dir + "/driven.yaml")});
+  Process daemon({program("MYOFEM_BIN"), "run", "--config", cfg}, dir + "/myofemd.log");
+  const std::string db = dir + "/run.db";
+  Process rec(with({program("MYOFEM_RECORD"), "--out", db, "--all"}, domain_args(34)),
+              dir + "/record.log");
+  std::this_thread::sleep_for(2s);  // the recorder discovers the muscle
+  const std::string motion = std::string(MYOFEM_SOURCE_DIR) + "/data/motion/sample_mtu_length.csv";
+  std::string out;
+  ASSERT_EQ(run_program(with({program("MYOFEM_REPLAY"), "--emg",
+                              std::string(MYOFEM_SOURCE_DIR) + "/data/emg/sample_emg.csv",
+                              "--duration", "1", "--motion", motion, "--muscle", "leg"},
+                             domain_args(34)),
+                        dir, &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("101 motion samples"), std::string::npos) << out;  // 0 to 1 s at 100 Hz
+  std::this_thread::sleep_for(1s);
+  ASSERT_EQ(rec.signal_and_wait(SIGTERM, 5s), 0) << slurp(dir + "/record.log");
+  EXPECT_EQ(sqlite(db, "SELECT COUNT(*), MIN(seq), MAX(seq) FROM motion_frame;", dir), "101|0|100");
+  // The length moved with the motion: 1 s of the cycle's +-4 mm sine at 0.25 Hz rises ~4 mm.
+  const std::string range = sqlite(
+      db, "SELECT ROUND(1000 * (MAX(mtu_length_m) - MIN(mtu_length_m))) FROM muscle_state;", dir);
+  EXPECT_EQ(range, "4.0") << range;
+  EXPECT_EQ(sqlite(db, "SELECT MAX(motion_holds), MAX(motion_rejected) FROM server_status;", dir),
+            "0|0");
+  ASSERT_EQ(run_program({program("MYOFEM_EXPORT"), db, "--out", dir + "/export"}, dir, &out), 0)
+      << out;
+  std::ifstream exported(dir + "/export/leg_motion.csv"), file(motion);
+  std::string a, b;
+  std::getline(exported, a);
+  std::getline(file, b);
+  EXPECT_EQ(a, "time_s,value");
+  for (int i = 0; i <= 100; ++i) {
+    ASSERT_TRUE(std::getline(exported, a) && std::getline(file, b)) << i;
+    const auto cell = [](const std::string& line, int k) {
+      std::stringstream s(line);
+      std::string c;
+      for (int j = 0; j <= k; ++j) std::getline(s, c, ',');
+      return std::stod(c);
+    };
+    EXPECT_NEAR(cell(a, 0), cell(b, 0), 1e-9) << i;
+    EXPECT_EQ(static_cast<float>(cell(a, 1)), static_cast<float>(cell(b, 1))) << i;  // float32
+  }
+  EXPECT_NE(slurp(dir + "/export/leg_state.csv").find("mtu_length_m,mtu_velocity_m_s"),
+            std::string::npos);
+}
+
 TEST(Clients, ReplayOfARecordingReproducesItsFrames) {
   const std::string dir = make_temp_dir("replay_recording");
   const std::string first = dir + "/first.db", second = dir + "/second.db";
