@@ -73,6 +73,7 @@ add_library(myofem_sim
   sim/paper_muscle.cpp
   sim/muscle_simulator.cpp
   sim/motion_track.cpp
-  sim/paper_experiments.cpp)
+  sim/paper_experiments.cpp
+  sim/force_velocity_ramps.cpp)
 target_link_libraries(myofem_sim PUBLIC myofem_fem myofem_fiber myofem_activation myofem_emg)
 target_link_libraries(myofem_core INTERFACE myofem_sim)

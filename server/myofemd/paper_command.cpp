@@ -1,4 +1,5 @@
-// `myofemd paper`: the paper's figures (Berranen et al. Fig. 3-6) as CSV files and gnuplot PNGs.
+// `myofemd paper`: the paper's figures (Berranen et al. Fig. 3-6) as CSV files and gnuplot PNGs,
+// and Fig. 7, force-velocity, which the paper's isometric muscle could not show.
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -10,11 +11,13 @@
 
 #include "commands.hpp"
 #include "emg/emg_excitation.hpp"
+#include "fiber/hill_curves.hpp"
 #include "installed_paths.hpp"
 #include "io/emg_recording.hpp"
 #include "io/muscle_loader.hpp"
 #include "io/simulation_config.hpp"
 #include "io/vtk_writer.hpp"
+#include "sim/force_velocity_ramps.hpp"
 #include "sim/paper_experiments.hpp"
 
 namespace myofem::cli {
@@ -159,6 +162,51 @@ void figure4(const MuscleDefinition& muscle, const SimulatorConfig& base, const 
        "'' using 1:3 skip 1 axes x1y2 with linespoints title 'volume ratio'\n");
 }
 
+// The paper's contractile length (m), ten 1 cm elements: the optimal length at ratio 1.
+constexpr double kPaperContractileLength = 0.10;
+
+void figure7(const MuscleDefinition& paper, const SimulatorConfig& config, const fs::path& dir) {
+  // The insertion driven along the line of action; 1 ms steps (a 0.1 s ramp in 100 steps),
+  // without gravity, as the validation test (tests/validation/moving_muscle_test.cpp).
+  MuscleDefinition driven = paper;
+  driven.attachments.back().kind = AttachmentKind::kTranslation;
+  SimulatorConfig c = config;
+  c.fem.gravity.setZero();
+  c.step = 0.001;
+  HillMuscleTendonParams unit;
+  unit.hill = c.hill;
+  const double optimal_length = kPaperContractileLength * c.optimal_length_ratio;
+  std::ofstream csv(dir / "fig7.csv");
+  csv << "speed_lopt_s,fiber_rate_3d,force_ratio_3d,fv_3d,fiber_rate_1d,force_ratio_1d,fv_1d,ok\n";
+  for (double speed : {-2.0, -1.5, -1.0, -0.5, -0.25, 0.25, 0.5, 1.0, 1.5, 2.0}) {
+    const ForceVelocityPoint p = force_velocity_ramp(driven, c, speed, optimal_length);
+    csv << speed << ',' << p.fiber_rate << ',' << p.force_ratio << ',' << p.curve << ',';
+    // The 1D unit has no steady state lengthening past its eccentric plateau's rate.
+    if (speed <= 0.5) {
+      const ForceVelocityPoint q = force_velocity_ramp_1d(unit, c.step, speed);
+      csv << q.fiber_rate << ',' << q.force_ratio << ',' << q.curve;
+    } else {
+      csv << ",,";
+    }
+    csv << ',' << p.ok << '\n';
+    std::printf("Fig. 7: %+.2f l_opt/s: fibers %+.3f l_opt/s, F / F_iso %.3f (curve %.3f)%s\n",
+                speed, p.fiber_rate, p.force_ratio, p.curve, p.ok ? "" : " (a step failed)");
+  }
+  csv.close();
+  std::ofstream curve(dir / "fig7_curve.csv");
+  curve << "fiber_rate,fv\n";
+  for (double v = -2.2; v <= 2.2 + 1e-9; v += 0.02)
+    curve << v << ',' << force_velocity(c.hill, v) << '\n';
+  curve.close();
+  plot(dir,
+       "set output 'fig7.png'\nset xlabel 'fibre velocity (optimal lengths / s)'\n"
+       "set ylabel 'F / F_isometric'\nset key bottom right\n"
+       "set title 'Fig. 7: force-velocity, constant-speed ramps at full activation'\n"
+       "plot 'fig7_curve.csv' using 1:2 skip 1 with lines lw 2 title 'Hill curve (config)', "
+       "'fig7.csv' using 2:3 skip 1 with points pt 7 ps 1.5 title '3D FEM muscle', "
+       "'' using 5:6 skip 1 with points pt 5 ps 1.2 title '1D Hill unit'\n");
+}
+
 }  // namespace
 
 Figure6 figure6(const io::RunConfig& cfg_in, const io::EmgRecording& rec, const fs::path* dir) {
@@ -201,7 +249,8 @@ Figure6 figure6(const io::RunConfig& cfg_in, const io::EmgRecording& rec, const 
 
 void add_paper_command(CLI::App& app) {
   auto opt = std::make_shared<PaperOptions>();
-  auto* c = app.add_subcommand("paper", "Reproduce the paper's Fig. 3-6 (CSV + PNG)");
+  auto* c = app.add_subcommand(
+      "paper", "Reproduce the paper's Fig. 3-6 and Fig. 7, force-velocity (CSV + PNG)");
   c->add_option("--out", opt->out, "Output folder")->capture_default_str();
   c->add_option("--config", opt->config, "YAML run configuration")->capture_default_str();
   c->add_option("--emg", opt->emg, "Recording for Fig. 6")->capture_default_str();
@@ -240,6 +289,8 @@ void add_paper_command(CLI::App& app) {
               << f6.correlation << ", RMS difference " << f6.rms_difference
               << " (normalised), peaks " << f6.peak_force_3d << " N and " << f6.peak_force_1d
               << " N\n";
+    figure7(muscle, cfg.sim, dir);
+    std::cout << "Fig. 7: " << (dir / "fig7.csv").string() << "\n";
   });
 }
 

@@ -13,6 +13,7 @@
 #include "fiber/hill_muscle_tendon.hpp"
 #include "mesh/tet_mesh.hpp"
 #include "paper_config.hpp"
+#include "sim/force_velocity_ramps.hpp"
 #include "sim/paper_experiments.hpp"
 #include "sim/paper_muscle.hpp"
 
@@ -39,96 +40,41 @@ void move_to(MuscleSimulator& sim, double change, double seconds) {
   }
 }
 
-struct Ramp {
-  double force = 0;       // N: the tendon force at the ramp's end
-  double fiber_rate = 0;  // optimal lengths per second: the fibers' mean at its end
-  double mtu_speed = 0;   // m/s: the muscle-tendon unit's rate at its end
-  double iso_force = 0;   // N: the isometric force at the ramp's end length
-};
-
-// At `activation`, settled, ramped at `speed` (m/s) for T; and the isometric force at the
-// ramp's end length, settled. A shortening ramp runs from +|speed| T / 2 to -|speed| T / 2, a
-// lengthening one from -speed T to the rest length: the ends stay off the descending limb of
-// force-length at full activation, where an isometric muscle does not settle (its uniform state
-// is unstable; PaperFigures.Fig3).
-Ramp ramp(const MuscleDefinition& d, const SimulatorConfig& c, double activation, double speed) {
-  constexpr double kRampTime = 0.1;  // s: four of the force's time constants (about 25 ms)
-  const double end = std::min(0.0, 0.5 * speed * kRampTime), start = end - speed * kRampTime;
-  Ramp r;
-  {
-    MuscleSimulator sim(d, c);
-    sim.set_activation_override(activation);
-    move_to(sim, start, 0.2);
-    settle(sim, activation);
-    const int steps = static_cast<int>(std::lround(kRampTime / c.step));
-    for (int k = 1; k <= steps; ++k) {
-      sim.set_motion(start + speed * k * c.step);
-      EXPECT_TRUE(sim.step(0.0).report.ok);
-    }
-    r.force = sim.outputs().force;
-    r.fiber_rate = sim.outputs().fibers.strain_rate_mean;
-    r.mtu_speed = sim.outputs().mtu_velocity;
-  }
-  MuscleSimulator sim(d, c);
-  sim.set_activation_override(activation);
-  move_to(sim, end, 0.2);
-  const SettledPoint p = settle(sim, activation);
-  EXPECT_TRUE(p.settled);
-  r.iso_force = p.tendon_force;
-  return r;
-}
-
 TEST(MovingMuscle, RampsAtFullActivationFollowTheForceVelocityCurveWithin5Percent) {
+  // sim/force_velocity_ramps.hpp: the active part of the steady ramp force over the isometric
+  // force at the end length (the passive solid's share at the same lengths and speed taken out
+  // of both), against fv at the fibers' measured rate.
   const SimulatorConfig c = moving_config();
   const MuscleDefinition d = driven_insertion();
   for (double speed_lopt : {-2.0, -1.0, -0.5, 0.5, 1.0, 2.0}) {
-    const double speed = speed_lopt * kOptimalLength;  // m/s
-    const Ramp active = ramp(d, c, 1.0, speed);
-    // The passive solid's share (its elasticity and stiffness damping) at the same length and
-    // speed, taken out of both: what is left is the fibers'.
-    const Ramp passive = ramp(d, c, 0.0, speed);
-    const double ratio = (active.force - passive.force) / (active.iso_force - passive.iso_force);
-    const double curve = force_velocity(c.hill, active.fiber_rate);
+    const ForceVelocityPoint r = force_velocity_ramp(d, c, speed_lopt, kOptimalLength);
     std::printf(
-        "ramp %+.1f l_opt/s: MTU %+.4f m/s, fibers %+.3f l_opt/s, force %.1f N (passive %.1f), "
-        "isometric %.1f N (passive %.1f): ratio %.4f, fv %.4f\n",
-        speed_lopt, active.mtu_speed, active.fiber_rate, active.force, passive.force,
-        active.iso_force, passive.iso_force, ratio, curve);
-    EXPECT_NEAR(active.mtu_speed, speed, 1e-6 * std::abs(speed));
+        "ramp %+.1f l_opt/s: MTU %+.4f m/s, fibers %+.3f l_opt/s, force %.1f N, isometric "
+        "%.1f N: ratio %.4f, fv %.4f\n",
+        speed_lopt, r.mtu_speed, r.fiber_rate, r.force, r.iso_force, r.force_ratio, r.curve);
+    EXPECT_TRUE(r.ok);
+    const double speed = speed_lopt * kOptimalLength;  // m/s
+    EXPECT_NEAR(r.mtu_speed, speed, 1e-6 * std::abs(speed));
     // The stiff tendons pass nearly all of the unit's speed to the fibers.
-    EXPECT_NEAR(active.fiber_rate, speed_lopt, 0.25 * std::abs(speed_lopt));
-    EXPECT_NEAR(ratio, curve, 0.05 * curve) << speed_lopt << " l_opt/s";
+    EXPECT_NEAR(r.fiber_rate, speed_lopt, 0.25 * std::abs(speed_lopt));
+    EXPECT_NEAR(r.force_ratio, r.curve, 0.05 * r.curve) << speed_lopt << " l_opt/s";
   }
 }
 
 TEST(MovingMuscle, The1DHillUnitRampedTheSameWayFollowsTheCurve) {
-  // The classical unit, moved as the 3D insertion is: its steady ramp force over its isometric
-  // force at the same length is fv of its fiber rate. Lengthening faster than the eccentric
-  // plateau's rate (0.6 l_opt/s here) has no steady state in 1D (the unit's inverse of fv stops
-  // there and its tendon takes the rest), so only +0.5 lengthens.
+  // The classical unit, moved as the 3D insertion is. Lengthening faster than the eccentric
+  // plateau's rate (0.6 l_opt/s here) has no steady state in 1D, so only +0.5 lengthens.
   const SimulatorConfig c = moving_config();
   HillMuscleTendonParams p;
   p.hill = c.hill;
   for (double speed_lopt : {-2.0, -1.0, -0.5, 0.5}) {
-    const double speed = speed_lopt * kOptimalLength, h = c.step;
-    constexpr double kRampTime = 0.1;  // s
-    const double end = std::min(0.0, 0.5 * speed * kRampTime), start = end - speed * kRampTime;
-    HillMuscleTendon ramped(p), held(p);
-    const double rest = ramped.length();
-    ramped.set_length(rest + start);
-    held.set_length(rest + end);
-    for (int k = 0; k < 2000; ++k) ramped.step(1.0, h), held.step(1.0, h);  // settled
-    for (int k = 1; k <= static_cast<int>(std::lround(kRampTime / h)); ++k) {
-      ramped.set_length(rest + start + speed * k * h);
-      ramped.step(1.0, h);
-    }
-    const double ratio = ramped.force() / held.force();
-    const double curve = force_velocity(c.hill, ramped.fiber_rate(1.0));
+    const ForceVelocityPoint r = force_velocity_ramp_1d(p, c.step, speed_lopt);
     std::printf("1D ramp %+.1f l_opt/s: fibers %+.3f l_opt/s, ratio %.4f, fv %.4f\n", speed_lopt,
-                ramped.fiber_rate(1.0), ratio, curve);
+                r.fiber_rate, r.force_ratio, r.curve);
+    EXPECT_NEAR(r.mtu_speed, speed_lopt * p.optimal_length, 1e-9);
     // The unit did move: its fibers take most of its speed (0.91-0.95 of it), not none.
-    EXPECT_NEAR(ramped.fiber_rate(1.0), speed_lopt, 0.1 * std::abs(speed_lopt));
-    EXPECT_NEAR(ratio, curve, 0.05 * curve) << speed_lopt << " l_opt/s";
+    EXPECT_NEAR(r.fiber_rate, speed_lopt, 0.1 * std::abs(speed_lopt));
+    EXPECT_NEAR(r.force_ratio, r.curve, 0.05 * r.curve) << speed_lopt << " l_opt/s";
   }
 }
 
