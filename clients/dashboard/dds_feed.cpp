@@ -36,6 +36,10 @@ std::string status_json(uint32_t id, const msgs::ServerStatus& st) {
   append_u64(s, "stream_restarts", st.stream_restarts);
   append_u64(s, "frames_lost", st.frames_lost);
   append_u64(s, "simulation_resets", st.simulation_resets);
+  append_u64(s, "motion_frames_accepted", st.motion_frames_accepted);
+  append_u64(s, "motion_holds", st.motion_holds);
+  append_key(s, "motion_stale");
+  s += st.motion_stale ? "true" : "false";
   append_double(s, "step_compute_us_max", st.step_compute_us_max);
   append_double(s, "mvc", st.mvc);
   append_key(s, "last_error");
@@ -169,6 +173,7 @@ bool DdsFeed::take_all() {
       p.activation = s.activation;
       p.force_n = s.force_n;
       p.ce_strain = s.ce_strain_mean;
+      p.mtu_length_m = s.mtu_length_m;
       p.published_ns = info.source_timestamp;
       hub_.push_state(x.id, p);
       any = true;

@@ -124,6 +124,7 @@ std::string Hub::states_json(const Feed& f, uint32_t id, uint64_t from, uint64_t
   column("a", [](const StatePoint& p) { return p.activation; });
   column("f", [](const StatePoint& p) { return p.force_n; });
   column("eps", [](const StatePoint& p) { return p.ce_strain; });
+  column("l", [](const StatePoint& p) { return p.mtu_length_m; });
   // The newest state's publication time and the moment the bridge sent it on, for the page's
   // delay figure (same machine, same wall clock).
   s += R"(,"published_ms":)";

@@ -23,6 +23,7 @@ struct StatePoint {
   double activation = 0;     // [0, 1]
   double force_n = 0;        // N, tendon force
   double ce_strain = 0;      // mean contractile strain
+  double mtu_length_m = 0;   // m, muscle-tendon length (moves with driven attachments)
   int64_t published_ns = 0;  // wall clock (ns since the epoch) when the daemon wrote it
 };
 

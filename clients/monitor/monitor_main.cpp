@@ -105,6 +105,15 @@ void render(const std::map<std::string, std::unique_ptr<Watched>>& muscles, bool
                 static_cast<unsigned long long>(w->st.steps));
     if (w->st.frames_lost)
       std::printf("; EMG frames lost %llu", static_cast<unsigned long long>(w->st.frames_lost));
+    // A driven muscle's motion stream: the muscle-tendon length and what the stream did.
+    if (w->st.motion_frames_accepted > 0 || w->st.motion_holds > 0) {
+      if (w->have_state) std::printf("; length %.4f m", w->last.mtu_length_m);
+      std::printf("; motion frames %llu, rejected: %s, steps held %llu%s",
+                  static_cast<unsigned long long>(w->st.motion_frames_accepted),
+                  rejected_detail(w->st.motion_rejected).c_str(),
+                  static_cast<unsigned long long>(w->st.motion_holds),
+                  w->st.motion_stale ? " (motion-stale)" : "");
+    }
     if (!w->last_error.empty()) std::printf("; last error: %s", w->last_error.c_str());
     std::printf("\n");
   }

@@ -229,6 +229,8 @@ async function main() {
   const s2 = await stat();
   const mesh2 = await canvasPixels(page, `${panel} .mesh canvas`);
   const plot2 = await canvasPixels(page, `${panel} .plots canvas`);
+  const plotCount = await page.$$eval(`${panel} .plots .uplot`, (n) => n.length);
+  check(plotCount === 3, `three plots: force, the muscle-tendon length under it, u and a (${plotCount})`);
   check(s2.panels.paper.lastTime > s1.panels.paper.lastTime + 0.5,
     `simulated time on the page advances (${s1.panels.paper.lastTime.toFixed(2)} -> ${s2.panels.paper.lastTime.toFixed(2)} s)`);
   check(s2.panels.paper.lastForce !== s1.panels.paper.lastForce,

@@ -107,7 +107,8 @@ export class Panel {
     this.status = m;
     this.statusAt = performance.now();
     this.facts.textContent = `real time ×${m.real_time_factor.toFixed(2)} · deadline misses ${m.deadline_misses}` +
-      ` · rejected frames ${m.rejected} · steps ${m.steps}`;
+      ` · rejected frames ${m.rejected} · steps ${m.steps}` +
+      (m.motion_stale ? ' · motion-stale: holding the last pose' : '');
     this.errorLine.textContent = m.last_error || '';
   }
 

@@ -1,6 +1,7 @@
 // One muscle's live plots over the last WINDOW_S seconds of simulated time: tendon force with
-// the target band behind it (the trace green inside, red outside), and excitation with
-// activation. The history is a set of plain columns trimmed from the front.
+// the target band behind it (the trace green inside, red outside), the muscle-tendon length
+// under it (flat unless an attachment is driven), and excitation with activation. The history
+// is a set of plain columns trimmed from the front.
 
 import uPlot from 'uplot';
 
@@ -8,7 +9,7 @@ export const WINDOW_S = 10;
 
 export class History {
   constructor() { this.clear(); }
-  clear() { this.t = []; this.u = []; this.a = []; this.f = []; }
+  clear() { this.t = []; this.u = []; this.a = []; this.f = []; this.l = []; }
   // Appends a "states" message's columns; a time going back means a new run: start over.
   append(m) {
     if (m.t.length === 0) return;
@@ -18,11 +19,12 @@ export class History {
     else while (from < m.t.length && m.t[from] <= last) ++from;  // already have these
     for (let i = from; i < m.t.length; ++i) {
       this.t.push(m.t[i]); this.u.push(m.u[i]); this.a.push(m.a[i]); this.f.push(m.f[i]);
+      this.l.push(1000 * m.l[i]);  // mm
     }
     const cut = this.t[this.t.length - 1] - WINDOW_S;
     let k = 0;
     while (k < this.t.length && this.t[k] < cut) ++k;
-    if (k > 0) for (const c of [this.t, this.u, this.a, this.f]) c.splice(0, k);
+    if (k > 0) for (const c of [this.t, this.u, this.a, this.f, this.l]) c.splice(0, k);
   }
 }
 
@@ -75,6 +77,17 @@ export class Plots {
       hooks: { drawClear: [drawBand] },
       legend: { show: false },
     }, [[], []], container);
+    this.length = new uPlot({
+      width, height: 110,
+      scales: { x: { time: false, range: xRange }, y: { range: (u, min, max) => {
+        // At least 1 mm tall, so an isometric muscle's flat length stays a flat line.
+        const mid = 0.5 * (min + max), half = Math.max(0.5, 0.55 * (max - min));
+        return [mid - half, mid + half];
+      } } },
+      axes: [{ ...AXIS }, { ...AXIS, label: 'MTU length (mm)', size: 60 }],
+      series: [{ label: 't (s)' }, { label: 'length (mm)', stroke: '#b48cff', width: 2, points: { show: false } }],
+      legend: { show: false },
+    }, [[], []], container);
     this.activation = new uPlot({
       width, height: 150,
       scales: { x: { time: false, range: xRange }, y: { range: [0, 1] } },
@@ -88,11 +101,13 @@ export class Plots {
 
   update(h) {
     this.force.setData([h.t, h.f]);
+    this.length.setData([h.t, h.l]);
     this.activation.setData([h.t, h.u, h.a]);
   }
 
   resize(width) {
     this.force.setSize({ width, height: 230 });
+    this.length.setSize({ width, height: 110 });
     this.activation.setSize({ width, height: 150 });
   }
 }
