@@ -158,13 +158,24 @@ int run_recording(const ReplayOptions& o) {
 
 // The motion file's samples as MotionFrame_s, one per frame, from the last sample at or before
 // the EMG's first (the daemon's muscle starts at rest at it, as offline at the file's first).
+// Looping, the samples of one EMG pass repeat with times continuing, as the EMG's do.
 class MotionPublisher {
  public:
-  MotionPublisher(const ReplayOptions& o, const msgs::Participant& participant, double emg_start_s)
+  /// `loop_span_s`: the EMG's span when it loops (s), else 0.
+  MotionPublisher(const ReplayOptions& o, const msgs::Participant& participant, double emg_start_s,
+                  double loop_span_s)
       : file_(io::read_motion(o.motion, o.motion_column)),
         writer_(participant, msgs::motion_topic(o.muscle), msgs::QosProfile::kEmg) {
-    while (next_ + 1 < file_.time_s.size() && file_.time_s[next_ + 1] <= emg_start_s) ++next_;
-    first_ = next_;
+    while (first_ + 1 < file_.time_s.size() && file_.time_s[first_ + 1] <= emg_start_s) ++first_;
+    next_ = first_;
+    if (loop_span_s > 0) {
+      per_pass_ = static_cast<size_t>(std::llround(loop_span_s * file_.sample_rate_hz()));
+      if (first_ + per_pass_ > file_.value.size())
+        throw std::invalid_argument(o.motion +
+                                    ": --loop needs the motion to cover the replayed "
+                                    "EMG's span (" +
+                                    std::to_string(loop_span_s) + " s)");
+    }
   }
   const msgs::Writer<msgs::MotionFrame>& writer() const { return writer_; }
 
@@ -175,13 +186,18 @@ class MotionPublisher {
     constexpr double kSameTime = 1e-9;  // s: rounding of the file's times, far below a sample
     long failed = 0;
     const double rate = file_.sample_rate_hz();
-    while (next_ < file_.value.size() && file_.time_s[next_] <= until_s + kSameTime) {
-      wait(file_.time_s[next_]);
-      float value = file_.wire_value(next_);
+    // On the file's uniform grid, continuing past its end when looping: the daemon times
+    // samples by count and rate, as offline.
+    const auto time_of = [&](size_t g) {
+      return file_.time_s.front() + static_cast<double>(g) / rate;
+    };
+    while ((per_pass_ > 0 || next_ < file_.value.size()) && time_of(next_) <= until_s + kSameTime) {
+      wait(time_of(next_));
+      const size_t sample = per_pass_ > 0 ? first_ + (next_ - first_) % per_pass_ : next_;
+      float value = file_.wire_value(sample);
       msgs::MotionFrame f{};
       f.seq = seq_++;
-      // On the file's uniform grid: the daemon times samples by count and rate, as offline.
-      f.t0_ns = std::llround((file_.time_s.front() + static_cast<double>(next_) / rate) * 1e9);
+      f.t0_ns = std::llround(time_of(next_) * 1e9);
       f.sample_rate_hz = rate;
       msgs::borrow(f.values, &value, 1);
       if (!writer_.write(f)) ++failed;
@@ -194,7 +210,9 @@ class MotionPublisher {
  private:
   io::MotionRecording file_;
   msgs::Writer<msgs::MotionFrame> writer_;
-  size_t next_ = 0, first_ = 0;
+  size_t first_ = 0;     // the file's sample the replay starts at
+  size_t next_ = 0;      // the next sample on the grid (past the file's end when looping)
+  size_t per_pass_ = 0;  // samples of one EMG pass when looping, else 0
   uint64_t seq_ = 0;
 };
 
@@ -203,10 +221,6 @@ int run(const ReplayOptions& o) {
     throw std::invalid_argument(
         "--motion needs --muscle, the <muscle> of rt/myofem/<muscle>/motion (accepted 1..64 of "
         "A-Z a-z 0-9 _ -)");
-  if (!o.motion.empty() && o.loop)
-    throw std::invalid_argument(
-        "--motion with --loop: not accepted (the motion would jump back to its start at each "
-        "pass)");
   if (std::filesystem::path(o.emg).extension() == ".db") {
     if (!o.motion.empty())
       throw std::invalid_argument(
@@ -247,8 +261,9 @@ int run(const ReplayOptions& o) {
   info_writer.write(info);
   std::unique_ptr<MotionPublisher> motion;
   if (!o.motion.empty())
-    motion = std::make_unique<MotionPublisher>(o, participant,
-                                               rec.start_time_s + static_cast<double>(first) / fs);
+    motion = std::make_unique<MotionPublisher>(
+        o, participant, rec.start_time_s + static_cast<double>(first) / fs,
+        o.loop ? static_cast<double>(last - first) / fs : 0.0);
 
   // Frames written before a reader matched would be lost: wait for one (on each topic).
   const int64_t wait_until = monotonic_ns() + static_cast<int64_t>(o.wait_s * 1e9);
@@ -281,7 +296,9 @@ int run(const ReplayOptions& o) {
         // The motion samples up to this frame's end, each due at its own time: all are out
         // before the frame, which is due at its end.
         const double t_begin = rec.start_time_s + static_cast<double>(first) / fs;
-        failed += motion->publish_until(t_file + static_cast<double>(n) / fs, [&](double t) {
+        const double t_end =
+            t_file + static_cast<double>(pass) * span_s + static_cast<double>(n) / fs;
+        failed += motion->publish_until(t_end, [&](double t) {
           if (o.speed > 0 && t > t_begin)
             sleep_until_ns(t_start + std::llround((t - t_begin) / o.speed * 1e9));
         });

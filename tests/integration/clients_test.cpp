@@ -205,7 +205,7 @@ TEST(Clients, ADrivenRunRecordsAndExportsItsMotionAndTheMuscleTendonLength) {
   std::this_thread::sleep_for(1s);
   ASSERT_EQ(rec.signal_and_wait(SIGTERM, 5s), 0) << slurp(dir + "/record.log");
   EXPECT_EQ(sqlite(db, "SELECT COUNT(*), MIN(seq), MAX(seq) FROM motion_frame;", dir), "101|0|100");
-  // The length moved with the motion: 1 s of the cycle's +-4 mm sine at 0.25 Hz rises ~4 mm.
+  // The length moved with the motion: 1 s of the cycle's +-4 mm sine at 0.2 Hz rises 3.8 mm.
   const std::string range = sqlite(
       db, "SELECT ROUND(1000 * (MAX(mtu_length_m) - MIN(mtu_length_m))) FROM muscle_state;", dir);
   EXPECT_EQ(range, "4.0") << range;

@@ -472,7 +472,7 @@ TEST(Daemon, ANearlyIncompressibleMuscleLiveGivesItsOfflineStatesExactly) {
 }
 
 TEST(Daemon, ADrivenMuscleLiveWithItsMotionStreamGivesItsOfflineStatesExactly) {
-  // The paper muscle's insertion driven by the bundled length cycle (+-4 mm at 0.25 Hz), the
+  // The paper muscle's insertion driven by the bundled length cycle (+-4 mm at 0.2 Hz), the
   // motion replayed on rt/myofem/m/motion beside the EMG, at 5 ms steps. The factor's refresh
   // lag is the other 5 ms live tests' 0.15 s: 0.06 s is 12 steps there, which a step loop
   // catching up on two frames runs in less than the 20 ms factorisation on a shared core (it
