@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -108,7 +109,33 @@ std::vector<RecordedFrame> read_recorded_frames(const std::string& path, std::st
   return frames;
 }
 
-// A myofem recording: its frames exactly as recorded (seq, t0, samples), paced by their times.
+// The motion frames of a myofem recording (schema 3), every muscle's, in time order.
+struct RecordedMotion {
+  std::string topic;
+  uint64_t seq;
+  int64_t t0_ns;
+  double fs;
+  std::vector<float> values;
+};
+std::vector<RecordedMotion> read_recorded_motion(const std::string& path) {
+  Database db(path, false);
+  std::vector<RecordedMotion> frames;
+  Statement has(db, "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'motion_frame'");
+  if (!has.next()) return frames;  // a recording before schema 3
+  Statement q(db,
+              "SELECT t.name, f.seq, f.t0_ns, f.sample_rate_hz, f.samples FROM motion_frame f "
+              "JOIN topic t ON t.id = f.topic_id ORDER BY f.t0_ns, f.seq");
+  while (q.next()) {
+    RecordedMotion m{q.text(0), static_cast<uint64_t>(q.integer(1)), q.integer(2), q.real(3),
+                     std::vector<float>(q.bytes(4) / 4)};
+    std::memcpy(m.values.data(), q.blob(4), m.values.size() * 4);
+    frames.push_back(std::move(m));
+  }
+  return frames;
+}
+
+// A myofem recording: its frames exactly as recorded (seq, t0, samples), paced by their times;
+// its motion frames too, on their own topics, each before the EMG frame that ends after it.
 int run_recording(const ReplayOptions& o) {
   if (!o.channels.empty())
     throw std::invalid_argument(
@@ -116,17 +143,47 @@ int run_recording(const ReplayOptions& o) {
         "frames are replayed whole");
   std::string from = o.from;
   const std::vector<RecordedFrame> frames = read_recorded_frames(o.emg, &from);
+  const std::vector<RecordedMotion> motion = read_recorded_motion(o.emg);
   msgs::Participant participant(resolve_domain(o.domain));
   msgs::Writer<msgs::EmgFrame> writer(participant, msgs::emg_topic(o.stream),
                                       msgs::QosProfile::kEmg);
+  std::map<std::string, msgs::Writer<msgs::MotionFrame>> motion_writers;
+  for (const RecordedMotion& m : motion)
+    if (!motion_writers.count(m.topic))
+      motion_writers.emplace(
+          m.topic, msgs::Writer<msgs::MotionFrame>(participant, m.topic, msgs::QosProfile::kEmg));
+  size_t next_motion = 0;
+  long motion_sent = 0;
   const int64_t wait_until = monotonic_ns() + static_cast<int64_t>(o.wait_s * 1e9);
-  while (writer.matched_readers() == 0 && monotonic_ns() < wait_until)
-    sleep_until_ns(monotonic_ns() + 10'000'000);
+  const auto unmatched = [&] {
+    bool any = writer.matched_readers() == 0;
+    for (const auto& [topic, w] : motion_writers) any |= w.matched_readers() == 0;
+    return any;
+  };
+  while (unmatched() && monotonic_ns() < wait_until) sleep_until_ns(monotonic_ns() + 10'000'000);
   const int64_t t_first = frames.front().t0_ns;
   const int64_t start = monotonic_ns();
   std::vector<double> lateness_us;
   long sent = 0, failed = 0;
   for (const RecordedFrame& r : frames) {
+    const int64_t end_ns =
+        r.t0_ns + std::llround(static_cast<double>(r.samples.size() / r.channels) / r.fs * 1e9);
+    // The motion samples up to this frame's end, each when its last sample was taken.
+    for (; next_motion < motion.size() && motion[next_motion].t0_ns <= end_ns; ++next_motion) {
+      const RecordedMotion& m = motion[next_motion];
+      if (o.speed > 0 && m.t0_ns > t_first) {
+        const double last_s = static_cast<double>(m.t0_ns - t_first) * 1e-9 +
+                              static_cast<double>(m.values.size() - 1) / m.fs;
+        sleep_until_ns(start + std::llround(last_s / o.speed * 1e9));
+      }
+      msgs::MotionFrame f{};
+      f.seq = m.seq;
+      f.t0_ns = m.t0_ns;
+      f.sample_rate_hz = m.fs;
+      msgs::borrow(f.values, const_cast<float*>(m.values.data()), m.values.size());
+      if (!motion_writers.at(m.topic).write(f)) ++failed;
+      ++motion_sent;
+    }
     if (o.speed > 0) {
       const double end_s = static_cast<double>(r.t0_ns - t_first) * 1e-9 +
                            static_cast<double>(r.samples.size() / r.channels) / r.fs;
@@ -149,6 +206,7 @@ int run_recording(const ReplayOptions& o) {
       "replayed %ld recorded frames of rt/myofem/emg/%s from %s as rt/myofem/emg/%s in %.3f s",
       sent, from.c_str(), o.emg.c_str(), o.stream.c_str(),
       static_cast<double>(monotonic_ns() - start) * 1e-9);
+  if (motion_sent > 0) std::printf(", and %ld recorded motion frames", motion_sent);
   if (!lateness_us.empty())
     std::printf("; pacing lateness p50 %.0f us, p99 %.0f us", percentile(lateness_us, 0.5),
                 percentile(lateness_us, 0.99));

@@ -69,10 +69,10 @@ struct StreamCounters {
 };
 
 /// Counters shared between the threads (relaxed atomics), each with one writer thread:
-/// reception (emg, motion), step loop (steps, misses, resets, refreshes, motion holds, sim time,
-/// mode, mvc, state_queue_full), publisher (publish_errors). step_us_max is raised by the step
-/// loop by compare-exchange and taken by the publisher's exchange, so neither loses the other's
-/// update.
+/// reception (emg, motion), step loop (steps, misses, resets, refreshes, motion holds and
+/// stale, sim time, mode, mvc, state_queue_full), publisher (publish_errors). step_us_max is
+/// raised by the step loop by compare-exchange and taken by the publisher's exchange, so
+/// neither loses the other's update.
 struct HostCounters {
   StreamCounters emg, motion;
   std::atomic<uint64_t> steps{0}, deadline_misses{0};

@@ -237,19 +237,34 @@ TEST(Clients, ReplayOfARecordingReproducesItsFrames) {
   const std::string dir = make_temp_dir("replay_recording");
   const std::string first = dir + "/first.db", second = dir + "/second.db";
   {
-    Process rec(with({program("MYOFEM_RECORD"), "--out", first, "--emg", "a"}, domain_args(25)),
+    Process rec(with({program("MYOFEM_RECORD"), "--out", first, "--emg", "a", "--muscle", "leg"},
+                     domain_args(25)),
                 dir + "/record1.log");
     auto p = msgs::Participant({25, loopback_config()});
     EmgSource emg(p, "a", 2000, 2);
-    ASSERT_TRUE(eventually([&] { return emg.writer.matched_readers() > 0; }, 10s));
-    // With a gap in seq and time, as a lossy link would leave it.
-    for (int k = 0; k < 30; ++k)
-      if (k != 12) emg.send(1000 + k, 5'000'000'000 + int64_t(k) * 10'000'000, test_frame(k));
+    msgs::Writer<msgs::MotionFrame> motion(p, msgs::motion_topic("leg"), msgs::QosProfile::kEmg);
+    ASSERT_TRUE(eventually(
+        [&] { return emg.writer.matched_readers() > 0 && motion.matched_readers() > 0; }, 10s));
+    // With a gap in seq and time, as a lossy link would leave it; a motion sample (100 Hz)
+    // before each frame.
+    for (int k = 0; k < 30; ++k) {
+      const int64_t t0 = 5'000'000'000 + int64_t(k) * 10'000'000;
+      float length = 0.2f + 0.001f * static_cast<float>(k);
+      msgs::MotionFrame f{};
+      f.seq = static_cast<uint64_t>(k);
+      f.t0_ns = t0;
+      f.sample_rate_hz = 100;
+      msgs::borrow(f.values, &length, 1);
+      ASSERT_TRUE(motion.write(f));
+      if (k != 12) emg.send(1000 + k, t0, test_frame(k));
+    }
     ASSERT_TRUE(emg.writer.wait_for_acks(5'000'000'000));
+    ASSERT_TRUE(motion.wait_for_acks(5'000'000'000));
     std::this_thread::sleep_for(600ms);
     ASSERT_EQ(rec.signal_and_wait(SIGTERM, 5s), 0);
   }
-  Process rec2(with({program("MYOFEM_RECORD"), "--out", second, "--emg", "b"}, domain_args(25)),
+  Process rec2(with({program("MYOFEM_RECORD"), "--out", second, "--emg", "b", "--muscle", "leg"},
+                    domain_args(25)),
                dir + "/record2.log");
   std::string out;
   ASSERT_EQ(
@@ -265,6 +280,13 @@ TEST(Clients, ReplayOfARecordingReproducesItsFrames) {
   const std::string a = sqlite(first, q, dir), b = sqlite(second, q, dir);
   EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 28);  // 29 frames
   EXPECT_EQ(a, b);
+  // The motion frames too, on their own topic.
+  const std::string m =
+      "SELECT seq, t0_ns, sample_rate_hz, hex(samples) FROM motion_frame ORDER BY seq;";
+  const std::string ma = sqlite(first, m, dir), mb = sqlite(second, m, dir);
+  EXPECT_EQ(std::count(ma.begin(), ma.end(), '\n'), 29);  // 30 frames
+  EXPECT_EQ(ma, mb);
+  EXPECT_NE(out.find("and 30 recorded motion frames"), std::string::npos) << out;
 }
 
 TEST(Clients, RecordingSurvivesKillNineWithAllButTheLastCommit) {

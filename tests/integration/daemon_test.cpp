@@ -181,6 +181,16 @@ TEST(Daemon, LateViewerGetsTopologyAndTheNextMeshFrameWithin200ms) {
   EXPECT_GT(moved, 1e-6);  // m
 }
 
+// A status's rejections by reason, as one line (a failure shows them all).
+std::string counts_of(const msgs::RejectCounts& r) {
+  std::ostringstream s;
+  s << "non_finite " << r.non_finite << ", channel_count " << r.channel_count << ", sample_rate "
+    << r.sample_rate << ", too_large " << r.too_large << ", empty " << r.empty << ", seq "
+    << r.seq_not_increasing << ", time " << r.time_not_increasing << ", queue_full " << r.queue_full
+    << ", out_of_range " << r.out_of_range;
+  return s.str();
+}
+
 TEST(Daemon, BadFramesAreCountedByReasonAndNeverStopTheMuscle) {
   Daemon d("bad", 13, {{"arm", "s1", ""}});
   auto p = participant(13);
@@ -245,16 +255,9 @@ TEST(Daemon, BadFramesAreCountedByReasonAndNeverStopTheMuscle) {
       << " seq " << peer.status.rejected.time_not_increasing << " time; " << peer.status.gaps_filled
       << " gaps, " << peer.status.stream_restarts << " restarts\n"
       << read_file(d.log);
-  const msgs::RejectCounts& r = peer.status.rejected;
-  EXPECT_EQ(r.non_finite, 2u);
-  EXPECT_EQ(r.channel_count, 2u);
-  EXPECT_EQ(r.sample_rate, 1u);
-  EXPECT_EQ(r.too_large, 1u);
-  EXPECT_EQ(r.empty, 1u);
-  EXPECT_EQ(r.seq_not_increasing, 1u);
-  EXPECT_EQ(r.time_not_increasing, 1u);
-  EXPECT_EQ(r.queue_full, 0u);
-  EXPECT_EQ(r.out_of_range, 1u);
+  EXPECT_EQ(counts_of(peer.status.rejected),
+            "non_finite 2, channel_count 2, sample_rate 1, too_large 1, empty 1, seq 1, time 1, "
+            "queue_full 0, out_of_range 1");
   EXPECT_EQ(peer.status.gaps_filled, 1u);
   EXPECT_EQ(peer.status.samples_filled, 20u);
   EXPECT_EQ(peer.status.stream_restarts, 1u);
@@ -543,14 +546,9 @@ TEST(Daemon, BadMotionFramesAreCountedByReasonAndASilentMotionIsHeldAndSaidStale
       3s))
       << peer.status.motion_frames_accepted << "\n"
       << read_file(d.log);
-  const msgs::RejectCounts& r = peer.status.motion_rejected;
-  EXPECT_EQ(r.non_finite, 1u);
-  EXPECT_EQ(r.out_of_range, 1u);
-  EXPECT_EQ(r.sample_rate, 1u);
-  EXPECT_EQ(r.too_large, 1u);
-  EXPECT_EQ(r.empty, 1u);
-  EXPECT_EQ(r.seq_not_increasing, 1u);
-  EXPECT_EQ(r.time_not_increasing, 1u);
+  EXPECT_EQ(counts_of(peer.status.motion_rejected),
+            "non_finite 1, channel_count 0, sample_rate 1, too_large 1, empty 1, seq 1, time 1, "
+            "queue_full 0, out_of_range 1");
   EXPECT_EQ(msgs::rejected_total(peer.status.rejected), 0u) << "the EMG's own counts apart";
   EXPECT_FALSE(peer.status.motion_stale);
   EXPECT_EQ(peer.status.motion_holds, 0u);
