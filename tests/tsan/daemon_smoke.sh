@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The daemon's threads under ThreadSanitizer, for real: a TSan-built myofemd (reception, step
 # loop, publisher and refresh threads per muscle) and a TSan-built myofem-record, driven by the
-# bundled recording from the Release myofem-replay over loopback DDS. Passes when both exit
-# cleanly with no TSan report and the recording holds the muscle's states. TSan makes a step
+# bundled recording and length cycle from the Release myofem-replay over loopback DDS (the
+# paper muscle with its insertion driven, config/myofemd-driven.yaml: the EMG and the motion
+# queues both cross threads). Passes when both exit cleanly with no TSan report and the
+# recording holds the muscle's states and motion frames. TSan makes a step
 # ~10x slower, so the daemon falls behind real time and skips steps (counted, as designed):
 # what is checked here is the threads' synchronisation, not the timing.
 #
@@ -16,7 +18,7 @@ trap 'kill $(jobs -p) 2>/dev/null || true; rm -rf "$work"' EXIT
 export TSAN_OPTIONS="halt_on_error=0 exitcode=66 report_signal_unsafe=0 \
 suppressions=$root/tests/tsan/suppressions.txt log_path=$work/tsan"
 
-"$tsan/server/myofemd/myofemd" run --config "$root/config/myofemd.yaml" --domain-id "$domain" \
+"$tsan/server/myofemd/myofemd" run --config "$root/config/myofemd-driven.yaml" --domain-id "$domain" \
   --log-level warn &
 daemon=$!
 "$tsan/clients/myofem-record" --domain-id "$domain" --out "$work/run.db" --muscle paper \
@@ -24,7 +26,8 @@ daemon=$!
 recorder=$!
 sleep 2
 "$release/clients/myofem-replay" --domain-id "$domain" --emg "$root/data/emg/sample_emg.csv" \
-  --stream emg0 --duration "$seconds" --wait 10 >/dev/null
+  --stream emg0 --duration "$seconds" --wait 10 \
+  --motion "$root/data/motion/sample_mtu_length.csv" --muscle paper >/dev/null
 wait "$recorder" || { echo "tsan: myofem-record exited $?"; cat "$work"/tsan* 2>/dev/null; exit 1; }
 kill -TERM "$daemon"
 status=0
@@ -36,5 +39,6 @@ if ls "$work"/tsan* >/dev/null 2>&1; then
 fi
 [ "$status" -eq 0 ] || { echo "tsan: myofemd exited $status"; exit 1; }
 states=$(sqlite3 "$work/run.db" "select count(*) from muscle_state;")
-echo "tsan: no reports; the recording holds $states states"
-[ "$states" -gt 0 ]
+motion=$(sqlite3 "$work/run.db" "select count(*) from motion_frame;")
+echo "tsan: no reports; the recording holds $states states and $motion motion frames"
+[ "$states" -gt 0 ] && [ "$motion" -gt 0 ]
