@@ -18,7 +18,7 @@ muscles:
     channel_count: 1
     sample_rate_hz: 2000
     motion_rate_hz: 100             # the length's samples per second
-    # A moving muscle's preconditioner goes stale sooner (2.1 CG iterations a step against
-    # 1.6 held, offline at 1 ms): it runs live at 5 ms steps.
+    # A moving muscle's preconditioner goes stale sooner (2.5 CG iterations a step against
+    # 1.6 held, offline at 1 ms: 845 against 1112 steps/s): it runs live at 5 ms steps.
     step_s: 0.005
     mvc_calibration: ../data/emg/sample_emg.csv

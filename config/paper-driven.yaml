@@ -33,8 +33,12 @@ fem:
   solver: pcg-factor        # pcg-factor | cholmod | pcg-jacobi | pcg-amg
   newton_iterations: 0
   refresh_iterations: 3     # refactor the CG preconditioner when a solve needs more
-  refresh_lag_s: 0.06       # ... and swap the new factor in this much later (the daemon
-                            # factorises it on another core meanwhile; 0: at the next step)
+  refresh_lag_s: 0.15       # ... and swap the new factor in this much later (the daemon
+                            # factorises it on another core meanwhile; 0: at the next step).
+                            # Not the paper's 0.06 s: live this muscle runs at 5 ms steps
+                            # (config/myofemd-driven.yaml), where 0.06 s is 12 steps, which a
+                            # step loop catching up on two frames runs in less than the 20 ms
+                            # factorisation on a shared core (late in 4 of 5 test runs)
   cg_tolerance: 1.0e-4      # relative residual of each step's solve: on the bundled recording
                             # 1.6 CG iterations per step against 2.5 at 1e-6, the tendon force
                             # within 0.15 mN (2e-7 of its 861 N peak) of 1e-6's

@@ -38,7 +38,8 @@ struct ReplayOptions {
   bool loop = false;
   std::vector<std::string> channels;
   double wait_s = 10;
-  std::string from;  // a recording's stream
+  uint32_t readers = 1;  // matched readers to wait for on each topic
+  std::string from;      // a recording's stream
   std::string motion, motion_column, muscle;
   msgs::DomainSettings domain;
 };
@@ -156,8 +157,8 @@ int run_recording(const ReplayOptions& o) {
   long motion_sent = 0;
   const int64_t wait_until = monotonic_ns() + static_cast<int64_t>(o.wait_s * 1e9);
   const auto unmatched = [&] {
-    bool any = writer.matched_readers() == 0;
-    for (const auto& [topic, w] : motion_writers) any |= w.matched_readers() == 0;
+    bool any = writer.matched_readers() < o.readers;
+    for (const auto& [topic, w] : motion_writers) any |= w.matched_readers() < o.readers;
     return any;
   };
   while (unmatched() && monotonic_ns() < wait_until) sleep_until_ns(monotonic_ns() + 10'000'000);
@@ -326,15 +327,18 @@ int run(const ReplayOptions& o) {
   // Frames written before a reader matched would be lost: wait for one (on each topic).
   const int64_t wait_until = monotonic_ns() + static_cast<int64_t>(o.wait_s * 1e9);
   const auto unmatched = [&] {
-    return writer.matched_readers() == 0 || (motion && motion->writer().matched_readers() == 0);
+    return writer.matched_readers() < o.readers ||
+           (motion && motion->writer().matched_readers() < o.readers);
   };
   while (unmatched() && monotonic_ns() < wait_until) sleep_until_ns(monotonic_ns() + 10'000'000);
-  if (writer.matched_readers() == 0)
-    std::cerr << "myofem-replay: no reader on " << writer.topic() << " after " << o.wait_s
-              << " s; publishing anyway\n";
-  if (motion && motion->writer().matched_readers() == 0)
-    std::cerr << "myofem-replay: no reader on " << motion->writer().topic() << " after " << o.wait_s
-              << " s; publishing anyway\n";
+  const auto warn_unmatched = [&](const auto& w) {
+    if (w.matched_readers() < o.readers)
+      std::cerr << "myofem-replay: " << w.matched_readers() << " of " << o.readers
+                << " reader(s) on " << w.topic() << " after " << o.wait_s
+                << " s; publishing anyway\n";
+  };
+  warn_unmatched(writer);
+  if (motion) warn_unmatched(motion->writer());
 
   const size_t nc = chans.size();
   std::vector<float> buf(static_cast<size_t>(o.frame_samples) * nc);
@@ -426,6 +430,10 @@ int main(int argc, char** argv) {
   app.add_option("--motion-column", o.motion_column,
                  "The motion file's column (default: its only one after time)");
   app.add_option("--muscle", o.muscle, "The <muscle> the motion drives");
+  app.add_option("--readers", o.readers,
+                 "Readers to wait for on each topic (e.g. 2: a daemon and a recorder)")
+      ->capture_default_str()
+      ->check(CLI::Range(1u, 1000u));
   app.add_option("--wait", o.wait_s, "Seconds to wait for a reader before publishing")
       ->capture_default_str();
   myofem::clients::add_domain_options(app, &o.domain);

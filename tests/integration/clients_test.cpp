@@ -196,7 +196,8 @@ TEST(Clients, ADrivenRunRecordsAndExportsItsMotionAndTheMuscleTendonLength) {
   std::string out;
   ASSERT_EQ(run_program(with({program("MYOFEM_REPLAY"), "--emg",
                               std::string(MYOFEM_SOURCE_DIR) + "/data/emg/sample_emg.csv",
-                              "--duration", "1", "--motion", motion, "--muscle", "leg"},
+                              "--duration", "1", "--motion", motion, "--muscle", "leg", "--readers",
+                              "2"},  // the daemon's and the recorder's
                              domain_args(34)),
                         dir, &out),
             0)

@@ -476,15 +476,12 @@ TEST(Daemon, ANearlyIncompressibleMuscleLiveGivesItsOfflineStatesExactly) {
 
 TEST(Daemon, ADrivenMuscleLiveWithItsMotionStreamGivesItsOfflineStatesExactly) {
   // The paper muscle's insertion driven by the bundled length cycle (+-4 mm at 0.2 Hz), the
-  // motion replayed on rt/myofem/m/motion beside the EMG, at 5 ms steps. The factor's refresh
-  // lag is the other 5 ms live tests' 0.15 s: 0.06 s is 12 steps there, which a step loop
-  // catching up on two frames runs in less than the 20 ms factorisation on a shared core (it
-  // came late in 3 of 4 runs, and the run then leaves offline's, as the daemon says).
+  // motion replayed on rt/myofem/m/motion beside the EMG, at 5 ms steps, as
+  // config/myofemd-driven.yaml runs it live.
   const std::string dir = make_temp_dir("replay_equivalence_driven");
   cut_recording(dir, 3.0);
-  const std::string cfg = edited_config(
-      dir, "paper-driven.yaml",
-      {{"  step_s: 0.001", "  step_s: 0.005"}, {"refresh_lag_s: 0.06", "refresh_lag_s: 0.15"}});
+  const std::string cfg =
+      edited_config(dir, "paper-driven.yaml", {{"  step_s: 0.001", "  step_s: 0.005"}});
   expect_live_equals_offline(dir, 32, cfg, 600,
                              std::string(MYOFEM_SOURCE_DIR) + "/data/motion/sample_mtu_length.csv");
 }
