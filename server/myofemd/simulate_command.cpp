@@ -2,7 +2,8 @@
 // allows, bit-for-bit repeatable. Samples enter the EMG chain rounded to float32, the wire
 // contract's precision (24 bits, more than any EMG converter), and the state is written with
 // 17 significant digits, so a replay of the same file through `myofemd run` gives the same
-// numbers exactly.
+// numbers exactly. A --motion file's values enter as float32 too, pushed to the motion track as
+// the live stream's would be.
 
 #include <unistd.h>
 
