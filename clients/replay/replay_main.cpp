@@ -167,8 +167,8 @@ int run_recording(const ReplayOptions& o) {
   std::vector<double> lateness_us;
   long sent = 0, failed = 0;
   for (const RecordedFrame& r : frames) {
-    const int64_t end_ns =
-        r.t0_ns + std::llround(static_cast<double>(r.samples.size() / r.channels) / r.fs * 1e9);
+    const double frame_s = static_cast<double>(r.samples.size() / r.channels) / r.fs;
+    const int64_t end_ns = r.t0_ns + std::llround(frame_s * 1e9);
     // The motion samples up to this frame's end, each when its last sample was taken.
     for (; next_motion < motion.size() && motion[next_motion].t0_ns <= end_ns; ++next_motion) {
       const RecordedMotion& m = motion[next_motion];
@@ -186,8 +186,7 @@ int run_recording(const ReplayOptions& o) {
       ++motion_sent;
     }
     if (o.speed > 0) {
-      const double end_s = static_cast<double>(r.t0_ns - t_first) * 1e-9 +
-                           static_cast<double>(r.samples.size() / r.channels) / r.fs;
+      const double end_s = static_cast<double>(r.t0_ns - t_first) * 1e-9 + frame_s;
       const int64_t due = start + std::llround(end_s / o.speed * 1e9);
       sleep_until_ns(due);
       lateness_us.push_back(static_cast<double>(monotonic_ns() - due) * 1e-3);

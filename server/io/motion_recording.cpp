@@ -133,10 +133,6 @@ MotionRecording read_motion(const std::string& path, const std::string& column) 
   return rec;
 }
 
-}  // namespace myofem::io
-
-namespace myofem::io {
-
 float MotionRecording::wire_value(size_t i) const {
   return static_cast<float>(in_degrees ? value[i] * (M_PI / 180.0) : value[i]);
 }

@@ -19,12 +19,6 @@ SimulatorConfig live_config(SimulatorConfig c) {
 // Priority of a real-time step thread (SCHED_FIFO, 1..99).
 constexpr int kStepThreadPriority = 80;
 
-bool has_driven_attachment(const MuscleDefinition& m) {
-  for (const Attachment& a : m.attachments)
-    if (a.kind != AttachmentKind::kFixed) return true;
-  return false;
-}
-
 }  // namespace
 
 MuscleHost::MuscleHost(const io::MuscleHostConfig& muscle, const MuscleDefinition& definition,
@@ -38,12 +32,11 @@ MuscleHost::MuscleHost(const io::MuscleHostConfig& muscle, const MuscleDefinitio
       channels_(ChannelSizes{
           .emg_frames = static_cast<size_t>(d.queue_frames),
           .samples_per_frame = static_cast<size_t>(d.max_frame_samples / muscle.channel_count),
-          .motion_frames =
-              has_driven_attachment(definition) ? static_cast<size_t>(d.queue_frames) : 1,
+          .motion_frames = definition.moves() ? static_cast<size_t>(d.queue_frames) : 1,
           .motion_samples_per_frame =
-              has_driven_attachment(definition) ? static_cast<size_t>(d.max_frame_samples) : 1,
+              definition.moves() ? static_cast<size_t>(d.max_frame_samples) : 1,
           .surface_vertices = surface_.node_of_vertex.size()}),
-      reception_(cfg_, d, participant, channels_, has_driven_attachment(definition)),
+      reception_(cfg_, d, participant, channels_, definition.moves()),
       step_loop_(
           sim_, surface_, muscle.run.emg,
           StepLoopSettings{
@@ -51,7 +44,7 @@ MuscleHost::MuscleHost(const io::MuscleHostConfig& muscle, const MuscleDefinitio
               .mesh_every = std::max(1L, std::lround(1.0 / (d.mesh_rate_hz * muscle.run.sim.step))),
               .stale_timeout_ns = std::llround(d.stale_timeout_s * 1e9),
               .max_lag_ns = std::llround(d.max_lag_s * 1e9),
-              .driven = has_driven_attachment(definition),
+              .driven = definition.moves(),
               .motion_wait_ns = std::llround(d.motion_wait_s * 1e9)},
           channels_, refresh_bell),
       publisher_(muscle.name, participant, d.status_rate_hz, channels_) {

@@ -44,7 +44,7 @@ struct SimulateOptions {
 
 // The driven attachments' motion from a file, pushed to the track as a punctual live stream
 // would bring it: each step gets the samples up to its end, as float32 values (the wire's).
-struct MotionFeed {
+struct FileMotion {
   io::MotionRecording file;
   MotionTrack track;
   size_t next = 0;
@@ -58,7 +58,7 @@ struct MotionFeed {
 
 // The motion of `o.motion`, on the recording's clock: it must cover the steps' times. Lengths
 // are taken in m, angles in rad (an OpenSim file's degrees converted).
-std::unique_ptr<MotionFeed> load_motion(const SimulateOptions& o, const MuscleDefinition& muscle,
+std::unique_ptr<FileMotion> load_motion(const SimulateOptions& o, const MuscleDefinition& muscle,
                                         const io::EmgRecording& rec, double step_s) {
   bool turns = false, slides = false;
   for (const Attachment& a : muscle.attachments) {
@@ -72,7 +72,7 @@ std::unique_ptr<MotionFeed> load_motion(const SimulateOptions& o, const MuscleDe
     throw std::runtime_error(o.config +
                              ": driven attachments take one motion, a length or an angle: "
                              "translation and rotation together are not accepted");
-  auto feed = std::make_unique<MotionFeed>();
+  auto feed = std::make_unique<FileMotion>();
   feed->file = io::read_motion(o.motion, o.motion_column);
   const io::MotionRecording& m = feed->file;
   if (slides && m.in_degrees)
@@ -128,7 +128,7 @@ void run_simulate(const SimulateOptions& o) {
   fs::create_directories(o.out);
   const io::LoadedMuscle muscle = io::load_muscle(cfg);
   for (const std::string& w : muscle.warnings) std::cerr << "warning: " << w << "\n";
-  std::unique_ptr<MotionFeed> motion;
+  std::unique_ptr<FileMotion> motion;
   if (!o.motion.empty()) motion = load_motion(o, muscle.definition, rec, cfg.sim.step);
   MuscleSimulator sim(muscle.definition, cfg.sim);
   StepThreads threads(cfg.threads > 0 ? cfg.threads : StepThreads::machine_default());
@@ -157,8 +157,7 @@ void run_simulate(const SimulateOptions& o) {
     while (next_sample < emg.size() &&
            sample_due_before_step_end(static_cast<long>(next_sample), k, fs_emg, h))
       u = chain.step(static_cast<float>(emg[next_sample++]));  // the wire's precision
-    // The step's end on the source clock in ns, as the daemon's stream timeline has it.
-    if (motion) sim.set_motion(motion->change_at(start_ns + std::llround((k + 1) * h * 1e9)));
+    if (motion) sim.set_motion(motion->change_at(step_end_ns(start_ns, k, h)));
     const MuscleOutputs& out = sim.step(u);
     failures += !out.report.ok;
     std::snprintf(

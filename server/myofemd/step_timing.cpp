@@ -41,9 +41,7 @@ bool StepTiming::step_due() const {
   return mode_ == RunMode::kStream && !sample_due_before_step_end(n_, k_, fs_, h_);
 }
 
-int64_t StepTiming::due_source_ns() const {
-  return t0_ns_ + std::llround(static_cast<double>(k_ + 1) * h_ * 1e9);
-}
+int64_t StepTiming::due_source_ns() const { return step_end_ns(t0_ns_, k_, h_); }
 
 StepTiming::StreamStep StepTiming::take_stream_step(int64_t now_ns, size_t frames_queued) {
   StreamStep s;

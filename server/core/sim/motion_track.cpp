@@ -5,8 +5,6 @@
 
 namespace myofem {
 
-void MotionTrack::clear() { *this = MotionTrack(); }
-
 void MotionTrack::begin(int64_t anchor_ns, double rate_hz) {
   begun_ = true;
   anchor_ns_ = anchor_ns;

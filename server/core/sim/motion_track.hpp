@@ -21,8 +21,6 @@ namespace myofem {
 
 class MotionTrack {
  public:
-  /// Forgets the samples and the reference: the next sample pushed is the start (change 0).
-  void clear();
   /// Starts a timeline: the next sample pushed is at `anchor_ns` (source clock), the ones after
   /// it `1 / rate_hz` apart. Keeps the reference. @pre rate_hz > 0.
   void begin(int64_t anchor_ns, double rate_hz);

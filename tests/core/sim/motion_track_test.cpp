@@ -51,10 +51,6 @@ TEST(MotionTrack, HoldsTheLatestSampleWhileTheStreamLagsAndKeepsItsReferenceOnAN
   EXPECT_EQ(track.change_at(1005 * kMs), 0.5);  // still the latest
   track.push(3.0);
   EXPECT_EQ(track.change_at(1005 * kMs), 2.0);  // from the first sample ever, 1.0
-  track.clear();
-  track.begin(0, 100.0);
-  track.push(3.0);
-  EXPECT_EQ(track.change_at(5 * kMs), 0.0);  // cleared: a new reference
 }
 
 TEST(MotionTrack, StepsLongerThanTheSampleIntervalTakeTheirOwnTwoSamples) {
