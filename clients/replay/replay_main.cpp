@@ -236,6 +236,8 @@ class MotionPublisher {
     }
   }
   const msgs::Writer<msgs::MotionFrame>& writer() const { return writer_; }
+  /// Waits until the readers have every sample written (or `timeout_ns` passed).
+  void wait_for_acks(int64_t timeout_ns) { writer_.wait_for_acks(timeout_ns); }
 
   /// Publishes the samples at or before source time `until_s`, each after `wait(its time)`.
   /// @returns the writes that failed.
@@ -337,7 +339,15 @@ int run(const ReplayOptions& o) {
                 << " s; publishing anyway\n";
   };
   warn_unmatched(writer);
-  if (motion) warn_unmatched(motion->writer());
+  if (motion) {
+    warn_unmatched(motion->writer());
+    // The samples at the EMG's start, acknowledged before the first EMG frame: the first sample
+    // of a just-matched writer can reach a reader a heartbeat late, after the EMG frame whose
+    // steps take it (those steps then held, counted as motion holds).
+    constexpr int64_t kFirstSampleAckNs = 2'000'000'000;
+    motion->publish_until(rec.start_time_s + static_cast<double>(first) / fs, [](double) {});
+    motion->wait_for_acks(kFirstSampleAckNs);
+  }
 
   const size_t nc = chans.size();
   std::vector<float> buf(static_cast<size_t>(o.frame_samples) * nc);
