@@ -56,7 +56,9 @@ FiberLayout read_fiber_csv(const std::string& path, double scale) {
         out.force_share.push_back(v[4]);
       }
     } else if (id != count - 1) {
-      fail(line, "fiber " + cell +
+      char number[32];
+      std::snprintf(number, sizeof number, "%.17g", id);
+      fail(line, std::string("fiber ") + number +
                      " out of order: fibers are numbered 0, 1, ... with their "
                      "points together");
     }
@@ -76,14 +78,15 @@ FiberLayout read_fiber_csv(const std::string& path, double scale) {
   return out;
 }
 
-void write_fiber_csv(const std::string& path, const FiberLayout& fibers) {
+void write_fiber_csv(const std::string& path, const FiberLayout& fibers, double scale) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error(path + ": cannot open for writing");
   const bool shares = !fibers.force_share.empty();
   out << (shares ? "fiber,x,y,z,share\n" : "fiber,x,y,z\n");
   char row[160];
   for (size_t f = 0; f < fibers.lines.size(); ++f)
-    for (const Eigen::Vector3d& x : fibers.lines[f]) {
+    for (const Eigen::Vector3d& metres : fibers.lines[f]) {
+      const Eigen::Vector3d x = scale == 1.0 ? metres : Eigen::Vector3d(metres / scale);
       int n = std::snprintf(row, sizeof row, "%zu,%.17g,%.17g,%.17g", f, x[0], x[1], x[2]);
       if (shares) std::snprintf(row + n, sizeof row - n, ",%.17g", fibers.force_share[f]);
       out << row << '\n';

@@ -16,8 +16,11 @@ namespace myofem::io {
 ///   a non-finite coordinate, fibers out of order, a fiber of fewer than 2 points, a share <= 0.
 FiberLayout read_fiber_csv(const std::string& path, double scale = 1.0);
 
-/// Writes `fibers` (m) with 17 significant digits, so that reading them back is exact; the share
-/// column only when the layout has shares. @throws std::runtime_error if it cannot write.
-void write_fiber_csv(const std::string& path, const FiberLayout& fibers);
+/// Writes `fibers` (m) in the mesh file's units, each coordinate divided by `scale` (m per file
+/// unit, the mesh.scale the reader multiplies by), with 17 significant digits: read back with the
+/// same scale they are the same points, exactly at scale 1 and within a rounding (1 ulp)
+/// otherwise. The share column only when the layout has shares.
+/// @throws std::runtime_error if it cannot write.
+void write_fiber_csv(const std::string& path, const FiberLayout& fibers, double scale = 1.0);
 
 }  // namespace myofem::io

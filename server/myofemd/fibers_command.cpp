@@ -55,7 +55,8 @@ void run_fibers(const FibersOptions& o) {
   const fs::path fibers_vtu = fs::path(o.out) / "fibers.vtu";
   const fs::path fibers_csv = fs::path(o.out) / "fibers.csv";
   io::write_vtu_fibers(fibers_vtu.string(), d.fibers);
-  io::write_fiber_csv(fibers_csv.string(), d.fibers);
+  // In the mesh file's units, as fiber.file reads it back (mesh.scale).
+  io::write_fiber_csv(fibers_csv.string(), d.fibers, cfg.muscle.scale);
 
   std::vector<double> length, at_origin, at_insertion;
   for (const auto& line : d.fibers.lines) {

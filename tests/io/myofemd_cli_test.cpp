@@ -335,6 +335,67 @@ TEST(MyofemdCli, FibersWritesTheFibersAndTheirFileReproducesTheRunExactly) {
   EXPECT_EQ(slurp(dir / "built_in" / "state.csv"), slurp(dir / "file" / "state.csv"));
 }
 
+// The fibers' points of a fibers.csv, row by row (the header skipped).
+std::vector<std::vector<double>> fiber_rows(const fs::path& csv) {
+  std::vector<std::vector<double>> rows;
+  std::stringstream s(slurp(csv));
+  std::string line;
+  std::getline(s, line);
+  while (std::getline(s, line)) {
+    std::vector<double> row;
+    std::stringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(MyofemdCli, FibersOfAMillimetreMeshReadBackAsTheyWereTraced) {
+  // The bundled biceps is in mm (mesh.scale 0.001): fibers.csv is in the mesh's units, as
+  // fiber.file reads it (it wrote metres, which read back a thousand times too small).
+  const fs::path dir = fs::temp_directory_path() / "myofemd_cli_fibers_mm";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string text = slurp(std::string(MYOFEM_SOURCE_DIR) + "/config/biceps.yaml");
+  text.replace(text.find("../data/"), 8, std::string(MYOFEM_SOURCE_DIR) + "/data/");
+  std::ofstream(dir / "traced.yaml") << text;
+  text.replace(text.find("  source: laplace"), 17,
+               "  source: file\n  file: " + (dir / "traced" / "fibers.csv").string());
+  std::ofstream(dir / "from_file.yaml") << text;
+  std::string traced, read_back;
+  ASSERT_EQ(run("fibers --config " + (dir / "traced.yaml").string() + " --out " +
+                    (dir / "traced").string(),
+                &traced),
+            0)
+      << traced;
+  ASSERT_EQ(run("fibers --config " + (dir / "from_file.yaml").string() + " --out " +
+                    (dir / "read_back").string(),
+                &read_back),
+            0)
+      << read_back;
+  const auto a = fiber_rows(dir / "traced" / "fibers.csv");
+  const auto b = fiber_rows(dir / "read_back" / "fibers.csv");
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_GT(a.size(), 100u);
+  double worst = 0, largest = 0;
+  for (size_t r = 0; r < a.size(); ++r) {
+    ASSERT_EQ(a[r].size(), b[r].size()) << "row " << r;
+    EXPECT_EQ(a[r][0], b[r][0]) << "row " << r;  // the fiber number
+    for (size_t c = 1; c < 4; ++c) {
+      worst = std::max(worst, std::abs(a[r][c] - b[r][c]));
+      largest = std::max(largest, std::abs(a[r][c]));
+    }
+  }
+  EXPECT_GT(largest, 100.0) << "the file is in the mesh's mm (the biceps is 30 cm long)";
+  EXPECT_LE(worst, 1e-12 * largest) << "a rounding at most";
+  // The same fibers: the same lengths and angles, to the printed digits.
+  const auto from = [](const std::string& t) { return t.substr(t.find("fibers: ")); };
+  EXPECT_EQ(from(traced).substr(0, from(traced).find("seeded")),
+            from(read_back).substr(0, from(read_back).find("wrote")))
+      << traced << "\n"
+      << read_back;
+}
+
 TEST(MyofemdCli, ThePaperMuscleFromItsMeshFileWithLaplaceFibersPullsLikeItsBuiltInFibers) {
   const fs::path dir = fs::temp_directory_path() / "myofemd_cli_laplace";
   fs::remove_all(dir);
