@@ -10,6 +10,9 @@ daemon:
   max_gap_s: 1.0            # gaps up to this are filled with zeros; longer: a new timeline
   max_frame_samples: 4096   # per frame, all channels; larger frames are rejected
   queue_frames: 512         # EMG frames buffered per muscle
+  deterministic: true       # live equals offline: a late preconditioner factor is waited for
+                            # (counted: refresh_waits) and no step is skipped. false: real time,
+                            # nothing waited for, lateness counted (late_refreshes, deadline_misses)
   realtime: false           # true: SCHED_FIFO step threads and mlockall when permitted. Off
                             # by default: on the project's shared 2-core VM it did not lower
                             # the latency tail and locked 530 MB (docs/performance.md, "Real time")

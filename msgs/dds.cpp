@@ -38,6 +38,11 @@ Qos make_qos(QosProfile profile) {
       dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 64);
       dds_qset_durability(q.get(), DDS_DURABILITY_VOLATILE);
       break;
+    case QosProfile::kStateKeepEvery:
+      dds_qset_reliability(q.get(), DDS_RELIABILITY_RELIABLE, block);
+      dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 8192);
+      dds_qset_durability(q.get(), DDS_DURABILITY_VOLATILE);
+      break;
     case QosProfile::kMesh:
       dds_qset_reliability(q.get(), DDS_RELIABILITY_BEST_EFFORT, 0);
       dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 1);

@@ -26,8 +26,12 @@ class DdsError : public std::runtime_error {
 
 /// QoS profiles, named after their use (DESIGN.md's topic table).
 enum class QosProfile {
-  kEmg,          ///< reliable, keep-last 256, volatile: EMG frames
-  kState,        ///< reliable, keep-last 64, volatile: one MuscleState per step
+  kEmg,    ///< reliable, keep-last 256, volatile: EMG frames
+  kState,  ///< reliable, keep-last 64, volatile: one MuscleState per step
+  /// reliable, keep-last 8192, volatile: a state reader that must keep every one (a recorder,
+  /// a test): DDS's own thread fills the history, so a reading thread starved for up to 8 s at
+  /// 1 kHz steps (a busy machine) loses none, where 64 lose every state after the first 64 ms
+  kStateKeepEvery,
   kMesh,         ///< best-effort, keep-last 1, volatile: surface frames (the latest is what counts)
   kLatched,      ///< reliable, keep-last 1, transient-local: topology, status, stream info
   kLatchedMany,  ///< reliable, keep-last 32, transient-local: the muscle list (one per daemon)

@@ -36,6 +36,10 @@ std::string status_json(uint32_t id, const msgs::ServerStatus& st) {
   append_u64(s, "stream_restarts", st.stream_restarts);
   append_u64(s, "frames_lost", st.frames_lost);
   append_u64(s, "simulation_resets", st.simulation_resets);
+  append_u64(s, "late_refreshes", st.late_refreshes);
+  append_u64(s, "refresh_waits", st.refresh_waits);
+  append_key(s, "deterministic");
+  s += st.deterministic ? "true" : "false";
   append_u64(s, "motion_frames_accepted", st.motion_frames_accepted);
   append_u64(s, "motion_holds", st.motion_holds);
   append_key(s, "motion_stale");

@@ -105,6 +105,13 @@ void render(const std::map<std::string, std::unique_ptr<Watched>>& muscles, bool
                 static_cast<unsigned long long>(w->st.steps));
     if (w->st.frames_lost)
       std::printf("; EMG frames lost %llu", static_cast<unsigned long long>(w->st.frames_lost));
+    // Whether live still equals offline: deterministic (factors waited for), or real time with
+    // the late factors that made it leave.
+    if (w->have_status)
+      std::printf(w->st.deterministic ? "; deterministic, %llu refresh waits"
+                                      : "; real time, %llu late refreshes",
+                  static_cast<unsigned long long>(w->st.deterministic ? w->st.refresh_waits
+                                                                      : w->st.late_refreshes));
     // A driven muscle's motion stream: the muscle-tendon length and what the stream did.
     if (w->st.motion_frames_accepted > 0 || w->st.motion_holds > 0) {
       if (w->have_state) std::printf("; length %.4f m", w->last.mtu_length_m);

@@ -124,7 +124,7 @@ class Recorder {
     if (!muscles_.insert(m).second) return;
     Subscription s;
     s.state = std::make_unique<msgs::Reader<msgs::MuscleState>>(participant_, msgs::state_topic(m),
-                                                                msgs::QosProfile::kState);
+                                                                msgs::QosProfile::kStateKeepEvery);
     s.mesh = std::make_unique<msgs::Reader<msgs::SurfaceFrame>>(participant_, msgs::mesh_topic(m),
                                                                 msgs::QosProfile::kMesh);
     s.topology = std::make_unique<msgs::Reader<msgs::SurfaceTopology>>(

@@ -60,10 +60,10 @@ DaemonConfig load_daemon_config(const std::string& path, KeyLog* log) {
       r.fail(kv.first, "unknown section '" + kv.first.as<std::string>() +
                            "' (accepted: daemon, dds, muscles)");
 
-  const YAML::Node d =
-      r.section(root, "daemon", "daemon",
-                {"mesh_rate_hz", "status_rate_hz", "stale_timeout_s", "max_lag_s", "max_gap_s",
-                 "max_frame_samples", "queue_frames", "motion_wait_s", "realtime", "log_level"});
+  const YAML::Node d = r.section(root, "daemon", "daemon",
+                                 {"mesh_rate_hz", "status_rate_hz", "stale_timeout_s", "max_lag_s",
+                                  "max_gap_s", "max_frame_samples", "queue_frames", "motion_wait_s",
+                                  "deterministic", "realtime", "log_level"});
   r.number(d, "mesh_rate_hz", "daemon", &cfg.mesh_rate_hz);
   r.number(d, "status_rate_hz", "daemon", &cfg.status_rate_hz);
   r.number(d, "stale_timeout_s", "daemon", &cfg.stale_timeout_s);
@@ -72,6 +72,7 @@ DaemonConfig load_daemon_config(const std::string& path, KeyLog* log) {
   r.integer(d, "max_frame_samples", "daemon", &cfg.max_frame_samples);
   r.integer(d, "queue_frames", "daemon", &cfg.queue_frames);
   r.number(d, "motion_wait_s", "daemon", &cfg.motion_wait_s);
+  r.boolean(d, "deterministic", "daemon", &cfg.deterministic);
   r.boolean(d, "realtime", "daemon", &cfg.realtime);
   cfg.log_level = r.choice(d, "log_level", "daemon", cfg.log_level,
                            {"trace", "debug", "info", "warn", "error", "off"});

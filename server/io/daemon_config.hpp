@@ -43,6 +43,12 @@ struct DaemonConfig {
   /// A step whose motion sample has not come waits this long for it (the motion stream still
   /// live), then holds the last pose and says motion-stale
   double motion_wait_s = 0.02;
+  /// Live equals offline by construction: a step waits for what it needs (a refreshed factor
+  /// that is late, its motion sample while the motion stream is live) and no stream step is
+  /// skipped; the waits are counted (ServerStatus_.refresh_waits). false: a real-time mode that
+  /// waits for nothing (motion at most motion_wait_s) and reports lateness instead
+  /// (late_refreshes, motion_holds, deadline_misses), the run differing from offline from it.
+  bool deterministic = true;
   /// SCHED_FIFO step threads and locked memory when permitted. Off by default: on a shared VM
   /// it did not lower the latency tail and locked 530 MB (docs/performance.md, "Real time").
   bool realtime = false;

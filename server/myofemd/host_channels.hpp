@@ -76,7 +76,7 @@ struct StreamCounters {
 struct HostCounters {
   StreamCounters emg, motion;
   std::atomic<uint64_t> steps{0}, deadline_misses{0};
-  std::atomic<uint64_t> simulation_resets{0}, refreshes{0}, late_refreshes{0};
+  std::atomic<uint64_t> simulation_resets{0}, refreshes{0}, late_refreshes{0}, refresh_waits{0};
   std::atomic<uint64_t> motion_holds{0};
   std::atomic<bool> motion_stale{false};
   std::atomic<uint64_t> publish_errors{0}, state_queue_full{0};

@@ -10,11 +10,16 @@
 namespace myofem::daemon {
 namespace {
 
-// The live host's simulator: a factor that is late is not waited for (PcgOptions).
-SimulatorConfig live_config(SimulatorConfig c) {
-  c.pcg.refresh_never_waits = true;
+// The live host's simulator: a factor that is late for its swap is waited for (deterministic:
+// live equals offline) or not (real time: counted late), PcgOptions::late_factor.
+SimulatorConfig live_config(SimulatorConfig c, bool deterministic) {
+  c.pcg.late_factor = deterministic ? LateFactor::kWait : LateFactor::kSkip;
   return c;
 }
+
+// Deterministic: a step waits for its motion sample while the motion stream is live (until it
+// comes, or the stream falls silent for stale_timeout_s), never only for motion_wait_s.
+constexpr double kUnboundedMotionWaitS = 3600;
 
 // Priority of a real-time step thread (SCHED_FIFO, 1..99).
 constexpr int kStepThreadPriority = 80;
@@ -27,7 +32,7 @@ MuscleHost::MuscleHost(const io::MuscleHostConfig& muscle, const MuscleDefinitio
     : cfg_(muscle),
       step_threads_(muscle.run.threads > 0 ? muscle.run.threads
                                            : StepThreads::machine_default_beside_one()),
-      sim_(definition, live_config(muscle.run.sim)),
+      sim_(definition, live_config(muscle.run.sim, d.deterministic)),
       surface_(extract_surface(sim_.model().mesh())),
       channels_(ChannelSizes{
           .emg_frames = static_cast<size_t>(d.queue_frames),
@@ -45,9 +50,11 @@ MuscleHost::MuscleHost(const io::MuscleHostConfig& muscle, const MuscleDefinitio
               .stale_timeout_ns = std::llround(d.stale_timeout_s * 1e9),
               .max_lag_ns = std::llround(d.max_lag_s * 1e9),
               .driven = definition.moves(),
-              .motion_wait_ns = std::llround(d.motion_wait_s * 1e9)},
+              .motion_wait_ns =
+                  std::llround((d.deterministic ? kUnboundedMotionWaitS : d.motion_wait_s) * 1e9),
+              .deterministic = d.deterministic},
           channels_, refresh_bell),
-      publisher_(muscle.name, participant, d.status_rate_hz, channels_) {
+      publisher_(muscle.name, participant, d.status_rate_hz, d.deterministic, channels_) {
   channels_.counters.mvc.store(muscle.mvc);
   sim_.set_tasks(step_threads_);
   // The first factorisation happens on the first step, as offline (a warm-up step here would
@@ -76,9 +83,12 @@ void MuscleHost::stop() {
   reception_.wake();
   for (std::thread* t : {&reception_thread_, &step_thread_, &publisher_thread_})
     if (t->joinable()) t->join();
-  spdlog::info("[{}] {} steps on {} thread(s); preconditioner: {} refreshes, {} of them late",
-               cfg_.name, channels_.counters.steps.load(), step_threads_.threads(),
-               channels_.counters.refreshes.load(), channels_.counters.late_refreshes.load());
+  spdlog::info(
+      "[{}] {} steps on {} thread(s); preconditioner: {} refreshes, {} of them late, {} waited "
+      "for",
+      cfg_.name, channels_.counters.steps.load(), step_threads_.threads(),
+      channels_.counters.refreshes.load(), channels_.counters.late_refreshes.load(),
+      channels_.counters.refresh_waits.load());
 }
 
 msgs::HostedMuscle MuscleHost::description() const {

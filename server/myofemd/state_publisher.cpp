@@ -34,10 +34,11 @@ void fill_stream_counts(const StreamCounters& c, uint64_t* accepted, msgs::Rejec
 }  // namespace
 
 StatePublisher::StatePublisher(std::string muscle, const msgs::Participant& participant,
-                               double status_rate_hz, HostChannels& channels)
+                               double status_rate_hz, bool deterministic, HostChannels& channels)
     : name_(std::move(muscle)),
       ch_(channels),
       status_period_ns_(std::llround(1e9 / status_rate_hz)),
+      deterministic_(deterministic),
       state_writer_(participant, msgs::state_topic(name_), msgs::QosProfile::kState),
       mesh_writer_(participant, msgs::mesh_topic(name_), msgs::QosProfile::kMesh),
       topology_writer_(participant, msgs::topology_topic(name_), msgs::QosProfile::kLatched),
@@ -158,6 +159,8 @@ void StatePublisher::publish_status(int64_t period_ns) {
   s.simulation_resets = resets;
   s.preconditioner_refreshes = c.refreshes.load();
   s.late_refreshes = c.late_refreshes.load();
+  s.deterministic = deterministic_;
+  s.refresh_waits = c.refresh_waits.load();
   if (s.late_refreshes > last_late_refreshes_) {
     spdlog::warn(
         "[{}] a refreshed preconditioner came after its step ({} so far): the refresh thread "

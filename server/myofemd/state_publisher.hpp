@@ -13,9 +13,10 @@ namespace myofem::daemon {
 
 class StatePublisher {
  public:
-  /// Creates the writers. @throws msgs::DdsError.
+  /// Creates the writers; `deterministic` is the daemon's mode, which the status reports.
+  /// @throws msgs::DdsError.
   StatePublisher(std::string muscle, const msgs::Participant& participant, double status_rate_hz,
-                 HostChannels& channels);
+                 bool deterministic, HostChannels& channels);
 
   /// Publishes the surface's topology (transient-local: late viewers get it). @throws DdsError.
   void publish_topology(const Surface& surface, const Eigen::Matrix3Xd& rest);
@@ -31,6 +32,7 @@ class StatePublisher {
   std::string name_;
   HostChannels& ch_;
   int64_t status_period_ns_;
+  bool deterministic_;
   msgs::Writer<msgs::MuscleState> state_writer_;
   msgs::Writer<msgs::SurfaceFrame> mesh_writer_;
   msgs::Writer<msgs::SurfaceTopology> topology_writer_;

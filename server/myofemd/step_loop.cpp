@@ -21,7 +21,8 @@ StepLoop::StepLoop(MuscleSimulator& sim, const Surface& surface, const EmgFilter
       strain_map_(std::make_unique<SurfaceStrainMap>(sim.model().mesh(), surface, sim.fibers())),
       ch_(channels),
       refresh_bell_(refresh_bell),
-      timing_(sim.config().step, s.sample_rate_hz, s.stale_timeout_ns, s.max_lag_ns),
+      timing_(sim.config().step, s.sample_rate_hz, s.stale_timeout_ns, s.max_lag_ns,
+              /*skip_behind=*/!s.deterministic),
       mesh_every_(s.mesh_every) {
   if (s.driven) motion_.emplace(ch_.motion, s.stale_timeout_ns, s.motion_wait_ns, s.max_lag_ns);
 }
@@ -80,6 +81,7 @@ void StepLoop::take_step(double u, int64_t arrival_ns, int64_t source_time_ns) {
   const MuscleSimulator::PreconditionerCounts pc = sim_.preconditioner_counts();
   counters.refreshes.store(static_cast<uint64_t>(pc.refreshes), std::memory_order_relaxed);
   counters.late_refreshes.store(static_cast<uint64_t>(pc.late_swaps), std::memory_order_relaxed);
+  counters.refresh_waits.store(static_cast<uint64_t>(pc.waits), std::memory_order_relaxed);
   const int64_t sim_ns = std::llround(o.time * 1e9);
   counters.sim_time_ns.store(sim_ns, std::memory_order_relaxed);
 

@@ -14,12 +14,13 @@ constexpr int64_t kMaxSleepNs = 50'000'000;
 }  // namespace
 
 StepTiming::StepTiming(double step_s, double sample_rate_hz, int64_t stale_timeout_ns,
-                       int64_t max_lag_ns)
+                       int64_t max_lag_ns, bool skip_behind)
     : h_(step_s),
       fs_(sample_rate_hz),
       h_ns_(std::llround(step_s * 1e9)),
       stale_timeout_ns_(stale_timeout_ns),
-      max_lag_ns_(max_lag_ns) {}
+      max_lag_ns_(max_lag_ns),
+      skip_behind_(skip_behind) {}
 
 bool StepTiming::begin_frame(bool restart, int64_t t0_ns, int64_t arrival_ns) {
   last_arrival_ = arrival_ns;
@@ -48,7 +49,7 @@ StepTiming::StreamStep StepTiming::take_stream_step(int64_t now_ns, size_t frame
   s.source_ns = due_source_ns();
   s.arrival_ns = step_arrival_;
   // Behind real time by more than max_lag: skip up to the newest frame, then step on from it.
-  if (!catching_up_ && now_ns - step_arrival_ > max_lag_ns_) catching_up_ = true;
+  if (skip_behind_ && !catching_up_ && now_ns - step_arrival_ > max_lag_ns_) catching_up_ = true;
   if (catching_up_ && frames_queued <= 1) catching_up_ = false;
   s.skip = catching_up_;
   ++k_;

@@ -6,7 +6,8 @@
 //             (sim/emg_step_schedule.hpp, as offline); a frame that restarts, or the first
 //             after waiting or stale, starts a new timeline at its first sample
 //   catch-up  a due step whose data waited more than max_lag is skipped, and so are the next,
-//             until the queue holds at most the newest frame
+//             until the queue holds at most the newest frame (unless skip_behind is off: the
+//             deterministic daemon takes every stream step, however late)
 //   stale     stale_timeout without a frame: the muscle steps on the wall clock every h with
 //             zero excitation; more than max_lag behind, the steps in between are skipped
 //
@@ -21,8 +22,10 @@ namespace myofem::daemon {
 
 class StepTiming {
  public:
-  /// @param step_s h; @param sample_rate_hz the stream's rate.
-  StepTiming(double step_s, double sample_rate_hz, int64_t stale_timeout_ns, int64_t max_lag_ns);
+  /// @param step_s h; @param sample_rate_hz the stream's rate; @param skip_behind whether
+  /// stream steps more than max_lag behind are skipped (catch-up).
+  StepTiming(double step_s, double sample_rate_hz, int64_t stale_timeout_ns, int64_t max_lag_ns,
+             bool skip_behind = true);
 
   RunMode mode() const { return mode_; }
   /// Waiting (after RESET or RESUME) or paused; the next frame starts a new timeline.
@@ -69,6 +72,7 @@ class StepTiming {
   int64_t last_arrival_ = 0;  // of the latest frame taken
   int64_t step_arrival_ = 0;  // of the frame that gave the latest sample
   int64_t wall_next_ = 0;     // kStale: when the next wall-clock step is due
+  bool skip_behind_ = true;
   bool catching_up_ = false;
 };
 

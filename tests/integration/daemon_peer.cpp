@@ -117,7 +117,7 @@ bool eventually(const std::function<bool()>& done, std::chrono::milliseconds tim
 }
 
 MusclePeer::MusclePeer(const msgs::Participant& p, const std::string& m)
-    : state_reader(p, msgs::state_topic(m), msgs::QosProfile::kState),
+    : state_reader(p, msgs::state_topic(m), msgs::QosProfile::kStateKeepEvery),
       mesh_reader(p, msgs::mesh_topic(m), msgs::QosProfile::kMesh),
       topology_reader(p, msgs::topology_topic(m), msgs::QosProfile::kLatched),
       status_reader(p, msgs::status_topic(m), msgs::QosProfile::kLatched),

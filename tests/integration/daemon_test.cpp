@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -394,11 +395,15 @@ void expect_live_equals_offline(const std::string& dir, int domain, const std::s
       << peer.states.size() << "\n"
       << read_file(d.log);
   peer.poll();
+  // The daemon is deterministic (its default): a factor late for its swap is waited for, not
+  // swapped in late, and no step is skipped, however busy the machine. Equality below does not
+  // depend on the refresh thread's timing; the waits it took are only reported.
+  EXPECT_TRUE(peer.status.deterministic);
   EXPECT_EQ(peer.status.deadline_misses, 0u) << "a skipped step makes the runs differ";
-  // The daemon's refresh thread had a core's share for its factorisations: none came late (a
-  // late one is not waited for, and the run leaves offline's from there). So the offline run
-  // comes after the live one, not beside it on the same two cores.
   EXPECT_EQ(peer.status.late_refreshes, 0u) << read_file(d.log);
+  std::cout << "live = offline: " << peer.status.preconditioner_refreshes
+            << " preconditioner refreshes, " << peer.status.refresh_waits
+            << " of them waited for\n";
   if (!motion.empty()) {
     EXPECT_EQ(peer.status.motion_holds, 0u) << "a held motion makes the runs differ";
     EXPECT_FALSE(peer.status.motion_stale);
@@ -696,7 +701,8 @@ TEST(Daemon, ADivergingMuscleIsResetToRestAndReportedAsAFault) {
 TEST(Daemon, FallingBehindRealTimeSkipsStepsAndCountsThem) {
   // 2 s of EMG sent at once is 2 s behind real time at once: past 20 ms of lag the daemon
   // skips ahead rather than run late.
-  Daemon d("lag", 18, {{"arm", "s1", ""}}, "  max_lag_s: 0.02\n");
+  // The real-time mode: the deterministic one (the default) never skips a stream step.
+  Daemon d("lag", 18, {{"arm", "s1", ""}}, "  max_lag_s: 0.02\n  deterministic: false\n");
   auto p = participant(18);
   MusclePeer peer(p, "arm");
   EmgSource emg(p, "s1");

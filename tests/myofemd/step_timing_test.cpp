@@ -59,6 +59,19 @@ TEST(StepTiming, DataOlderThanMaxLagIsSkippedUpToTheNewestFrame) {
   EXPECT_FALSE(t.take_stream_step(30 * kMs, 1).skip);  // 6 ms old: within max_lag
 }
 
+TEST(StepTiming, WithoutSkipBehindEveryLateStreamStepIsTaken) {
+  // daemon.deterministic: a step whose data waited past max_lag is taken all the same (the
+  // run stays the offline run's; the queue, not the clock, bounds how far behind it gets).
+  StepTiming t(kStep, kRate, kStale, kLag, /*skip_behind=*/false);
+  t.begin_frame(false, 0, 0);
+  for (int k = 0; k < 5; ++k) {
+    feed(t, 2, /*arrival=*/0);
+    ASSERT_TRUE(t.step_due());
+    EXPECT_FALSE(t.take_stream_step(/*now_ns=*/1000 * kMs, /*frames_queued=*/5).skip) << k;
+  }
+  EXPECT_EQ(t.step_index(), 5);
+}
+
 TEST(StepTiming, SilenceGoesStaleThenStepsOnTheWallClockSkippingWhatItCannotCatch) {
   StepTiming t = make_timing();
   t.begin_frame(false, 0, /*arrival=*/0);

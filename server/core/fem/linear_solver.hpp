@@ -90,6 +90,18 @@ struct TwoLevelOptions {
   double refresh_growth = 2.0;
 };
 
+/// What a deferred refresh's swap does when its factor is not ready (PcgOptions::late_factor).
+enum class LateFactor {
+  /// The swap gets it: it factorises the snapshot there, inline, unless another thread is at
+  /// it, and then waits for that thread (counted: PcgSolver::waited_swaps). The run is the
+  /// offline run's, bit for bit, whatever the threads' timing (offline, no thread is at it).
+  kWait,
+  /// The step keeps the old factor and swaps the new one in at the first solve after it is
+  /// ready, counting the swap as late (PcgSolver::late_swaps): the step never waits for
+  /// another thread, and the run differs from offline from the late swap on.
+  kSkip,
+};
+
 /// Settings of the iterative solvers.
 struct PcgOptions {
   double tolerance = 1e-6;  ///< stop at ||r|| / ||b|| <= tolerance
@@ -103,11 +115,8 @@ struct PcgOptions {
   /// factorisation ran (another thread: PcgSolver::factorize_pending; else inline at the swap).
   /// A solve that does not converge with the old factor still refactors at once.
   int refresh_lag_solves = 0;
-  /// With refresh_lag_solves > 0: a factor not ready at its swap is not waited for. false (an
-  /// offline runner): the swap factorises it then, inline. true (a real-time host, whose own
-  /// thread factorises): the step keeps the old factor and swaps the new one in at the first
-  /// solve after it is ready, counting the swap as late (the run then differs from offline).
-  bool refresh_never_waits = false;
+  /// With refresh_lag_solves > 0: what the swap does when its factor is not ready.
+  LateFactor late_factor = LateFactor::kWait;
   /// pcg-amg's coarse space.
   TwoLevelOptions amg{};
 };

@@ -213,6 +213,7 @@ bool PcgSolver::factorize_pending() {
   // The target was chosen with the request; it is this thread's until it publishes it.
   const bool ok = factorize_into(refresh_target_, *snapshot_, coarse_refresh_);
   refresh_.store(ok ? kReady : kIdle, std::memory_order_release);
+  refresh_.notify_all();  // a swap waiting for it (LateFactor::kWait)
   return true;
 }
 
@@ -224,7 +225,13 @@ void PcgSolver::swap_in_refresh(SolveReport* report) {
     refresh_.store(kIdle, std::memory_order_release);
     return;
   }
-  if (!options_.refresh_never_waits) factorize_pending();  // inline unless another thread has it
+  if (options_.late_factor == LateFactor::kWait) {
+    factorize_pending();  // inline, unless another thread has it: then wait for that thread
+    if (refresh_.load(std::memory_order_acquire) == kWorking) {
+      ++waited_swaps_;
+      refresh_.wait(kWorking, std::memory_order_acquire);
+    }
+  }
   const int state = refresh_.load(std::memory_order_acquire);
   if (state == kRequested || state == kWorking) {
     if (!swap_late_) ++late_swaps_;

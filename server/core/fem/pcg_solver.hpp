@@ -42,9 +42,9 @@ class PcgSolver final : public LinearSolver {
   /// refresh_iterations, solve() copies the matrix into a snapshot (no allocation) and raises
   /// refresh_pending(); another thread may then call factorize_pending(), which touches only
   /// the snapshot and a spare factor. The L-th solve after the request swaps the fresh factor
-  /// in. If it is not ready then: without refresh_never_waits it is factorised there, inline
-  /// (no other thread is at it: an offline run); with it, the old factor stays and the new one
-  /// is swapped in at the first solve after it is ready (a late swap). The solve never waits.
+  /// in. If it is not ready then, PcgOptions::late_factor decides: kWait factorises it there,
+  /// inline, or waits for the thread that is factorising it (a waited swap); kSkip keeps the
+  /// old factor and swaps the new one in at the first solve after it is ready (a late swap).
   /// Thread-safe between one solving thread and one factorising thread.
   bool refresh_pending() const { return refresh_.load(std::memory_order_acquire) == kRequested; }
   /// A refresh is requested or being factorised (not yet ready).
@@ -67,6 +67,8 @@ class PcgSolver final : public LinearSolver {
   long deferred_refreshes() const { return deferred_swaps_; }
   long inline_refactors() const { return inline_refactors_; }
   long late_swaps() const { return late_swaps_; }
+  /// Swaps that waited for the factorising thread (LateFactor::kWait).
+  long waited_swaps() const { return waited_swaps_; }
 
  private:
   void prepare(const BlockSparseMatrix& A, SolveReport* report);
@@ -117,7 +119,7 @@ class PcgSolver final : public LinearSolver {
   std::vector<int> in_full_;
   std::atomic<int> refresh_{kIdle};
   long solves_ = 0, swap_at_ = 0;
-  long deferred_swaps_ = 0, inline_refactors_ = 0, late_swaps_ = 0;
+  long deferred_swaps_ = 0, inline_refactors_ = 0, late_swaps_ = 0, waited_swaps_ = 0;
   bool swap_late_ = false;        // the due swap was late: take the factor once it is ready
   int baseline_iterations_ = -1;  // kTwoLevel: the first solve's with this factor (-1: none)
   bool discard_refresh_ = false;  // reset() during a refresh: drop its factor when it is done

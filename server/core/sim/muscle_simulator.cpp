@@ -79,7 +79,8 @@ bool MuscleSimulator::refresh_preconditioner() {
 MuscleSimulator::PreconditionerCounts MuscleSimulator::preconditioner_counts() const {
   if (pcg_ == nullptr) return {};
   return {.refreshes = pcg_->deferred_refreshes() + pcg_->inline_refactors(),
-          .late_swaps = pcg_->late_swaps()};
+          .late_swaps = pcg_->late_swaps(),
+          .waits = pcg_->waited_swaps()};
 }
 
 double MuscleSimulator::activate(double u) {

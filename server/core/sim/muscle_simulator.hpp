@@ -85,9 +85,10 @@ class MuscleSimulator {
   const LinearSolver& linear_solver() const { return stepper_->solver(); }
 
   /// The factor preconditioner's refresh off the step (SimulatorConfig::refresh_lag_s), for a
-  /// real-time host's refresh thread. Offline nothing calls these: the step factorises at the
-  /// swap. With pcg.refresh_never_waits a factor not ready at its swap is swapped in later and
-  /// counted (late_swaps): the run then differs from offline, and the host says so.
+  /// host's refresh thread. Offline nothing calls these: the step factorises at the swap. A
+  /// factor not ready at its swap is waited for (pcg.late_factor kWait, counted: waits; the run
+  /// is offline's bit for bit) or swapped in later (kSkip, counted: late_swaps; the run then
+  /// differs from offline, and the host says so).
   /// A refreshed factor is wanted (callable from any thread).
   bool preconditioner_refresh_pending() const;
   /// A refreshed factor is wanted or being factorised, not yet ready (any thread).
@@ -97,6 +98,7 @@ class MuscleSimulator {
   struct PreconditionerCounts {
     long refreshes = 0;   ///< factors swapped in, off the step or inline
     long late_swaps = 0;  ///< swaps that came after their step (the refresh thread was late)
+    long waits = 0;       ///< swaps that waited for the refresh thread (LateFactor::kWait)
   };
   /// Read by the step thread (the counters are its own).
   PreconditionerCounts preconditioner_counts() const;

@@ -102,7 +102,7 @@ void expect_deferred_refresh_on_another_thread_gives_the_same_bits(const Simulat
     return sim.step(k % 200 < 100 ? 0.9 : 0.05);  // bursts: the CG slows, refreshes follow
   };
   SimulatorConfig never_waits = config;
-  never_waits.pcg.refresh_never_waits = true;
+  never_waits.pcg.late_factor = LateFactor::kSkip;
   MuscleSimulator inline_sim(make_paper_definition(), config),
       threaded_sim(make_paper_definition(), never_waits);
   std::atomic<bool> stop{false};
@@ -148,6 +148,43 @@ TEST(MuscleSimulator, TwoLevelDeferredRefreshOnAnotherThreadGivesTheSameTrajecto
   expect_deferred_refresh_on_another_thread_gives_the_same_bits(config);
 }
 
+// A refresh thread later than its swap: with LateFactor::kWait (the daemon's deterministic
+// mode) the swap waits for it, counts the wait, and the trajectory is still the inline run's.
+TEST(MuscleSimulator, ASwapThatWaitsForASlowRefreshThreadKeepsTheTrajectoryBitForBit) {
+  const auto drive = [](MuscleSimulator& sim, int k) {
+    return sim.step(k % 200 < 100 ? 0.9 : 0.05);
+  };
+  SimulatorConfig config;              // late_factor kWait by default
+  config.refresh_lag_s = config.step;  // the swap is the very next step after the request
+  MuscleSimulator inline_sim(make_paper_definition(), config),
+      threaded_sim(make_paper_definition(), config);
+  for (int k = 0; k < 600; ++k) {
+    const MuscleOutputs a = drive(inline_sim, k);
+    const MuscleOutputs b = drive(threaded_sim, k);
+    ASSERT_TRUE(a.report.ok && b.report.ok);
+    ASSERT_EQ(a.force, b.force) << "step " << k;
+    ASSERT_EQ(a.report.solve.iterations, b.report.solve.iterations) << "step " << k;
+    if (!threaded_sim.preconditioner_refresh_pending()) continue;
+    // A thread takes the request; the next step (its swap) comes while that thread factorises
+    // (a few ms on the paper mesh, against microseconds from here to the swap), and waits.
+    std::thread worker([&] { threaded_sim.refresh_preconditioner(); });
+    while (threaded_sim.preconditioner_refresh_pending()) std::this_thread::yield();
+    const MuscleOutputs a2 = drive(inline_sim, ++k);
+    const MuscleOutputs b2 = drive(threaded_sim, k);
+    worker.join();
+    ASSERT_EQ(a2.force, b2.force) << "step " << k;
+    ASSERT_TRUE(b2.report.solve.refactored) << "the swap took the thread's factor";
+  }
+  const auto counts = threaded_sim.preconditioner_counts();
+  EXPECT_GE(counts.refreshes, 3);
+  EXPECT_EQ(counts.late_swaps, 0);
+  EXPECT_EQ(inline_sim.preconditioner_counts().refreshes, counts.refreshes);
+  EXPECT_EQ(inline_sim.preconditioner_counts().waits, 0);  // alone: it factorised inline
+  // Each swap found the thread at work, unless that thread finished before the step began
+  // (a preemption of milliseconds between two lines): the swaps waited at least once.
+  EXPECT_GE(counts.waits, 1);
+}
+
 // A solve that does not converge on the old factor refactors inline; right after reset() the
 // active factor is the pinned rest-state one, which that refactorisation must leave alone, or
 // every run after the next reset() would start from another factor.
@@ -170,7 +207,7 @@ TEST(MuscleSimulator, AnInlineRefactorisationLeavesThePinnedRestFactorAlone) {
 // the first step after it is ready.
 TEST(MuscleSimulator, ALateRefreshIsNotWaitedForButCountedAndSwappedInWhenReady) {
   SimulatorConfig never_waits;
-  never_waits.pcg.refresh_never_waits = true;
+  never_waits.pcg.late_factor = LateFactor::kSkip;
   MuscleSimulator sim(make_paper_definition(), never_waits);
   const long refreshes = sim.preconditioner_counts().refreshes;  // the rest state's, pinned
   for (int k = 0; k < 400 && !sim.preconditioner_refresh_pending(); ++k)
