@@ -195,17 +195,19 @@ add_test(NAME msgs.installed_contract
 set_tests_properties(msgs.installed_contract PROPERTIES TIMEOUT 180
   ENVIRONMENT "MYOFEM_TEST_DOMAIN=79")
 
+# The release tests (label "release": .ci/run runs them after the README's test command, which
+# leaves them out; together about 17 minutes on two cores, 14 of them the image's build).
 # The Debian package: built by cpack, installed by apt into a fresh Debian 12 root
 # (debootstrap), run there, removed and purged (root and the Debian archive; skipped without
 # root). Serial: it runs the paper muscle in real time.
 add_test(NAME package.deb
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/deb_test.sh ${PROJECT_BINARY_DIR})
-set_tests_properties(package.deb PROPERTIES RUN_SERIAL TRUE TIMEOUT 900
+set_tests_properties(package.deb PROPERTIES RUN_SERIAL TRUE TIMEOUT 900 LABELS release
   SKIP_RETURN_CODE 77 ENVIRONMENT "MYOFEM_TEST_DOMAIN=80")
 
 # The container image: docker/Dockerfile built by podman on a base image made from the Debian
 # archive, then the daemon, a replay and a recorder in three containers (root; skipped
 # without). Serial: its build takes both cores, and the paper muscle runs in real time.
 add_test(NAME docker.image COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docker/image_test.sh)
-set_tests_properties(docker.image PROPERTIES RUN_SERIAL TRUE TIMEOUT 2400
+set_tests_properties(docker.image PROPERTIES RUN_SERIAL TRUE TIMEOUT 2400 LABELS release
   SKIP_RETURN_CODE 77 ENVIRONMENT "MYOFEM_TEST_DOMAIN=81")
