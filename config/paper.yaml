@@ -1,4 +1,4 @@
-# The paper's muscle (Berranen et al., ../shared/PAPER.md): a fusiform belly between two
+# The paper's muscle (Berranen et al. 2014, docs/physics.md): a fusiform belly between two
 # tendons, both tendon ends fixed (isometric), driven by surface EMG. Values the paper does not
 # state carry their source.
 

@@ -24,7 +24,7 @@ class DdsError : public std::runtime_error {
   dds_return_t code_;
 };
 
-/// QoS profiles, named after their use (DESIGN.md's topic table).
+/// QoS profiles, named after their use (docs/wire-contract.md's topic table).
 enum class QosProfile {
   kEmg,    ///< reliable, keep-last 256, volatile: EMG frames
   kState,  ///< reliable, keep-last 64, volatile: one MuscleState per step

@@ -1,5 +1,5 @@
 #pragma once
-// A hosted muscle's real-time step loop (DESIGN.md's rules): it allocates nothing, logs
+// A hosted muscle's real-time step loop (the real-time rules, docs/design.md): it allocates nothing, logs
 // nothing, takes no lock and makes no DDS call. EMG and commands arrive through the channels'
 // queues; states, surface frames and replies leave through preallocated queues to the
 // publisher, woken by a futex doorbell. When to step is StepTiming's to say.

@@ -1,6 +1,6 @@
 #!/bin/sh
 # The simulation core must not include transport, logging, threads, files or clocks
-# (STYLE.md rule 3). Prints the offending lines and fails if any.
+# (docs/design.md, Layout). Prints the offending lines and fails if any.
 dir="$1"
 bad=$(grep -rnE '#include *[<"](dds/|spdlog/|thread>|fstream>|chrono>|mutex>|iostream>)' "$dir")
 if [ -n "$bad" ]; then

@@ -1,5 +1,5 @@
 #pragma once
-// Hill-type contractile element curves (Berranen et al., PAPER.md eq. 2-4):
+// Hill-type contractile element curves (Berranen et al. 2014, eq. 2-4; docs/physics.md):
 //   Fce = a fl(eps) fv(eps_dot) F0 / Nf
 //   fl(eps) = exp(-(eps / b)^2)
 //   fv(w) = Vsh (1 + w) / (Vsh - w),  w = eps_dot / vmax  (eq. 3 with Lc0 eps_dot / (Lc0 vmax)),

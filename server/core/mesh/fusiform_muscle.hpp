@@ -1,5 +1,5 @@
 #pragma once
-// The paper's fusiform muscle (Berranen et al., PAPER.md): a belly between two tendons, built as
+// The paper's fusiform muscle (Berranen et al. 2014; docs/physics.md): a belly between two tendons, built as
 // a stack of polar cross-sections whose prisms are split into conforming tetrahedra.
 
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// Which EMG samples each simulation step consumes (DESIGN.md's time model), shared by the
+// Which EMG samples each simulation step consumes (the time model, docs/wire-contract.md), shared by the
 // offline runner and the daemon so that both feed the same samples to the same steps.
 //
 // Step k covers (k h, (k + 1) h] of the stream's time; sample n of the stream (counted from its

@@ -1,5 +1,5 @@
 #pragma once
-// A muscle as data (DESIGN.md, "A muscle is data"): a tet mesh with named material regions,
+// A muscle as data (docs/muscles.md): a tet mesh with named material regions,
 // named attachments and its fibers. The paper's spindle is one instance (paper_muscle.hpp); a
 // mesh file with a computed fiber field is another (server/io/muscle_loader.hpp). Everything
 // downstream - MuscleSimulator, the daemon, the dashboard - takes this and nothing else.

@@ -1,4 +1,4 @@
-// DESIGN.md's real-time rule, proved: the step loop never touches the heap.
+// The real-time rule (docs/design.md), proved: the step loop never touches the heap.
 
 #include <gtest/gtest.h>
 
