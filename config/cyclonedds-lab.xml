@@ -19,6 +19,10 @@
     </General>
     <Discovery>
       <ParticipantIndex>auto</ParticipantIndex>
+      <!-- Announce this participant to the peers every second, not Cyclone's 30 s: a client
+           started before the daemon (a recorder armed first, a daemon restarted) finds it a
+           second after it is up, where with 30 s it could miss a whole short recording. -->
+      <SPDPInterval>1s</SPDPInterval>
       <MaxAutoParticipantIndex>60</MaxAutoParticipantIndex>
       <Peers>
         <Peer address="${MYOFEM_DDS_PEER:-127.0.0.1}"/>

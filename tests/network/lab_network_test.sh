@@ -43,16 +43,20 @@ YAML
   "${lab[@]}" "$build/clients/myofem-replay" "${lab_args[@]}" --emg "$root/data/emg/sample_emg.csv" \
     --duration "$replay_s" --wait 20 >"$work/replay.log" 2>&1 &
   replay=$!
+  # The recorder runs until the replay is done (on a busy machine the daemon may take seconds
+  # to start stepping: a fixed duration from now could end before its first state).
   "${lab[@]}" "$build/clients/myofem-record" "${lab_args[@]}" --muscle paper --emg emg0 \
-    --duration $((replay_s - 2)) --overwrite --out "$work/rec.db" >"$work/record.log" 2>&1 &
+    --overwrite --out "$work/rec.db" >"$work/record.log" 2>&1 &
   recorder=$!
   sleep 4
   status="$("${lab[@]}" timeout 30 "$build/clients/myofem-monitor" "${lab_args[@]}" --once \
     --wait 10 2>/dev/null | awk '$1 == "paper" { print $2 }')"
   check "the lab host sees the daemon's muscle running on the EMG it sent ($status)" \
     test "$status" = running
-  check "myofem-record exits 0" wait "$recorder"
   check "myofem-replay exits 0" wait "$replay"
+  sleep 1  # the last states cross
+  kill -INT "$recorder"
+  check "myofem-record exits 0 on SIGINT" wait "$recorder"
   states="$(sqlite3 "$work/rec.db" "SELECT count(*) FROM muscle_state")"
   frames="$(sqlite3 "$work/rec.db" "SELECT count(*) FROM emg_frame")"
   check "the recorder on the lab host keeps the states ($states) and the EMG ($frames frames)" \
