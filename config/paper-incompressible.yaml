@@ -63,7 +63,8 @@ emg:
   lowpass_order: 2          # envelope
   lowpass_hz: 6
   mvc: calibrate            # or a number: the envelope at MVC, in the recording's units
-  mvc_window_s: [0, 15]     # calibration: peak envelope over this window (s)
+  # mvc_window_s: [start, end] (s): calibrate over part of the recording; left out, over
+  # the whole of it (a recording whose largest burst comes late is calibrated by that burst)
 
 activation:
   model: first_order        # first_order (Thelen 2003) | neural (Lloyd & Besier 2003)

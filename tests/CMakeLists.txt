@@ -174,6 +174,12 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME docs_check
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py
           ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# The README's own-recording example as written: live (daemon, replay, recorder) against
+# offline, state for state (64 s of real EMG replayed in real time).
+add_test(NAME docs.readme_recording
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_recording_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(docs.readme_recording PROPERTIES TIMEOUT 400
+  ENVIRONMENT "MYOFEM_TEST_DOMAIN=84")
 find_program(HELP2MAN help2man)
 if(HELP2MAN)
   add_test(NAME man_pages

@@ -41,8 +41,34 @@ struct ReplayOptions {
   uint32_t readers = 1;  // matched readers to wait for on each topic
   std::string from;      // a recording's stream
   std::string motion, motion_column, muscle;
+  double volts_per_unit = 0;  // of a file in counts or of unstated unit; 0: the file's own
   msgs::DomainSettings domain;
 };
+
+// The wire carries volts: a file in another unit is converted by --volts-per-unit, and one
+// whose channels say they are not volts ("adu") is refused without it, as is one of unstated
+// unit (a CSV) whose samples no amplifier gives in volts (every frame would be refused).
+void make_volts(io::EmgRecording* rec, double volts_per_unit) {
+  if (volts_per_unit != 0) return io::to_volts(rec, volts_per_unit);
+  const std::string not_volts = io::channels_not_in_volts(*rec);
+  if (not_volts.empty()) return;
+  const std::string advice =
+      ", and the wire carries volts: give --volts-per-unit V (the amplifier's volts per file "
+      "unit; docs/clients.md)";
+  for (size_t c = 0; c < rec->channels.size(); ++c) {
+    if (rec->units[c] == "V") continue;
+    if (!rec->units[c].empty())
+      throw std::invalid_argument(rec->source + ": channel " + std::to_string(c + 1) + " '" +
+                                  rec->channels[c] + "' is in '" + rec->units[c] +
+                                  "', not a voltage" + advice);
+    for (double v : rec->data[c])
+      if (!(std::abs(v) <= io::kMaxSampleVolts))
+        throw std::invalid_argument(rec->source + ": channel " + std::to_string(c + 1) + " '" +
+                                    rec->channels[c] + "' has samples beyond " +
+                                    std::to_string(io::kMaxSampleVolts) +
+                                    " V, which no amplifier gives in volts (ADC counts?)" + advice);
+  }
+}
 
 std::vector<int> pick_channels(const io::EmgRecording& rec, const std::vector<std::string>& want) {
   std::vector<int> out;
@@ -287,7 +313,8 @@ int run(const ReplayOptions& o) {
           "--motion with a recording (.db): not accepted; its frames are replayed as recorded");
     return run_recording(o);
   }
-  const io::EmgRecording rec = io::read_emg(o.emg);
+  io::EmgRecording rec = io::read_emg(o.emg);
+  make_volts(&rec, o.volts_per_unit);
   if (!msgs::valid_name(o.stream))
     throw std::invalid_argument("--stream '" + o.stream + "': accepted 1..64 of A-Z a-z 0-9 _ -");
   if (o.frame_samples < 1 || o.frame_samples > 4096)
@@ -431,6 +458,9 @@ int main(int argc, char** argv) {
   app.add_flag("--loop", o.loop, "Start again at the end, times continuing");
   app.add_option("--channels", o.channels, "Channels by index or label (default: all)")
       ->delimiter(',');
+  app.add_option("--volts-per-unit", o.volts_per_unit,
+                 "Volts per file unit, for a file in ADC counts or of unstated unit (default: "
+                 "the file's own voltage unit)");
   app.add_option("--from", o.from, "A recording's EMG stream to replay (default: its only one)");
   app.add_option("--motion", o.motion,
                  "Motion of the muscle's driven attachments, on the EMG's clock: .csv "

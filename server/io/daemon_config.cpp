@@ -23,7 +23,9 @@ std::string resolve(const std::string& base_file, const std::string& name) {
 
 // Peak envelope of `channel` over the config's MVC window of a recorded MVC trial.
 double calibrate_from(const MuscleHostConfig& m, const std::string& file) {
-  const EmgRecording rec = read_emg(file);
+  EmgRecording rec = read_emg(file);
+  // In volts, as the stream is: a file in counts by the factor its replay takes too.
+  if (m.mvc_calibration_volts_per_unit != 0) to_volts(&rec, m.mvc_calibration_volts_per_unit);
   if (std::abs(rec.sample_rate_hz - m.sample_rate_hz) > 1e-9)
     throw std::runtime_error(file + ": sampled at " + std::to_string(rec.sample_rate_hz) +
                              " Hz, but muscle '" + m.name + "' expects " +
@@ -93,10 +95,10 @@ DaemonConfig load_daemon_config(const std::string& path, KeyLog* log) {
     const std::string p = "muscles[" + std::to_string(i) + "]";
     YAML::Node holder;
     holder[p] = ms[i];
-    const YAML::Node m =
-        r.section(holder, p, p,
-                  {"name", "simulation", "emg_stream", "channel", "channel_count", "sample_rate_hz",
-                   "motion_rate_hz", "mvc", "mvc_calibration", "step_s", "threads"});
+    const YAML::Node m = r.section(holder, p, p,
+                                   {"name", "simulation", "emg_stream", "channel", "channel_count",
+                                    "sample_rate_hz", "motion_rate_hz", "mvc", "mvc_calibration",
+                                    "mvc_calibration_volts_per_unit", "step_s", "threads"});
     if (!m) r.fail(ms[i], "'" + p + "' must be a map");
     MuscleHostConfig h;
     std::string sim = "paper.yaml";
@@ -109,6 +111,7 @@ DaemonConfig load_daemon_config(const std::string& path, KeyLog* log) {
     r.number(m, "motion_rate_hz", p, &h.motion_rate_hz);
     r.number(m, "mvc", p, &h.mvc);
     r.get(m, "mvc_calibration", p, &h.mvc_calibration, "a file name");
+    r.number(m, "mvc_calibration_volts_per_unit", p, &h.mvc_calibration_volts_per_unit);
     if (!msgs::valid_name(h.name))
       r.fail(m["name"] ? m["name"] : ms[i],
              "'" + p + ".name' = '" + h.name +

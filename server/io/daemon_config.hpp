@@ -28,6 +28,9 @@ struct MuscleHostConfig {
   /// over the simulation config's emg.mvc_window_s).
   double mvc = 0;
   std::string mvc_calibration;  ///< resolved path, or empty
+  /// Volts per unit of an mvc_calibration file in ADC counts or of unstated unit (its replay's
+  /// --volts-per-unit); 0: the file as it is.
+  double mvc_calibration_volts_per_unit = 0;
 };
 
 struct DaemonConfig {

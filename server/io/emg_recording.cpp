@@ -116,6 +116,7 @@ EmgRecording read_emg_csv(const std::string& path) {
                                " s); resample to a constant rate first");
   rec.sample_rate_hz = 1.0 / dt;
   rec.start_time_s = times.front();
+  rec.units.assign(rec.channels.size(), "");  // a CSV states no unit
   return rec;
 }
 
@@ -130,6 +131,7 @@ EmgRecording read_emg_biosig(const std::string& path) {
     const std::string& label = block.labels[c];
     rec.channels.push_back(label.empty() ? "ch" + std::to_string(c + 1) : label);
     const bool in_volts = block.volts_per_unit[c] > 0;
+    rec.units.push_back(in_volts ? "V" : header.scales[c].unit);
     const double scale = in_volts ? block.volts_per_unit[c] : 1.0;
     const double limit = in_volts ? kMaxSampleVolts : kMaxSampleCounts;
     std::vector<double>& ch = block.samples[c];
@@ -159,6 +161,43 @@ EmgRecording read_emg(const std::string& path) {
   const std::string ext = std::filesystem::path(path).extension().string();
   if (ext == ".csv" || ext == ".CSV") return read_emg_csv(path);
   return read_emg_biosig(path);
+}
+
+void to_volts(EmgRecording* rec, double volts_per_unit) {
+  if (!(volts_per_unit > 0 && volts_per_unit <= 1))
+    throw std::runtime_error(rec->source + ": volts per unit " + sample_text(volts_per_unit) +
+                             ": accepted (0, 1] V per file unit (an amplifier's gain)");
+  if (channels_not_in_volts(*rec).empty())
+    throw std::runtime_error(rec->source +
+                             ": every channel is in volts already (the file says so); a volts "
+                             "per unit applies to files in ADC counts or of unstated unit");
+  rec->units.resize(rec->channels.size());  // a recording built in code states no units
+  for (size_t c = 0; c < rec->data.size(); ++c) {
+    if (rec->units[c] == "V") continue;
+    for (size_t i = 0; i < rec->data[c].size(); ++i) {
+      double& v = rec->data[c][i];
+      v *= volts_per_unit;
+      if (!(std::abs(v) <= kMaxSampleVolts))
+        throw std::runtime_error(
+            rec->source + ": channel " + std::to_string(c + 1) + " '" + rec->channels[c] +
+            "', sample " + std::to_string(i + 1) + " is " + sample_text(v) + " V at " +
+            sample_text(volts_per_unit) + " V per unit, beyond any amplifier's range (|x| <= " +
+            sample_text(kMaxSampleVolts) + " V): the volts per unit is too large");
+    }
+    rec->units[c].assign(1, 'V');  // (= "V" trips GCC 12's -Wrestrict false positive)
+  }
+}
+
+std::string channels_not_in_volts(const EmgRecording& rec) {
+  std::string s;
+  for (size_t c = 0; c < rec.channels.size(); ++c) {
+    if (c < rec.units.size() && rec.units[c] == "V") continue;
+    const std::string unit = c < rec.units.size() ? rec.units[c] : "";
+    if (!s.empty()) s.append(", ");
+    s.append(std::to_string(c + 1)).append(" '").append(rec.channels[c]).append("' in ");
+    s.append(unit.empty() ? std::string("an unstated unit") : "'" + unit + "'");
+  }
+  return s;
 }
 
 void write_emg_csv(const std::string& path, const EmgRecording& rec) {

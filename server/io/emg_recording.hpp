@@ -25,7 +25,10 @@ struct EmgRecording {
   double start_time_s = 0;                ///< time of the first sample (s)
   std::vector<std::string> channels;      ///< labels
   std::vector<std::vector<double>> data;  ///< per channel, signal units
-  long nan_samples = 0;                   ///< NaN samples found (now zero)
+  /// Per channel: "V" for a channel in volts (an EDF/BDF/GDF voltage unit, converted; or
+  /// after to_volts); else the file's own unit ("adu"), "" where the file states none (CSV).
+  std::vector<std::string> units;
+  long nan_samples = 0;  ///< NaN samples found (now zero)
 
   size_t sample_count() const { return data.empty() ? 0 : data.front().size(); }
   /// Index of channel `name`; @throws std::invalid_argument listing the channels.
@@ -52,6 +55,18 @@ EmgRecording read_emg_biosig(const std::string& path);
 
 /// By extension: .csv, else EDF, BDF or GDF (.edf, .bdf, .gdf).
 EmgRecording read_emg(const std::string& path);
+
+/// Makes every channel volts: those not in volts (ADC counts, a CSV's unstated unit) are
+/// multiplied by `volts_per_unit` (V per file unit, the amplifier's gain; one expression,
+/// so the replay's wire values and an offline run of the same file are the same doubles).
+/// @throws std::runtime_error naming the file for a factor that is not in (0, 1], when every
+/// channel is in volts already (the factor would apply twice), or for a converted sample
+/// beyond kMaxSampleVolts (the factor is wrong).
+void to_volts(EmgRecording* rec, double volts_per_unit);
+
+/// The channels of `rec` that are not in volts, as "1 'EMG' in 'adu'" phrases joined by ", ";
+/// empty when every channel is.
+std::string channels_not_in_volts(const EmgRecording& rec);
 
 /// Writes a CSV recording (the format read_emg_csv reads). @throws std::runtime_error.
 void write_emg_csv(const std::string& path, const EmgRecording& rec);

@@ -40,6 +40,8 @@ struct SimulateOptions {
   std::string out = "out/simulate";
   std::string channel;
   std::string motion, motion_column;
+  double volts_per_unit = 0;  // of a file in counts or of unstated unit; 0: as the file is
+  double step_s = 0;          // overrides the config's fem.step_s (0: keep it)
 };
 
 // The driven attachments' motion from a file, pushed to the track as a punctual live stream
@@ -100,7 +102,24 @@ std::unique_ptr<FileMotion> load_motion(const SimulateOptions& o, const MuscleDe
 void run_simulate(const SimulateOptions& o) {
   namespace fs = std::filesystem;
   io::RunConfig cfg = io::load_run_config(o.config);
-  const io::EmgRecording rec = io::read_emg(o.emg);
+  if (o.step_s != 0) {
+    // As the daemon's muscles[].step_s does: the live step, for an offline run equal to it.
+    if (!(o.step_s > 0 && o.step_s <= 0.05))
+      throw std::invalid_argument("--step-s " + std::to_string(o.step_s) +
+                                  ": accepted (0, 0.05] s");
+    cfg.sim.step = o.step_s;
+  }
+  io::EmgRecording rec = io::read_emg(o.emg);
+  if (o.volts_per_unit != 0) {
+    io::to_volts(&rec, o.volts_per_unit);
+  } else if (const std::string other = io::channels_not_in_volts(rec);
+             !other.empty() && !rec.units.empty() && !rec.units.front().empty()) {
+    // The MVC normalises units away, so the run is the same in counts; a live replay sends
+    // volts, though, rounded to float32 after the conversion, and equals this run only with it.
+    std::cerr << "note: " << o.emg << ": channel " << other
+              << ", not volts: to equal a live run of it (myofem-replay --volts-per-unit V), give "
+                 "the same --volts-per-unit here\n";
+  }
   const std::string channel_name =
       !o.channel.empty() ? o.channel : (!cfg.channel.empty() ? cfg.channel : rec.channels.front());
   const std::vector<double>& emg = rec.data[rec.channel(channel_name)];
@@ -207,6 +226,11 @@ void add_simulate_command(CLI::App& app) {
       ->required();
   c->add_option("--out", opt->out, "Output folder")->capture_default_str();
   c->add_option("--channel", opt->channel, "EMG channel (default: the config's, else the first)");
+  c->add_option("--step-s", opt->step_s,
+                "Step (s), in place of the config's fem.step_s: a daemon's muscles[].step_s");
+  c->add_option("--volts-per-unit", opt->volts_per_unit,
+                "Volts per file unit, for a file in ADC counts or of unstated unit, as "
+                "myofem-replay --volts-per-unit converts it (default: the file as it is)");
   c->add_option("--motion", opt->motion,
                 "Motion of the driven attachments, on the EMG's clock: .csv (time_s,<column>: a "
                 "muscle-tendon length in m, or an angle in rad, or *_deg) or OpenSim .sto/.mot");

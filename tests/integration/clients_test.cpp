@@ -380,8 +380,10 @@ TEST(Clients, BadRecordingsAreRefusedNamingFileAndLine) {
   struct Case {
     std::string file, expect;
   };
+  // A file that says it is not in volts, without the factor the wire needs.
+  const std::string counts = edf_src + ": channel 1 'EMG' is in 'adu', not a voltage";
   for (const Case& c : {Case{cell, cell + ":3:"}, Case{header, header + ":1:"}, Case{empty, empty},
-                        Case{truncated, truncated}}) {
+                        Case{truncated, truncated}, Case{edf_src, counts}}) {
     std::string out;
     const int rc = run_program(
         with({program("MYOFEM_REPLAY"), "--emg", c.file, "--wait", "0"}, domain_args(27)), dir,

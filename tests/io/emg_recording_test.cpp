@@ -46,6 +46,34 @@ TEST(EmgRecording, ReadsTheBundledRealRecordingInCsvAndEdfAlike) {
   for (size_t i = 0; i < edf.sample_count(); ++i) ASSERT_EQ(edf.data[0][i], csv.data[0][i]) << i;
 }
 
+TEST(EmgRecording, AFileInAdcCountsBecomesVoltsByItsFactorAndOnlyThen) {
+  const std::string dir = std::string(MYOFEM_SOURCE_DIR) + "/data/emg/real/";
+  EmgRecording edf = read_emg(dir + "biosppy_emg_1.edf");
+  EXPECT_EQ(edf.units, std::vector<std::string>{"adu"});  // its header's physical dimension
+  EXPECT_EQ(channels_not_in_volts(edf), "1 'EMG' in 'adu'");
+  const std::vector<double> counts = edf.data[0];
+  to_volts(&edf, 7.985e-7);
+  EXPECT_EQ(edf.units, std::vector<std::string>{"V"});
+  EXPECT_EQ(channels_not_in_volts(edf), "");
+  for (size_t i = 0; i < counts.size(); i += 997) ASSERT_EQ(edf.data[0][i], counts[i] * 7.985e-7);
+  // Twice would be a unit error: refused, as is a file that says it is in volts.
+  EXPECT_THROW(to_volts(&edf, 7.985e-7), std::runtime_error);
+  // A CSV states no unit: the factor applies; one that makes counts of 2000 beyond 10 V does not.
+  EmgRecording csv = read_emg(dir + "biosppy_emg_1.csv");
+  EXPECT_EQ(channels_not_in_volts(csv), "1 'ch1' in an unstated unit");
+  try {
+    to_volts(&csv, 0.01);
+    ADD_FAILURE() << "20 V accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("biosppy_emg_1.csv: channel 1 'ch1', sample 1 is"),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("the volts per unit is too large"), std::string::npos)
+        << e.what();
+  }
+  for (double bad : {0.0, -1e-6, 2.0}) EXPECT_THROW(to_volts(&csv, bad), std::runtime_error) << bad;
+}
+
 TEST(EmgRecording, CsvRoundTripOfASyntheticRecording) {
   const EmgRecording a = synthesize_emg({.duration_s = 1.0});
   write_emg_csv(temp("synth.csv").string(), a);
