@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "io/emg_recording.hpp"
+#include "io/motion_recording.hpp"
 #include "realtime.hpp"
 
 namespace myofem::daemon {
@@ -15,9 +16,6 @@ namespace {
 constexpr int64_t kWaitNs = 100'000'000;
 // Frames taken per wake-up before the commands get their turn.
 constexpr int kFrameBatches = 16;
-// |motion sample| above this is out_of_range: 10 m of muscle-tendon length, or 10 rad (over a
-// turn and a half) of joint angle, is no body's.
-constexpr double kMaxMotionValue = 10.0;
 
 FrameCheckLimits motion_limits(const io::MuscleHostConfig& m, const io::DaemonConfig& d) {
   return FrameCheckLimits{.channel_count = 1,
@@ -25,7 +23,7 @@ FrameCheckLimits motion_limits(const io::MuscleHostConfig& m, const io::DaemonCo
                           .max_frame_samples = d.max_frame_samples,
                           .max_gap_s = d.max_gap_s,
                           .stale_timeout_ns = std::llround(d.stale_timeout_s * 1e9),
-                          .max_abs_sample = kMaxMotionValue};
+                          .max_abs_sample = io::kMaxMotionValue};  // as a motion file's
 }
 
 }  // namespace

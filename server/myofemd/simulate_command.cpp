@@ -34,6 +34,9 @@
 namespace myofem::cli {
 namespace {
 
+// Exit status of a run that finished with failed steps (its files are written).
+constexpr int kFailedStepsExit = 3;
+
 struct SimulateOptions {
   std::string config = default_path("config/paper.yaml");
   std::string emg;
@@ -75,7 +78,8 @@ std::unique_ptr<FileMotion> load_motion(const SimulateOptions& o, const MuscleDe
                              ": driven attachments take one motion, a length or an angle: "
                              "translation and rotation together are not accepted");
   auto feed = std::make_unique<FileMotion>();
-  feed->file = io::read_motion(o.motion, o.motion_column);
+  feed->file = io::read_motion(o.motion, o.motion_column,
+                               slides ? io::MotionKind::kLength : io::MotionKind::kAngle);
   const io::MotionRecording& m = feed->file;
   if (slides && m.in_degrees)
     throw std::runtime_error(o.motion + ": column '" + m.column +
@@ -158,7 +162,7 @@ void run_simulate(const SimulateOptions& o) {
   std::ofstream csv(fs::path(o.out) / "state.csv");
   csv << "time_s,excitation,activation,force_N,ce_strain_mean,ce_strain_min,ce_strain_max,"
          "ce_strain_rate_mean,volume_ratio,contractile_force_N,cg_iterations,relative_residual,"
-         "mtu_length_m,mtu_velocity_m_s\n";
+         "mtu_length_m,mtu_velocity_m_s,step_ok\n";
 
   const double h = cfg.sim.step;
   const double duration = emg.size() / fs_emg;
@@ -169,6 +173,7 @@ void run_simulate(const SimulateOptions& o) {
   size_t next_sample = 0;
   double u = 0;
   long failures = 0, frame = 0;
+  double first_failure_s = 0;
   char row[512];
   const auto t0 = std::chrono::steady_clock::now();
   for (long k = 0; k < steps; ++k) {
@@ -178,15 +183,15 @@ void run_simulate(const SimulateOptions& o) {
       u = chain.step(static_cast<float>(emg[next_sample++]));  // the wire's precision
     if (motion) sim.set_motion(motion->change_at(step_end_ns(start_ns, k, h)));
     const MuscleOutputs& out = sim.step(u);
-    failures += !out.report.ok;
+    if (!out.report.ok && failures++ == 0) first_failure_s = rec.start_time_s + out.time;
     std::snprintf(
         row, sizeof row,
-        "%.6f,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.3g,%.17g,%.17g\n",
+        "%.6f,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.3g,%.17g,%.17g,%d\n",
         rec.start_time_s + out.time, out.excitation, out.activation, out.force,
         out.fibers.strain_mean, out.fibers.strain_min, out.fibers.strain_max,
         out.fibers.strain_rate_mean, out.volume_ratio, out.contractile_force,
         out.report.solve.iterations, out.report.solve.relative_residual, out.mtu_length,
-        out.mtu_velocity);
+        out.mtu_velocity, out.report.ok ? 1 : 0);
     csv << row;
     if ((k + 1) % frame_every == 0) {
       char name[40];
@@ -214,6 +219,15 @@ void run_simulate(const SimulateOptions& o) {
             << ", failed steps reset to rest: " << failures << "\n"
             << "wrote " << (fs::path(o.out) / "state.csv").string() << " and "
             << (fs::path(o.out) / "surface.pvd").string() << " (" << frame << " frames)\n";
+  if (failures > 0) {
+    // Each failed step restarted from rest: the states after it are not the muscle's. Say so
+    // where a user looks, and fail the command, not only a count in the last line.
+    std::cerr << "myofemd simulate: error: " << failures << " of " << steps
+              << " steps failed (solver, NaN or inverted elements) and were reset to rest, the "
+                 "first at t = "
+              << first_failure_s << " s; state.csv's step_ok column marks them (0)\n";
+    throw CLI::RuntimeError(kFailedStepsExit);
+  }
 }
 
 }  // namespace

@@ -21,9 +21,9 @@ fs::path write(const std::string& name, const std::string& text) {
 
 // The error `read_motion` throws for `text` in a file named `name`.
 std::string error_of(const std::string& name, const std::string& text,
-                     const std::string& column = "") {
+                     const std::string& column = "", MotionKind kind = MotionKind::kAny) {
   try {
-    read_motion(write(name, text).string(), column);
+    read_motion(write(name, text).string(), column, kind);
   } catch (const std::runtime_error& e) {
     return e.what();
   }
@@ -72,6 +72,53 @@ TEST(MotionRecording, RefusesWhatIsNotAMotionNamingTheLine) {
   EXPECT_NE(error_of("head.csv", "t,l\n0,1\n").find("head.csv:1: the header must start"),
             std::string::npos);
   EXPECT_NE(error_of("noend.sto", "Length\nversion=1\ntime\tbic\n0\t1\n").find("endheader"),
+            std::string::npos);
+}
+
+// What the live motion topic refuses, a file may not bring either: a length that is not
+// positive, a value beyond 10 m or rad, a header that its rows contradict.
+TEST(MotionRecording, RefusesValuesNoBodyHasAndHeadersTheRowsContradict) {
+  const std::string huge = error_of("huge.csv", "time_s,mtu_length_m\n0,0.22\n0.01,1e30\n");
+  EXPECT_NE(huge.find("huge.csv:3: column 'mtu_length_m': a muscle-tendon length of 1e+30 m: "
+                      "accepted (0, 10] m"),
+            std::string::npos)
+      << huge;
+  const std::string negative =
+      error_of("neg.csv", "time_s,l\n0,0.22\n0.01,-5\n", "", MotionKind::kLength);
+  EXPECT_NE(negative.find("neg.csv:3: column 'l': a muscle-tendon length of -5 m"),
+            std::string::npos)
+      << negative;
+  EXPECT_NE(error_of("zero.csv", "time_s,mtu_length_m\n0,0\n0.01,0.2\n").find("zero.csv:2:"),
+            std::string::npos);
+  // An angle may be negative, within 10 rad; 720 degrees is 12.6 rad.
+  EXPECT_EQ(error_of("ok.csv", "time_s,elbow_rad\n0,-1.5\n0.01,-1.4\n"), "no error");
+  EXPECT_NE(error_of("turns.csv", "time_s,knee_deg\n0,10\n0.01,720\n")
+                .find("turns.csv:3: column "
+                      "'knee_deg': 12.566"),
+            std::string::npos);
+  EXPECT_NE(error_of("any.csv", "time_s,x\n0,0.2\n0.01,11\n").find("any.csv:3: column 'x': 11"),
+            std::string::npos);
+  // An OpenSim header that says 999999 rows of 5 columns over 3 rows of 2.
+  const std::string rows =
+      error_of("rows.sto",
+               "Length\nversion=1\nnRows=999999\nnColumns=2\nendheader\ntime\tbic\n"
+               "0\t0.2\n0.01\t0.2\n0.02\t0.2\n");
+  EXPECT_NE(rows.find("rows.sto:3: the header says 999999 rows, the file has 3"), std::string::npos)
+      << rows;
+  const std::string columns =
+      error_of("cols.sto",
+               "Length\nversion=1\nnRows=2\nnColumns=5\nendheader\ntime\tbic\n"
+               "0\t0.2\n0.01\t0.2\n");
+  EXPECT_NE(columns.find("cols.sto:4: the header says 5 columns, the labels (line 6) name 2"),
+            std::string::npos)
+      << columns;
+  EXPECT_NE(error_of("old.mot",
+                     "Length\ndatarows 7\ndatacolumns 2\nendheader\ntime\tbic\n"
+                     "0\t0.2\n0.01\t0.2\n")
+                .find("old.mot:2: the header says 7 rows, the file has 2"),
+            std::string::npos);
+  EXPECT_NE(error_of("word.sto", "Length\nnRows=many\nendheader\ntime\tbic\n0\t0.2\n0.1\t0.2\n")
+                .find("word.sto:2: 'nRows=many': nRows must be a whole number"),
             std::string::npos);
 }
 

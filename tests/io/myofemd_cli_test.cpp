@@ -1,6 +1,7 @@
 // The myofemd program as a user runs it.
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <algorithm>
 #include <cmath>
@@ -287,6 +288,41 @@ TEST(MyofemdCli, SimulateDrivesTheInsertionFromAMotionFile) {
                 &text),
             0);
   EXPECT_NE(text.find("the motion must cover the EMG's time"), std::string::npos) << text;
+
+  // What the live topic refuses, the file may not bring: a length of 1e30 m or of -5 m.
+  for (const char* bad : {"1e30", "-5"}) {
+    std::ofstream(dir / "bad.csv")
+        << "time_s,mtu_length_m\n0,0.22\n0.25,0.22\n0.5," << bad << "\n0.75,0.22\n";
+    EXPECT_NE(run("simulate --config " + driven.string() + " --emg " + emg.string() + " --motion " +
+                      (dir / "bad.csv").string() + " --out " + (dir / "no").string(),
+                  &text),
+              0);
+    EXPECT_NE(text.find("bad.csv:4: column 'mtu_length_m': a muscle-tendon length of"),
+              std::string::npos)
+        << text;
+  }
+  // A length the bounds let through but the muscle cannot follow (18 cm in one step): the
+  // steps that fail are reset to rest, marked in state.csv, and the command fails (exit 3).
+  {
+    std::ofstream jump(dir / "jump.csv");
+    jump << "time_s,mtu_length_m\n";
+    for (int i = 0; i <= 60; ++i) jump << 0.01 * i << "," << (i < 25 ? 0.22 : 0.40) << "\n";
+  }
+  const int rc =
+      run("simulate --config " + driven.string() + " --emg " + emg.string() + " --motion " +
+              (dir / "jump.csv").string() + " --out " + (dir / "jump").string(),
+          &text);
+  ASSERT_TRUE(WIFEXITED(rc)) << text;
+  EXPECT_EQ(WEXITSTATUS(rc), 3) << text;
+  EXPECT_NE(text.find("steps failed (solver, NaN or inverted elements) and were reset to rest"),
+            std::string::npos)
+      << text;
+  const std::string jumped = slurp(dir / "jump" / "state.csv");
+  EXPECT_NE(jumped.substr(0, jumped.find('\n')).find(",step_ok"), std::string::npos);
+  const std::vector<double> ok = column(jumped, 14);
+  ASSERT_EQ(ok.size(), 500u);
+  EXPECT_EQ(ok.front(), 1.0);
+  EXPECT_NE(std::count(ok.begin(), ok.end(), 0.0), 0) << "no step marked failed";
 }
 
 // fem.threads changes how fast, never what: the states are the same bytes with 1 and 2.
