@@ -145,5 +145,35 @@ done
 
 kill -TERM "$daemon"
 check "myofemd exits 0 on SIGTERM" wait "$daemon"
+
+# A driven muscle under security: the acquisition role writes its motion, the daemon reads it;
+# a viewer may not write it.
+"$build/server/myofemd/myofemd" run --config "$root/config/myofemd-driven.yaml" \
+  --domain-id "$domain" --dds-config "$work/lab/daemon/cyclonedds.xml" --log-level info \
+  >"$work/driven.log" 2>&1 &
+daemon=$!
+sleep 2
+motion_replay() {  # CONFIG: 3 s of the bundled EMG and its length cycle as that participant
+  timeout 30 "$build/clients/myofem-replay" --domain-id "$domain" --dds-config "$1" \
+    --emg "$root/data/emg/sample_emg.csv" --stream emg0 --duration 3 --wait 5 \
+    --motion "$root/data/motion/sample_mtu_length.csv" --muscle paper 2>&1
+}
+motion_refused() {  # CONFIG: its motion writer refused, exit 1
+  local out
+  out="$(motion_replay "$1")" && return 1
+  [[ "$out" == *"Not Allowed By Security"* ]]
+}
+motion_frames() {  # the driven muscle's motion frames accepted, as the lab's viewer sees them
+  monitor "$work/lab/viewer/cyclonedds.xml" 2>/dev/null |
+    sed -n 's/.*motion frames \([0-9]*\), rejected: none, steps held \([0-9]*\).*/\1 \2/p'
+}
+check "the lab's viewer may not write motion (its writer is refused)" \
+  motion_refused "$work/lab/viewer/cyclonedds.xml"
+check "the lab's acquisition replays EMG and motion" motion_replay "$work/lab/acquisition/cyclonedds.xml"
+read -r frames held <<<"$(motion_frames) "
+check "the daemon read its motion (${frames:-no} frames, ${held:-?} steps held)" \
+  test "${frames:-0}" -ge 290 -a "${held:-1}" -eq 0
+kill -TERM "$daemon"
+check "myofemd exits 0 on SIGTERM" wait "$daemon"
 [ "$failures" -eq 0 ] || { echo "daemon log:"; tail -20 "$work/daemon.log"; exit 1; }
 echo "all checks passed"
