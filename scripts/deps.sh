@@ -20,7 +20,7 @@ if [ "${MYOFEM_DEPS:-all}" != build ]; then
   MYOFEM_PACKAGES+=(
     clang-format                                     # the lint test
     sqlite3                                          # the tests read recordings with it
-    libbiosig-dev                                    # cross-checks the EDF/GDF reader
+    libbiosig-dev biosig-tools                       # cross-check the EDF/GDF reader (save2gdf)
     libgtest-dev libgmock-dev libbenchmark-dev       # tests and benchmarks
     gmsh tetgen                                      # real mesh generators the tests use
     gnuplot-nox                                      # figures

@@ -19,6 +19,8 @@ constexpr std::uintmax_t kSignalHeaderBytes = 256;  // per signal, in every form
 constexpr size_t kHeaderBytesAt = 184;
 constexpr size_t kRecordsAt = 236;
 constexpr size_t kDurationAt = 244;
+// GDF versions from which the record duration is a float64, not a rational (libbiosig).
+constexpr double kGdfFloatDurationSince = 2.21;
 constexpr size_t kSignalsAt = 252;
 
 // Per-signal fields, stored field by field for all signals: the offset of each field's block
@@ -334,16 +336,26 @@ BiosigHeader parse_biosig_header(std::string_view head, std::uintmax_t file_byte
                           ? std::int64_t{h.binary<std::uint16_t>(kHeaderBytesAt)} * 256
                           : h.binary<std::int64_t>(kHeaderBytesAt);
     records = h.binary<std::int64_t>(kRecordsAt);
-    // The record duration: a rational (two uint32) in the spec, a double in what libbiosig
-    // writes for GDF 2.2 and later; either, positive, is accepted.
-    const auto num = h.binary<std::uint32_t>(kDurationAt);
-    const auto den = h.binary<std::uint32_t>(kDurationAt + 4);
-    const double seconds = h.binary<double>(kDurationAt);
-    if ((num == 0 || den == 0) && !(std::isfinite(seconds) && seconds > 0))
-      h.fail(
-          "duration of a data record (bytes 244-251): neither a positive rational nor a "
-          "positive number of seconds");
-    out.record_seconds = (num != 0 && den != 0) ? static_cast<double>(num) / den : seconds;
+    // The record duration: a rational (two uint32) up to GDF 2.20, a float64 from 2.21 on, as
+    // libbiosig writes it (a 0.0005 s float64 read as a rational is 3.5e-9 s: both its halves
+    // are nonzero, so the version, not the bytes, must say which).
+    const double version = std::strtod(std::string(head.substr(4, 4)).c_str(), nullptr);
+    if (out.format == BiosigHeader::Format::kGdf2 && version >= kGdfFloatDurationSince) {
+      const double seconds = h.binary<double>(kDurationAt);
+      if (!(std::isfinite(seconds) && seconds > 0))
+        h.fail("duration of a data record (bytes 244-251, a float64 in GDF " +
+               std::string(head.substr(4, 4)) + "): " + std::to_string(seconds) +
+               " s, must be a positive number of seconds");
+      out.record_seconds = seconds;
+    } else {
+      const auto num = h.binary<std::uint32_t>(kDurationAt);
+      const auto den = h.binary<std::uint32_t>(kDurationAt + 4);
+      if (num == 0 || den == 0)
+        h.fail("duration of a data record (bytes 244-251, two uint32 in GDF " +
+               std::string(head.substr(4, 4)) + "): " + std::to_string(num) + " / " +
+               std::to_string(den) + ", must be a positive rational");
+      out.record_seconds = static_cast<double>(num) / den;
+    }
     // GDF 2 may append tagged fields after the signal headers.
     if (declared_header < static_cast<std::int64_t>(needed) ||
         static_cast<std::uintmax_t>(declared_header) > file_bytes)

@@ -71,10 +71,10 @@ std::string channels_not_in_volts(const EmgRecording& rec);
 /// Writes a CSV recording (the format read_emg_csv reads). @throws std::runtime_error.
 void write_emg_csv(const std::string& path, const EmgRecording& rec);
 
-/// Writes EDF (European Data Format, 16-bit): 1 s data records (the last one padded with
-/// zeros), each channel in uV scaled to its own peak, so the quantisation step is the peak /
-/// 32767. @throws std::runtime_error for a sample rate that is not a whole number of Hz, an
-/// empty recording, or a write failure.
-void write_emg_edf(const std::string& path, const EmgRecording& rec);
+/// Writes EDF (European Data Format, 16-bit): data records of `samples_per_record` samples
+/// (0: one second's), the last one padded with zeros, each channel in uV scaled to its own peak,
+/// so the quantisation step is the peak / 32767. @throws std::runtime_error for 1 s records at a
+/// sample rate that is not a whole number of Hz, an empty recording, or a write failure.
+void write_emg_edf(const std::string& path, const EmgRecording& rec, int samples_per_record = 0);
 
 }  // namespace myofem::io

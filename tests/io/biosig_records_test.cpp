@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -88,6 +89,45 @@ TEST(BiosigRecords, AGdfInMicrovoltsIsReadInVolts) {
   ASSERT_EQ(volts.sample_count(), counts.sample_count());
   for (size_t i = 0; i < counts.sample_count(); ++i)
     ASSERT_DOUBLE_EQ(volts.data[0][i], counts.data[0][i] * 1e-6) << i;
+}
+
+// The reference tool's own output, not a file of ours: BioSig's save2gdf turns a valid 2000 Hz
+// EDF of 0.5 ms records (one sample each) into GDF 2.51, whose record duration is a float64
+// of 0.0005 s. Read as the rational of GDF 2.20 and before it was 3.5e-9 s (a 0.3 GHz "rate").
+TEST(BiosigRecords, AGdf251ThatSave2gdfWritesFromA2kHzEdfReadsAsThatEdf) {
+  if (std::system("command -v save2gdf > /dev/null 2>&1") != 0)
+    GTEST_FAIL() << "save2gdf not installed (Debian's biosig-tools)";
+  const fs::path dir = test::test_temp_dir("myofem_biosig_save2gdf");
+  EmgRecording rec;
+  rec.sample_rate_hz = 2000;
+  rec.channels = {"EMG1", "EMG2"};
+  rec.data.assign(2, {});
+  for (int i = 0; i < 1000; ++i) {
+    rec.data[0].push_back(1e-3 * std::sin(0.01 * i));
+    rec.data[1].push_back(-5e-4 * std::cos(0.03 * i));
+  }
+  const fs::path edf = dir / "emg_2k.edf", gdf = dir / "emg_2k.gdf";
+  write_emg_edf(edf.string(), rec, /*samples_per_record=*/1);
+  const std::string cmd = "save2gdf -f=GDF " + edf.string() + " " + gdf.string() + " > " +
+                          (dir / "save2gdf.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  std::ifstream in(gdf, std::ios::binary);
+  char magic[9] = {};
+  in.read(magic, 8);
+  EXPECT_EQ(std::string(magic), "GDF 2.51") << "save2gdf writes another version now";
+  const EmgRecording from_edf = read_emg(edf.string()), from_gdf = read_emg(gdf.string());
+  EXPECT_DOUBLE_EQ(from_gdf.sample_rate_hz, 2000.0);
+  ASSERT_EQ(from_gdf.channels.size(), 2u);
+  ASSERT_EQ(from_gdf.sample_count(), from_edf.sample_count());
+  // save2gdf digitises the samples again, on its own scale: within one of the EDF's 16-bit
+  // steps (the channel's peak / 32767), not bit for bit.
+  for (size_t c = 0; c < 2; ++c) {
+    double peak = 0;
+    for (double x : from_edf.data[c]) peak = std::max(peak, std::abs(x));
+    for (size_t i = 0; i < from_edf.sample_count(); ++i)
+      ASSERT_NEAR(from_gdf.data[c][i], from_edf.data[c][i], 1.01 * peak / 32767) << c << " " << i;
+  }
+  expect_same_as_libbiosig(gdf.string(), GDF);
 }
 
 }  // namespace
