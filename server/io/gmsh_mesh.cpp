@@ -77,6 +77,15 @@ constexpr int kMinPhysicalNameLineBytes = 6;  // "2 1 a\n"
 constexpr int kMinEntityLineBytes = 10;       // "1 0 0 0 0\n": a point entity
 constexpr int kMinBlockLineBytes = 8;         // "0 1 0 0\n"
 
+// The line `s` reads must hold nothing after its `count` numbers (a node line of 10 000 numbers
+// is not a node).
+void expect_line_end(std::istringstream& s, const LineReader& r, const char* what, int count) {
+  std::string extra;
+  if (s >> extra)
+    r.fail(std::string(what) + " holds more than its " + std::to_string(count) +
+           " numbers (from '" + extra.substr(0, 32) + "' on)");
+}
+
 // A count read from `s`, refused unless the file's bytes could hold that many entries.
 long read_count(std::istringstream& s, const LineReader& r, const char* what, int min_entry_bytes) {
   const long n = read_field<long>(s, r, what);
@@ -136,6 +145,7 @@ struct Parsed {
 };
 
 void add_node(Parsed& p, LineReader& r, long tag, const Eigen::Vector3d& x) {
+  if (tag < 1) r.fail("node tag " + std::to_string(tag) + ": Gmsh's tags are 1 or more");
   if (!x.allFinite()) r.fail("node " + std::to_string(tag) + " has a non-finite coordinate");
   if (!p.node_index.emplace(tag, static_cast<int>(p.coords.size())).second)
     r.fail("node " + std::to_string(tag) + " defined twice");
@@ -172,6 +182,7 @@ void read_v2(LineReader& r, Parsed& p) {
         const long tag = read_field<long>(l, r, "a node tag");
         Eigen::Vector3d x;
         for (int k = 0; k < 3; ++k) x[k] = read_field<double>(l, r, "a coordinate");
+        expect_line_end(l, r, "a node line", 4);
         add_node(p, r, tag, x);
       }
       skip_section(r, "$Nodes");
@@ -191,6 +202,7 @@ void read_v2(LineReader& r, Parsed& p) {
         if (type == kTriangle3 && physical != 0) {
           RawTriangle tri{{}, {physical}, r.line()};
           for (int k = 0; k < 3; ++k) tri.node_tags[k] = read_field<long>(l, r, "a node tag");
+          expect_line_end(l, r, "a triangle line", 3 + 3 + ntags);
           p.triangles.push_back(tri);
           continue;
         }
@@ -201,6 +213,7 @@ void read_v2(LineReader& r, Parsed& p) {
                  "triangles ignored");
         RawTet t{{}, physical, r.line()};
         for (int k = 0; k < 4; ++k) t.node_tags[k] = read_field<long>(l, r, "a node tag");
+        expect_line_end(l, r, "a tetrahedron line", 3 + 4 + ntags);
         p.tets.push_back(t);
       }
       skip_section(r, "$Elements");
@@ -242,36 +255,60 @@ void read_v4(LineReader& r, Parsed& p) {
       skip_section(r, "$Entities");
     } else if (head == "$Nodes") {
       auto s = r.expect("the node header");
+      const int header_line = r.line();
       const long blocks = read_count(s, r, "the entity block count", kMinBlockLineBytes);
+      const long total = read_count(s, r, "the node count", kMinNodeLineBytes);
+      long counted = 0;
       for (long b = 0; b < blocks; ++b) {
         auto l = r.expect("a node block header");
         read_field<int>(l, r, "an entity dimension");
         read_field<int>(l, r, "an entity tag");
         const int parametric = read_field<int>(l, r, "the parametric flag");
         const long n = read_count(l, r, "the block's node count", kMinNodeLineBytes);
+        counted += n;
+        if (counted > total)
+          r.fail("the node blocks hold more than the " + std::to_string(total) +
+                 " nodes the $Nodes header (line " + std::to_string(header_line) + ") says");
         std::vector<long> tags(n);
         for (long i = 0; i < n; ++i) {
           auto t = r.expect("a node tag");
           tags[i] = read_field<long>(t, r, "a node tag");
+          expect_line_end(t, r, "a node tag line", 1);
         }
         for (long i = 0; i < n; ++i) {
           auto c = r.expect("node coordinates");
           Eigen::Vector3d x;
           for (int k = 0; k < 3; ++k) x[k] = read_field<double>(c, r, "a coordinate");
-          (void)parametric;  // parametric coordinates follow on the same line; not needed
+          // A parametric node's u (, v) follow on its line; not needed, but no more than those.
+          for (int k = 0; k < parametric * 2; ++k) {
+            double u;
+            if (!(c >> u)) break;
+          }
+          expect_line_end(c, r, "a node's coordinate line", parametric ? 5 : 3);
           add_node(p, r, tags[i], x);
         }
       }
+      if (counted != total)
+        r.fail("the node blocks hold " + std::to_string(counted) +
+               " nodes, the $Nodes header (line " + std::to_string(header_line) + ") says " +
+               std::to_string(total));
       skip_section(r, "$Nodes");
     } else if (head == "$Elements") {
       auto s = r.expect("the element header");
+      const int header_line = r.line();
       const long blocks = read_count(s, r, "the entity block count", kMinBlockLineBytes);
+      const long total = read_count(s, r, "the element count", kMinElementLineBytes);
+      long counted = 0;
       for (long b = 0; b < blocks; ++b) {
         auto l = r.expect("an element block header");
         const int dim = read_field<int>(l, r, "an entity dimension");
         const int entity = read_field<int>(l, r, "an entity tag");
         const int type = read_field<int>(l, r, "an element type");
         const long n = read_count(l, r, "the block's element count", kMinElementLineBytes);
+        counted += n;
+        if (counted > total)
+          r.fail("the element blocks hold more than the " + std::to_string(total) +
+                 " elements the $Elements header (line " + std::to_string(header_line) + ") says");
         const bool skip = is_lower_dimensional(type);
         if (!skip && type != kTet4)
           r.fail("element block of type " + std::to_string(type) +
@@ -288,6 +325,7 @@ void read_v4(LineReader& r, Parsed& p) {
             read_field<long>(e, r, "an element tag");
             RawTriangle tri{{}, sp->second, r.line()};
             for (int k = 0; k < 3; ++k) tri.node_tags[k] = read_field<long>(e, r, "a node tag");
+            expect_line_end(e, r, "a triangle line", 4);
             p.triangles.push_back(tri);
             continue;
           }
@@ -295,9 +333,14 @@ void read_v4(LineReader& r, Parsed& p) {
           read_field<long>(e, r, "an element tag");
           RawTet t{{}, physical, r.line()};
           for (int k = 0; k < 4; ++k) t.node_tags[k] = read_field<long>(e, r, "a node tag");
+          expect_line_end(e, r, "a tetrahedron line", 5);
           p.tets.push_back(t);
         }
       }
+      if (counted != total)
+        r.fail("the element blocks hold " + std::to_string(counted) +
+               " elements, the $Elements header (line " + std::to_string(header_line) + ") says " +
+               std::to_string(total));
       skip_section(r, "$Elements");
     } else if (head.rfind("$", 0) == 0 && head.rfind("$End", 0) != 0) {
       skip_section(r, head);

@@ -121,6 +121,51 @@ TEST(GmshMesh, RejectsNonFiniteCoordinates) {
   EXPECT_NE(e.find("node 2 has a non-finite coordinate"), std::string::npos) << e;
 }
 
+// Files that lie in ways Gmsh never writes: tags below 1, lines longer than their entry, a
+// 4.1 header whose total its blocks do not make.
+TEST(GmshMesh, RejectsTagsBelowOneOverlongLinesAndTotalsTheBlocksContradict) {
+  const fs::path d = temp_dir();
+  const std::string tet = "$Elements\n1\n1 4 2 1 1 1 2 3 4\n$EndElements\n";
+  for (const char* tag : {"0", "-1"}) {
+    write_file(d / "tag.msh", std::string(kHeader22) + "$Nodes\n4\n" + tag +
+                                  " 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n$EndNodes\n" + tet);
+    const std::string e = error_of(d / "tag.msh");
+    EXPECT_NE(e.find(":6: node tag " + std::string(tag) + ": Gmsh's tags are 1 or more"),
+              std::string::npos)
+        << e;
+  }
+  std::string long_line = "2 1 0 0";
+  for (int i = 0; i < 10000; ++i) long_line += " 0";
+  write_file(d / "long.msh", std::string(kHeader22) + "$Nodes\n4\n1 0 0 0\n" + long_line +
+                                 "\n3 0 1 0\n4 0 0 1\n$EndNodes\n" + tet);
+  const std::string e = error_of(d / "long.msh");
+  EXPECT_NE(e.find(":7: a node line holds more than its 4 numbers"), std::string::npos) << e;
+  EXPECT_LT(e.size(), 300u) << "the message quotes the line whole";
+  write_file(d / "tet.msh", std::string(kHeader22) + kNodes22 +
+                                "$Elements\n1\n1 4 2 1 1 1 2 3 4 4\n$EndElements\n");
+  EXPECT_NE(error_of(d / "tet.msh").find(":13: a tetrahedron line holds more than"),
+            std::string::npos);
+
+  const auto v41 = [](const char* nodes_header, const char* elements_header) {
+    return std::string("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n") + nodes_header +
+           "\n3 1 0 4\n1\n2\n3\n4\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n$EndNodes\n$Elements\n" +
+           elements_header + "\n3 1 4 1\n1 1 2 3 4\n$EndElements\n";
+  };
+  write_file(d / "ok41.msh", v41("1 4 1 4", "1 1 1 1"));
+  EXPECT_EQ(error_of(d / "ok41.msh"), "");
+  write_file(d / "elements41.msh", v41("1 4 1 4", "1 2 1 2"));
+  const std::string elements = error_of(d / "elements41.msh");
+  EXPECT_NE(elements.find("the element blocks hold 1 elements, the $Elements header (line 17) "
+                          "says 2"),
+            std::string::npos)
+      << elements;
+  write_file(d / "nodes41.msh", v41("1 3 1 4", "1 1 1 1"));
+  const std::string nodes = error_of(d / "nodes41.msh");
+  EXPECT_NE(nodes.find(":6: the node blocks hold more than the 3 nodes the $Nodes header (line 5)"),
+            std::string::npos)
+      << nodes;
+}
+
 TEST(GmshMesh, RejectsReferencesToUndefinedNodes) {
   const fs::path f = temp_dir() / "ref.msh";
   write_file(f,
