@@ -13,14 +13,15 @@ target_link_libraries(myofem-command PRIVATE myofem_client)
 
 # Recordings: SQLite.
 find_package(SQLite3 REQUIRED)
-add_library(myofem_recording STATIC common/sqlite_db.cpp)
+add_library(myofem_recording STATIC common/sqlite_db.cpp common/recording_schema.cpp)
 target_include_directories(myofem_recording PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(myofem_recording PUBLIC SQLite::SQLite3)
 
 add_executable(myofem-record record/record_main.cpp)
 target_link_libraries(myofem-record PRIVATE myofem_client myofem_recording)
 add_executable(myofem-export export/export_main.cpp)
-target_link_libraries(myofem-export PRIVATE myofem_recording myofem_common CLI11::CLI11)
+# The surfaces' .vtu/.pvd writer is server/io's (the project's one VTK writer).
+target_link_libraries(myofem-export PRIVATE myofem_recording myofem_io myofem_common CLI11::CLI11)
 add_executable(myofem-replay replay/replay_main.cpp)
 target_link_libraries(myofem-replay PRIVATE myofem_client myofem_io myofem_recording)
 add_executable(myofem-synth synth/synth_main.cpp)

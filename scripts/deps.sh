@@ -25,6 +25,7 @@ if [ "${MYOFEM_DEPS:-all}" != build ]; then
     gmsh tetgen                                      # real mesh generators the tests use
     gnuplot-nox                                      # figures
     python3                                          # the docs check
+    python3-vtk9                                     # VTK's own reader opens the exported surfaces
     openssl                                          # a lab's PKI for DDS Security
     iproute2                                         # two hosts on one machine (network tests)
     debootstrap                                      # a fresh Debian root for the package test

@@ -3,12 +3,18 @@
 // myofem-export and myofem-replay, and by sqlite3 or Python's sqlite3 without myofem).
 // Scalars are typed columns; arrays are little-endian blobs (float32 or uint32). Times are ns.
 
+#include <string>
+
 namespace myofem::clients {
+
+class Database;
 
 /// 2 added the gap table and server_status.frames_lost, rejected_out_of_range; 3 the
 /// motion_frame table, muscle_state.mtu_length_m and mtu_velocity_m_s, and server_status's
-/// motion columns. Readers take 1 to 3.
-inline constexpr int kRecordingSchemaVersion = 3;
+/// motion columns; 4 the rest of ServerStatus_ (preconditioner_refreshes, late_refreshes,
+/// refresh_waits, deterministic, motion_gaps_filled). Readers take 1 to 4
+/// (require_readable_recording says so, for every reader).
+inline constexpr int kRecordingSchemaVersion = 4;
 inline constexpr int kOldestReadableSchemaVersion = 1;
 
 inline constexpr const char* kRecordingSchema = R"SQL(
@@ -60,7 +66,8 @@ CREATE TABLE IF NOT EXISTS server_status(
   publish_errors INTEGER, step_compute_us_max REAL, mvc REAL, last_error TEXT,
   frames_lost INTEGER, rejected_out_of_range INTEGER, motion_frames_accepted INTEGER,
   motion_rejected INTEGER, motion_frames_lost INTEGER, motion_holds INTEGER,
-  motion_stale INTEGER);
+  motion_stale INTEGER, preconditioner_refreshes INTEGER, late_refreshes INTEGER,
+  refresh_waits INTEGER, deterministic INTEGER, motion_gaps_filled INTEGER);
 -- rt/myofem/muscles.
 CREATE TABLE IF NOT EXISTS muscle_info(
   topic_id INTEGER NOT NULL, receive_ns INTEGER NOT NULL, daemon TEXT, version TEXT,
@@ -79,5 +86,10 @@ CREATE INDEX IF NOT EXISTS muscle_state_time ON muscle_state(topic_id, sim_time_
 CREATE INDEX IF NOT EXISTS surface_frame_time ON surface_frame(topic_id, sim_time_ns);
 CREATE INDEX IF NOT EXISTS server_status_time ON server_status(topic_id, wall_time_ns);
 )SQL";
+
+/// The recording's schema version, once it is one this program reads.
+/// @throws std::runtime_error "PATH: not a myofem recording (no meta.schema_version)" or
+///   "PATH: schema version V, this program reads 1 to 4".
+int require_readable_recording(Database& db, const std::string& path);
 
 }  // namespace myofem::clients

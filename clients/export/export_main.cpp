@@ -1,15 +1,18 @@
-// myofem-export: a myofem recording (SQLite, from myofem-record) to one CSV per topic, and to
-// OpenSim storage files (.sto) of activation and tendon force against time, one per muscle.
+// myofem-export: a myofem recording (SQLite, from myofem-record) to one CSV per topic, to
+// OpenSim storage files (.sto) of activation and tendon force against time, one per muscle, and
+// to a ParaView series (.pvd of .vtu) of each muscle's recorded deforming surface.
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "build_info.hpp"
+#include "io/vtk_writer.hpp"
 #include "recording_schema.hpp"
 #include "sqlite_db.hpp"
 
@@ -148,6 +151,87 @@ size_t export_motion(Database& db, int topic_id, const fs::path& out) {
   return rows;
 }
 
+// The surface frames of rt/myofem/<muscle>/mesh as a ParaView series: <muscle>_surface.pvd and
+// its <muscle>_surface/surface_NNNNN.vtu, each the muscle's deformed surface (positions as
+// published, float32 m) with the triangles and regions of its topology of the same
+// mesh_version, and the contractile strain per vertex. Returns the frames written.
+size_t export_surfaces(Database& db, int topic_id, const std::string& muscle,
+                       const fs::path& out_dir) {
+  // The topology of each mesh version, as last received.
+  struct Topology {
+    Surface surface;
+    size_t vertices = 0;
+  };
+  std::map<int64_t, Topology> topologies;
+  {
+    Statement q(db,
+                "SELECT s.mesh_version, s.rest_positions, s.triangles, s.triangle_region FROM "
+                "surface_topology s JOIN topic t ON t.id = s.topic_id WHERE t.name = ? ORDER BY "
+                "s.receive_ns");
+    q.bind(1, "rt/myofem/" + muscle + "/mesh_topology");
+    while (q.next()) {
+      Topology& t = topologies[q.integer(0)];
+      t = Topology{};
+      t.vertices = q.bytes(1) / (3 * sizeof(float));
+      std::vector<uint32_t> tri(q.bytes(2) / sizeof(uint32_t));
+      std::memcpy(tri.data(), q.blob(2), tri.size() * sizeof(uint32_t));
+      const auto* region = static_cast<const uint8_t*>(q.blob(3));
+      for (size_t k = 0; k + 2 < tri.size(); k += 3) {
+        for (int i = 0; i < 3; ++i)
+          if (tri[k + i] >= t.vertices)
+            throw std::runtime_error("rt/myofem/" + muscle + "/mesh_topology: triangle " +
+                                     std::to_string(k / 3) + " names vertex " +
+                                     std::to_string(tri[k + i]) + " of " +
+                                     std::to_string(t.vertices));
+        t.surface.triangles.push_back({static_cast<int>(tri[k]), static_cast<int>(tri[k + 1]),
+                                       static_cast<int>(tri[k + 2])});
+        t.surface.region_of_triangle.push_back(
+            static_cast<Region>(k / 3 < q.bytes(3) ? region[k / 3] : 0));
+      }
+      t.surface.node_of_vertex.resize(t.vertices);
+      for (size_t v = 0; v < t.vertices; ++v) t.surface.node_of_vertex[v] = static_cast<int>(v);
+    }
+  }
+  Statement q(db,
+              "SELECT mesh_version, sim_time_ns, positions, strain FROM surface_frame WHERE "
+              "topic_id = ? ORDER BY sim_time_ns, seq");
+  q.bind(1, int64_t{topic_id});
+  const std::string folder = muscle + "_surface";
+  fs::create_directories(out_dir / folder);
+  io::PvdSeries series((out_dir / (folder + ".pvd")).string());
+  size_t frames = 0, without_topology = 0;
+  Eigen::Matrix3Xd x;
+  std::vector<float> positions, strain_f;
+  std::vector<double> strain;
+  while (q.next()) {
+    const auto t = topologies.find(q.integer(0));
+    if (t == topologies.end() || q.bytes(2) != t->second.vertices * 3 * sizeof(float)) {
+      ++without_topology;  // recorded before its topology, or of another mesh version
+      continue;
+    }
+    const size_t nv = t->second.vertices;
+    positions.resize(3 * nv);
+    std::memcpy(positions.data(), q.blob(2), positions.size() * sizeof(float));
+    x.resize(3, static_cast<Eigen::Index>(nv));
+    for (size_t v = 0; v < nv; ++v)
+      for (int i = 0; i < 3; ++i) x(i, static_cast<Eigen::Index>(v)) = positions[3 * v + i];
+    strain_f.assign(q.bytes(3) / sizeof(float), 0.0f);
+    std::memcpy(strain_f.data(), q.blob(3), strain_f.size() * sizeof(float));
+    strain.assign(strain_f.begin(), strain_f.end());
+    char name[40];
+    std::snprintf(name, sizeof name, "surface_%05zu.vtu", frames++);
+    io::write_vtu_surface((out_dir / folder / name).string(), t->second.surface, x, "strain",
+                          strain);
+    series.add(static_cast<double>(q.integer(1)) * 1e-9, folder + "/" + name);
+  }
+  if (without_topology > 0)
+    std::fprintf(stderr,
+                 "myofem-export: %zu surface frames of %s had no recorded topology of their mesh "
+                 "version: left out\n",
+                 without_topology, muscle.c_str());
+  return frames;
+}
+
 // OpenSim storage (version 1): time, <muscle>_activation, <muscle>_force.
 size_t export_sto(Database& db, int topic_id, const std::string& muscle, const fs::path& out) {
   Statement n(db, "SELECT COUNT(*) FROM muscle_state WHERE topic_id = ?");
@@ -173,19 +257,7 @@ size_t export_sto(Database& db, int topic_id, const std::string& muscle, const f
 int run(const std::string& recording, const std::string& out_dir, bool sto_only) {
   if (!fs::exists(recording)) throw std::runtime_error(recording + ": no such file");
   Database db(recording, false);
-  {
-    Statement v(db, "SELECT value FROM meta WHERE key = 'schema_version'");
-    if (!v.next())
-      throw std::runtime_error(recording + ": not a myofem recording (no meta.schema_version)");
-    const std::string version = v.text(0);
-    bool readable = false;
-    for (int k = kOldestReadableSchemaVersion; k <= kRecordingSchemaVersion; ++k)
-      readable |= version == std::to_string(k);
-    if (!readable)
-      throw std::runtime_error(recording + ": schema version " + version + ", this program reads " +
-                               std::to_string(kOldestReadableSchemaVersion) + " to " +
-                               std::to_string(kRecordingSchemaVersion));
-  }
+  require_readable_recording(db, recording);
   fs::create_directories(out_dir);
   Statement topics(db, "SELECT id, name, type FROM topic ORDER BY name");
   struct T {
@@ -215,6 +287,10 @@ int run(const std::string& recording, const std::string& out_dir, bool sto_only)
       rows = export_scalars(db, "server_status", "wall_time_ns, seq", t.id, csv);
     } else if (t.type == "SurfaceFrame_") {
       rows = export_scalars(db, "surface_frame", "sim_time_ns, seq", t.id, csv);
+      const std::string muscle = t.name.substr(10, t.name.size() - 10 - 5);  // rt/myofem/<m>/mesh
+      const fs::path pvd = fs::path(out_dir) / (muscle + "_surface.pvd");
+      std::printf("%-40s -> %s (%zu frames)\n", t.name.c_str(), pvd.string().c_str(),
+                  export_surfaces(db, t.id, muscle, out_dir));
     } else if (t.type == "EmgStreamInfo_") {
       rows = export_scalars(db, "emg_stream_info", "receive_ns", t.id, csv);
     } else if (t.type == "MuscleInfo_") {

@@ -441,7 +441,7 @@ class Recorder {
     const auto u = [](uint64_t v) { return static_cast<int64_t>(v); };
     stmt(
         "INSERT INTO server_status VALUES "
-        "(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)")
+        "(?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)")
         .bind(1, int64_t{r.topic})
         .bind(2, u(s.seq))
         .bind(3, int64_t{s.wall_time_ns})
@@ -475,6 +475,11 @@ class Recorder {
         .bind(31, u(s.motion_frames_lost))
         .bind(32, u(s.motion_holds))
         .bind(33, int64_t{s.motion_stale})
+        .bind(34, u(s.preconditioner_refreshes))
+        .bind(35, u(s.late_refreshes))
+        .bind(36, u(s.refresh_waits))
+        .bind(37, int64_t{s.deterministic})
+        .bind(38, u(s.motion_gaps_filled))
         .run();
   }
   void insert(const MusclesRow& r) {

@@ -23,6 +23,7 @@
 #include "io/emg_recording.hpp"
 #include "io/motion_recording.hpp"
 #include "msgs/topics.hpp"
+#include "recording_schema.hpp"
 #include "sqlite_db.hpp"
 
 namespace myofem::clients {
@@ -104,6 +105,7 @@ struct RecordedFrame {
 // The EMG frames of one stream of a myofem recording, in time order.
 std::vector<RecordedFrame> read_recorded_frames(const std::string& path, std::string* stream) {
   Database db(path, false);
+  require_readable_recording(db, path);
   std::vector<std::string> topics;
   {
     Statement q(db, "SELECT name FROM topic WHERE type = 'EmgFrame_' ORDER BY name");

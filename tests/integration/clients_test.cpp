@@ -154,7 +154,14 @@ TEST(Clients, RecordingOfADaemonRunExportsStateAndOpenSimStorage) {
                         dir, &out),
             0)
       << out;
-  std::this_thread::sleep_for(3s);  // paper.yaml's 1 ms steps run behind real time here
+  // paper.yaml's 1 ms steps run behind real time here (and further on a busy machine): the
+  // recording is over once it holds every step of the second.
+  const auto states = [&] {
+    return sqlite(db, "SELECT COUNT(*) FROM muscle_state WHERE source_time_ns <= 1000000000;",
+                  dir);
+  };
+  for (int i = 0; i < 600 && states() != "1000"; ++i) std::this_thread::sleep_for(100ms);
+  std::this_thread::sleep_for(500ms);  // and the surface frames after its last step
   ASSERT_EQ(rec.signal_and_wait(SIGTERM, 5s), 0) << slurp(dir + "/record.log");
   const std::string log = slurp(dir + "/record.log");
   EXPECT_NE(log.find("rt/myofem/paper/state"), std::string::npos) << log;
@@ -173,6 +180,22 @@ TEST(Clients, RecordingOfADaemonRunExportsStateAndOpenSimStorage) {
       << sto.substr(0, 300);
   EXPECT_NE(slurp(dir + "/export/paper_state.csv").find("seq,sim_time_ns,source_time_ns"),
             std::string::npos);
+  // The deforming surface comes back out as a ParaView series, which VTK's own reader opens:
+  // every frame's points, triangles and strain those recorded.
+  EXPECT_NE(out.find("paper_surface.pvd"), std::string::npos) << out;
+  ASSERT_EQ(run_program({"/usr/bin/python3",
+                         std::string(MYOFEM_SOURCE_DIR) + "/tests/support/vtk_surface_series.py",
+                         dir + "/export/paper_surface.pvd", db, "paper"},
+                        dir, &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("frames of paper's surface read by VTK"), std::string::npos) << out;
+  // Every status field is kept (schema 4): the daemon's mode and its refreshes.
+  EXPECT_EQ(sqlite(db,
+                   "SELECT deterministic, preconditioner_refreshes > 0, late_refreshes FROM "
+                   "server_status ORDER BY seq DESC LIMIT 1;",
+                   dir),
+            "1|1|0");
 }
 
 TEST(Clients, ADrivenRunRecordsAndExportsItsMotionAndTheMuscleTendonLength) {
