@@ -1,8 +1,9 @@
 // myofem-record: subscribes to myofem topics and writes them to a SQLite recording (schema in
 // clients/common/recording_schema.hpp and docs/recording-format.md): WAL mode, one transaction per
-// commit period. A reader thread takes samples off DDS into memory; the main thread writes them, so
-// a slow disk never makes a DDS reader's history overflow. After a kill -9 the file opens cleanly
-// and holds everything committed: all but the last commit period.
+// commit period. A reader thread takes samples off DDS into memory (and, with --all, subscribes to
+// muscles as daemons announce them); only the main thread touches the database, writing what the
+// reader queued, so a slow disk never makes a DDS reader's history overflow. After a kill -9 the
+// file opens cleanly and holds everything committed: all but the last commit period.
 
 #include <CLI/CLI.hpp>
 #include <atomic>
@@ -86,8 +87,14 @@ struct MusclesRow {
   std::string daemon, version, muscles;
   int64_t rx;
 };
-using Row =
-    std::variant<EmgRow, MotionRow, InfoRow, StateRow, MeshRow, TopoRow, StatusRow, MusclesRow>;
+// A topic subscribed to: its id is chosen by the thread that subscribes, and the row queued
+// before any row of the topic, so the main thread writes the topic table too.
+struct TopicRow {
+  int id;
+  std::string name, type;
+};
+using Row = std::variant<TopicRow, EmgRow, MotionRow, InfoRow, StateRow, MeshRow, TopoRow,
+                         StatusRow, MusclesRow>;
 
 // Readers of one muscle's or one stream's topics.
 struct Subscription {
@@ -286,15 +293,21 @@ class Recorder {
     int64_t rx;  // receive time, ns
   };
 
+  // The id of topic `name`, new ones numbered from 1 (the file is new): called by the
+  // subscribing thread (main before the reader starts, the reader after), which alone reads
+  // topic_ids_; the database learns of it through the queued TopicRow.
   int topic_id(const std::string& name, const std::string& type) {
-    Statement ins(db_, "INSERT OR IGNORE INTO topic(name, type) VALUES (?, ?)");
-    ins.bind(1, name).bind(2, type).run();
-    Statement q(db_, "SELECT id FROM topic WHERE name = ?");
-    q.bind(1, name);
-    q.next();
-    const int id = static_cast<int>(q.integer(0));
-    names_[id] = name;
-    return id;
+    const auto [it, added] = topic_ids_.emplace(name, static_cast<int>(topic_ids_.size()) + 1);
+    if (added) push(TopicRow{it->second, name, type});
+    return it->second;
+  }
+  void insert(const TopicRow& r) {
+    stmt("INSERT INTO topic(id, name, type) VALUES (?, ?, ?)")
+        .bind(1, int64_t{r.id})
+        .bind(2, r.name)
+        .bind(3, r.type)
+        .run();
+    names_[r.id] = r.name;
   }
   void push(Row&& r) {
     std::lock_guard lock(pending_mutex_);
@@ -501,7 +514,8 @@ class Recorder {
   std::vector<Subscription> subs_;
   std::mutex subs_mutex_, pending_mutex_;
   std::vector<Row> pending_;
-  std::map<int, std::string> names_;
+  std::map<std::string, int> topic_ids_;  // the subscribing thread's
+  std::map<int, std::string> names_;      // the main thread's (written with the topic rows)
   std::map<std::string, TopicCount> counts_;
   std::map<int, SeqSeen> last_seq_;
   std::map<std::string, std::unique_ptr<Statement>> statements_;

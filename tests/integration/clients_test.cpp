@@ -376,7 +376,8 @@ TEST(Clients, RecorderOnAFullDiskStopsWithAClearErrorAndKeepsWhatItCommitted) {
   EXPECT_EQ(sqlite(db, "PRAGMA integrity_check;", dir), "ok");
   EXPECT_EQ(std::stol(sqlite(db,
                              "SELECT (SELECT COUNT(*) FROM emg_frame) + "
-                             "(SELECT COUNT(*) FROM emg_stream_info);",
+                             "(SELECT COUNT(*) FROM emg_stream_info) + (SELECT COUNT(*) FROM "
+                             "topic);",
                              dir)),
             rows);
   EXPECT_EQ(sqlite(db, "SELECT MAX(seq) - MIN(seq) + 1 = COUNT(*) FROM emg_frame;", dir), "1");
