@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <cstdlib>
 #include <memory>
 #include <thread>
 
@@ -68,6 +69,10 @@ int run_daemon(const RunOptions& o) {
   io::DaemonConfig cfg = io::load_daemon_config(o.config);
   if (o.domain_id >= 0) cfg.domain_id = static_cast<uint32_t>(o.domain_id);
   if (!o.dds_config.empty()) cfg.dds_config = o.dds_config;
+  // As every client: without a config, CYCLONEDDS_URI's, else DDS on loopback only (never
+  // Cyclone's own default, multicast on every interface, unasked for on a lab's network).
+  if (cfg.dds_config.empty() && std::getenv("CYCLONEDDS_URI") == nullptr)
+    cfg.dds_config = default_path("config/cyclonedds-loopback.xml");
   spdlog::set_level(spdlog::level::from_str(o.log_level.empty() ? cfg.log_level : o.log_level));
   spdlog::set_pattern("%Y-%m-%d %H:%M:%S.%e %^%l%$ myofemd: %v");
 

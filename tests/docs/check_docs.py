@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
 """The docs are true: every relative link in README.md and docs/*.md resolves (file and
-#anchor), and every command line in their shell blocks names a program that exists, a
-subcommand it has and only options its --help lists.
+#anchor), every file of the checkout they name (in inline code or as a command's argument:
+`config/paper.yaml`, `tests/docs/check_docs.py:12`) exists, and every command line in their
+shell blocks names a program that exists, a subcommand it has and only options its --help lists.
 
 usage: check_docs.py SOURCE_DIR BUILD_DIR
 Exit 0 when all hold; 1 with one line per fault, FILE:LINE: what.
 """
+import glob
 import os
 import re
 import shlex
@@ -73,6 +75,28 @@ def check_links(path, prose, anchors_of, faults):
                 if anchor not in anchors_of(dest):
                     faults.append(f"{path}:{n}: link '{target}': {os.path.basename(dest)} has "
                                   f"no heading '#{anchor}'")
+
+
+# The checkout's top-level folders: a word that starts with one of them names a file of ours.
+TRACKED_ROOTS = ("config/", "data/", "docs/", "scripts/", "tests/", "server/", "clients/", "msgs/",
+                 "bench/", "cmake/", "packaging/", "docker/", "common/", ".ci/")
+
+
+def named_paths(text):
+    """Files of the checkout that `text` names: words under TRACKED_ROOTS, a :LINE or trailing
+    punctuation dropped; patterns and placeholders (*, <name>, NNNNN, {a,b}) are not names."""
+    for word in re.findall(r"[\w./<>*{}-]+(?::\d+)?", text):
+        word = re.sub(r":\d+$", "", word).rstrip(".,;:)")
+        if not word.startswith(TRACKED_ROOTS) or re.search(r"[<>*{}]|NNNN|XXX|\.\.\.", word):
+            continue
+        yield word
+
+
+def check_paths(path, n, text, faults):
+    for word in named_paths(text):
+        # A component is named without its extension (server/io/biosig_header: .hpp and .cpp).
+        if not os.path.exists(word.rstrip("/")) and not glob.glob(glob.escape(word) + ".*"):
+            faults.append(f"{path}:{n}: '{word}': no such file in the checkout")
 
 
 def commands(lines):
@@ -206,10 +230,15 @@ def main():
         anchors_of(d)
         _, blocks, prose = parsed[os.path.normpath(d)]
         check_links(d, prose, anchors_of, faults)
+        for n, line in prose:
+            for code in re.findall(r"`([^`]+)`", line):
+                check_paths(d, n, code, faults)
         for start, lines in blocks:
             for offset, cmd in commands(lines):
                 count += 1
                 check_command(d, start + offset, cmd, source, build, faults)
+                for arg in cmd[1:]:
+                    check_paths(d, start + offset, arg, faults)
     for f in faults:
         print(f)
     print(f"{len(docs)} documents, {count} command lines: {len(faults)} faults")
