@@ -1,5 +1,6 @@
 #pragma once
-// The wire contract's topic names and the C types that travel on them (docs/wire-contract.md's table).
+// The wire contract's topic names and the C types that travel on them (docs/wire-contract.md's
+// table).
 
 #include <string>
 #include <string_view>

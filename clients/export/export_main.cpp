@@ -183,8 +183,8 @@ size_t export_surfaces(Database& db, int topic_id, const std::string& muscle,
                                      std::to_string(k / 3) + " names vertex " +
                                      std::to_string(tri[k + i]) + " of " +
                                      std::to_string(t.vertices));
-        t.surface.triangles.push_back({static_cast<int>(tri[k]), static_cast<int>(tri[k + 1]),
-                                       static_cast<int>(tri[k + 2])});
+        t.surface.triangles.push_back(
+            {static_cast<int>(tri[k]), static_cast<int>(tri[k + 1]), static_cast<int>(tri[k + 2])});
         t.surface.region_of_triangle.push_back(
             static_cast<Region>(k / 3 < q.bytes(3) ? region[k / 3] : 0));
       }

@@ -39,8 +39,7 @@ void write_emg_edf(const std::string& path, const EmgRecording& rec, int samples
   if (samples_per_record == 0 && (!(fs >= 1) || std::abs(fs - std::round(fs)) > 1e-9))
     throw std::runtime_error(path + ": EDF needs a whole number of samples per 1 s record (" +
                              std::to_string(fs) + " Hz)");
-  if (samples_per_record < 0)
-    throw std::runtime_error(path + ": samples per record must be > 0");
+  if (samples_per_record < 0) throw std::runtime_error(path + ": samples per record must be > 0");
   const size_t n = rec.sample_count(), ns = rec.data.size();
   if (n == 0 || ns == 0) throw std::runtime_error(path + ": nothing to write");
   const size_t per_record = samples_per_record > 0 ? static_cast<size_t>(samples_per_record)
@@ -51,8 +50,7 @@ void write_emg_edf(const std::string& path, const EmgRecording& rec, int samples
   f << field("0", 8) << field("X X X X", 80) << field("Startdate X X X myofem", 80)
     << field("01.01.00", 8) << field("00.00.00", 8) << field(std::to_string(256 * (ns + 1)), 8)
     << field("", 44) << field(std::to_string(records), 8)
-    << number8(static_cast<double>(per_record) / fs)
-    << field(std::to_string(ns), 4);
+    << number8(static_cast<double>(per_record) / fs) << field(std::to_string(ns), 4);
   std::vector<double> peak_uv(ns);
   for (size_t c = 0; c < ns; ++c) {
     double m = 0;

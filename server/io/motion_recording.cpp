@@ -75,8 +75,7 @@ std::string out_of_bounds(double v, MotionKind kind) {
 
 }  // namespace
 
-MotionRecording read_motion(const std::string& path, const std::string& column,
-                            MotionKind kind) {
+MotionRecording read_motion(const std::string& path, const std::string& column, MotionKind kind) {
   checked_file_size(path, kMaxRecordingFileBytes, "motion recording");
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open for reading");
@@ -129,8 +128,9 @@ MotionRecording read_motion(const std::string& path, const std::string& column,
   if (labels.size() < 2 || labels[0] != time_label)
     fail(n, "the header must start with '" + time_label + "' and name at least one column");
   if (columns_said >= 0 && columns_said != static_cast<long>(labels.size()))
-    fail(columns_line, "the header says " + std::to_string(columns_said) + " columns, the labels (line " +
-                           std::to_string(n) + ") name " + std::to_string(labels.size()));
+    fail(columns_line, "the header says " + std::to_string(columns_said) +
+                           " columns, the labels (line " + std::to_string(n) + ") name " +
+                           std::to_string(labels.size()));
   size_t pick = 0;
   std::string list;
   for (size_t i = 1; i < labels.size(); ++i) {

@@ -1,8 +1,8 @@
 #pragma once
-// A bounded single-producer single-consumer ring of preallocated slots (the real-time rules, docs/design.md: EMG enters
-// the step loop through one). The producer fills a slot in place and publishes it; the consumer
-// reads it in place and releases it: no copies of the slot type, no allocation after
-// construction, no locks.
+// A bounded single-producer single-consumer ring of preallocated slots (the real-time rules,
+// docs/design.md: EMG enters the step loop through one). The producer fills a slot in place and
+// publishes it; the consumer reads it in place and releases it: no copies of the slot type, no
+// allocation after construction, no locks.
 
 #include <atomic>
 #include <cstddef>

@@ -1,7 +1,7 @@
 #pragma once
-// A hosted muscle's real-time step loop (the real-time rules, docs/design.md): it allocates nothing, logs
-// nothing, takes no lock and makes no DDS call. EMG and commands arrive through the channels'
-// queues; states, surface frames and replies leave through preallocated queues to the
+// A hosted muscle's real-time step loop (the real-time rules, docs/design.md): it allocates
+// nothing, logs nothing, takes no lock and makes no DDS call. EMG and commands arrive through the
+// channels' queues; states, surface frames and replies leave through preallocated queues to the
 // publisher, woken by a futex doorbell. When to step is StepTiming's to say.
 
 #include <memory>

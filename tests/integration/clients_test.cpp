@@ -157,8 +157,7 @@ TEST(Clients, RecordingOfADaemonRunExportsStateAndOpenSimStorage) {
   // paper.yaml's 1 ms steps run behind real time here (and further on a busy machine): the
   // recording is over once it holds every step of the second.
   const auto states = [&] {
-    return sqlite(db, "SELECT COUNT(*) FROM muscle_state WHERE source_time_ns <= 1000000000;",
-                  dir);
+    return sqlite(db, "SELECT COUNT(*) FROM muscle_state WHERE source_time_ns <= 1000000000;", dir);
   };
   for (int i = 0; i < 600 && states() != "1000"; ++i) std::this_thread::sleep_for(100ms);
   std::this_thread::sleep_for(500ms);  // and the surface frames after its last step

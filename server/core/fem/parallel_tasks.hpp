@@ -1,8 +1,8 @@
 #pragma once
 // How the core runs a step's independent pieces on two cores without owning a thread: the host
-// supplies a ParallelTasks (docs/design.md, "The core's second thread is the host's"). The core splits its work into a
-// fixed partition and reduces the pieces in a fixed order, so a result is the same bits with one
-// thread or two, whatever the threads' timing.
+// supplies a ParallelTasks (docs/design.md, "The core's second thread is the host's"). The core
+// splits its work into a fixed partition and reduces the pieces in a fixed order, so a result is
+// the same bits with one thread or two, whatever the threads' timing.
 
 #include <type_traits>
 

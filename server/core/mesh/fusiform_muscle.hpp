@@ -1,6 +1,6 @@
 #pragma once
-// The paper's fusiform muscle (Berranen et al. 2014; docs/physics.md): a belly between two tendons, built as
-// a stack of polar cross-sections whose prisms are split into conforming tetrahedra.
+// The paper's fusiform muscle (Berranen et al. 2014; docs/physics.md): a belly between two tendons,
+// built as a stack of polar cross-sections whose prisms are split into conforming tetrahedra.
 
 #include <vector>
 

@@ -1,6 +1,6 @@
 #pragma once
-// Which EMG samples each simulation step consumes (the time model, docs/wire-contract.md), shared by the
-// offline runner and the daemon so that both feed the same samples to the same steps.
+// Which EMG samples each simulation step consumes (the time model, docs/wire-contract.md), shared
+// by the offline runner and the daemon so that both feed the same samples to the same steps.
 //
 // Step k covers (k h, (k + 1) h] of the stream's time; sample n of the stream (counted from its
 // first, at n / fs) is fed before step k while n / fs < (k + 1) h. The excitation of step k is

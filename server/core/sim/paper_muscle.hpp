@@ -1,7 +1,7 @@
 #pragma once
-// The paper's isometric set-up (Berranen et al. 2014; docs/physics.md): the fusiform muscle with its tendons, both tendon
-// ends fixed, muscle E = 1 MPa, tendon E = 400 MPa, nu = 0.45, rho = 1060 kg/m^3,
-// alpha = beta = 0.1, gravity on.
+// The paper's isometric set-up (Berranen et al. 2014; docs/physics.md): the fusiform muscle with
+// its tendons, both tendon ends fixed, muscle E = 1 MPa, tendon E = 400 MPa, nu = 0.45, rho = 1060
+// kg/m^3, alpha = beta = 0.1, gravity on.
 
 #include <memory>
 #include <vector>
