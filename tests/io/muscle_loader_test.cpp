@@ -109,6 +109,78 @@ TEST(MuscleLoader, AFiberFileWithAPointOutsideTheMeshIsRefusedNamingItAndTheKey)
   EXPECT_NE(e.find("lies outside the mesh"), std::string::npos) << e;
 }
 
+// A real unipennate geometry, made by the real gmsh: two parallel aponeuroses, 60 mm long and
+// 20 mm wide, at 25 degrees to the fibres that join them (35 mm, along x), 14.8 mm apart, as in
+// the gastrocnemius or the deltoid's middle part; the tendon's line of action runs along the
+// aponeuroses. Each aponeurosis spans a range of potentials along its length, so a fibre must
+// end where it reaches the aponeurosis, not where its potential enters that range.
+TEST(MuscleLoader, AUnipennateSlabsFibresRunFromAponeurosisToAponeurosisAtTheBuiltAngle) {
+  if (std::system("command -v gmsh > /dev/null 2>&1") != 0) GTEST_FAIL() << "gmsh not installed";
+  const fs::path d = temp_dir();
+  const double angle_deg = 25, fibre = 0.035, aponeurosis = 0.06, width = 0.02;
+  const double angle = angle_deg / kDegreesPerRadian;
+  // The origin aponeurosis, spanned by y and (cos a, 0, sin a); the muscle is it swept 35 mm
+  // along x, so the four other faces hold the fibres' direction and the swept face is the
+  // insertion aponeurosis.
+  std::ofstream(d / "slab.geo") << "a = " << angle << "; La = " << aponeurosis
+                                << "; W = " << width << "; Lf = " << fibre << R"(;
+Point(1) = {0, 0, 0}; Point(2) = {La * Cos(a), 0, La * Sin(a)};
+Point(3) = {La * Cos(a), W, La * Sin(a)}; Point(4) = {0, W, 0};
+Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};
+Curve Loop(1) = {1, 2, 3, 4};
+Plane Surface(1) = {1};
+out[] = Extrude {Lf, 0, 0} { Surface{1}; };
+Physical Volume("muscle") = {out[1]};
+Physical Surface("origin") = {1};
+Physical Surface("insertion") = {out[0]};
+Mesh.MeshSizeMax = 0.004;
+)";
+  ASSERT_EQ(std::system(("gmsh -3 -format msh22 -o " + (d / "slab.msh").string() + " " +
+                         (d / "slab.geo").string() + " > " + (d / "gmsh.log").string() + " 2>&1")
+                            .c_str()),
+            0);
+  const fs::path cfg = write_config(d, "mesh:\n  file: slab.msh\nattachments:\n"
+                                       "  origin: {surface: origin}\n"
+                                       "  insertion: {surface: insertion, line_of_action: [" +
+                                           std::to_string(std::cos(angle)) + ", 0, " +
+                                           std::to_string(std::sin(angle)) + "]}\n" + R"(fiber:
+  source: laplace
+  count: 20
+fem:
+  gravity: [0, 0, 0]
+  step_s: 0.005
+)");
+  const RunConfig rc = load_run_config(cfg.string());
+  const LoadedMuscle m = load_muscle(rc);
+  ASSERT_EQ(m.definition.fibers.lines.size(), 20u);
+  // The aponeuroses' planes: through the origin and through (Lf, 0, 0), normal n.
+  const Eigen::Vector3d along(std::cos(angle), 0, std::sin(angle)), n(std::sin(angle), 0,
+                                                                          -std::cos(angle));
+  const auto from_origin_plane = [&](const Eigen::Vector3d& x) { return std::abs(x.dot(n)); };
+  const auto from_insertion_plane = [&](const Eigen::Vector3d& x) {
+    return std::abs((x - Eigen::Vector3d(fibre, 0, 0)).dot(n));
+  };
+  for (size_t f = 0; f < m.definition.fibers.lines.size(); ++f) {
+    const auto& line = m.definition.fibers.lines[f];
+    double length = 0;
+    for (size_t i = 1; i < line.size(); ++i) length += (line[i] - line[i - 1]).norm();
+    EXPECT_NEAR(length, fibre, 0.02 * fibre) << "fiber " << f;
+    // From one aponeurosis to the other: its ends on their planes (within a tenth of a mm).
+    EXPECT_LT(from_origin_plane(line.front()), 1e-4) << "fiber " << f;
+    EXPECT_LT(from_insertion_plane(line.back()), 1e-4) << "fiber " << f;
+    // At the built angle to the line of action, along x.
+    const Eigen::Vector3d dir = (line.back() - line.front()).normalized();
+    EXPECT_NEAR(std::acos(std::min(1.0, dir.dot(along))) * kDegreesPerRadian, angle_deg, 1.0)
+        << "fiber " << f;
+    EXPECT_LT(std::acos(std::min(1.0, dir.x())) * kDegreesPerRadian, 1.0) << "fiber " << f;
+  }
+  MuscleSimulator sim(m.definition, rc.sim);
+  const SettledPoint p = settle(sim, 1.0);
+  ASSERT_TRUE(p.settled);
+  const double f0 = rc.sim.hill.max_isometric_force;
+  EXPECT_NEAR(p.tendon_force, f0 * std::cos(angle), 0.02 * f0 * std::cos(angle));
+}
+
 // A unipennate block made by the real gmsh: a box of fibers along n, rotated by the pennation
 // angle about y, its two end faces (the aponeuroses) slanted to the tendon's axis z.
 TEST(MuscleLoader, AGmshPennateBlocksFibersRunAtItsPennationAngleAndPullF0CosAngle) {

@@ -3,10 +3,13 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+
+#include "mesh/surface_extraction.hpp"
 
 namespace myofem {
 namespace {
@@ -25,6 +28,57 @@ constexpr double kStallPotential = 1e-6;
 constexpr double kSlideMinTangent = 0.05;
 constexpr double kSlideInset = 1e-3;
 constexpr double kSlideMinStep = 1.0 / 16;
+// A line has reached its attachment once it is this close to the attachment's surface (a
+// fraction of the RK4 step: well inside the element the step would cross next).
+constexpr double kArrivalOverStep = 0.5;
+// Steps at most from there to the surface (a line at 10 degrees to it needs 3).
+constexpr int kFinalSteps = 8;
+
+// Distance (m) from x to the triangle (a, b, c): to its closest point (Ericson, Real-Time
+// Collision Detection, 5.1.5).
+double distance_to_triangle(const Eigen::Vector3d& x, const Eigen::Vector3d& a,
+                            const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = x - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return ap.norm();
+  const Eigen::Vector3d bp = x - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return bp.norm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (x - (a + d1 / (d1 - d3) * ab)).norm();
+  const Eigen::Vector3d cp = x - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return cp.norm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (x - (a + d2 / (d2 - d6) * ac)).norm();
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
+    return (x - (b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b))).norm();
+  const double denom = 1.0 / (va + vb + vc);
+  return (x - (a + ab * (vb * denom) + ac * (vc * denom))).norm();
+}
+
+// An attachment's part of the mesh surface: the surface triangles all of whose nodes are its.
+using Triangles = std::vector<std::array<Eigen::Vector3d, 3>>;
+Triangles attachment_surface(const TetMesh& mesh, const Surface& surface,
+                             const std::vector<int>& nodes) {
+  std::vector<char> in(mesh.node_count(), 0);
+  for (int n : nodes) in[n] = 1;
+  Triangles out;
+  for (const auto& t : surface.triangles) {
+    const int a = surface.node_of_vertex[t[0]], b = surface.node_of_vertex[t[1]],
+              c = surface.node_of_vertex[t[2]];
+    if (in[a] && in[b] && in[c])
+      out.push_back({mesh.rest.col(a), mesh.rest.col(b), mesh.rest.col(c)});
+  }
+  return out;
+}
+
+double distance_to(const Triangles& triangles, const Eigen::Vector3d& x) {
+  double d = std::numeric_limits<double>::infinity();
+  for (const auto& t : triangles) d = std::min(d, distance_to_triangle(x, t[0], t[1], t[2]));
+  return d;
+}
 
 class Streamline {
  public:
@@ -142,10 +196,12 @@ std::string where(const Eigen::Vector3d& x) {
   return s.str();
 }
 
-// The half-line from `seed` along sign * direction, seed first, ending on the boundary.
+// The half-line from `seed` along sign * direction, seed first, ending on the boundary: where it
+// reaches the surface of the attachment it heads for (`ends`), leaves the contractile tets
+// into another region, or leaves them through the outer surface near that attachment.
 std::vector<Eigen::Vector3d> trace_half(const FiberTraceDomain& d, const FiberTraceOptions& o,
-                                        const std::vector<int>& interface, int fiber,
-                                        const Eigen::Vector3d& seed, double sign) {
+                                        const std::vector<int>& interface, const Triangles& ends,
+                                        int fiber, const Eigen::Vector3d& seed, double sign) {
   const Streamline line(d, sign);
   const TetMesh& mesh = *d.mesh;
   const double h = o.step_fraction * d.locator->typical_edge();
@@ -160,19 +216,29 @@ std::vector<Eigen::Vector3d> trace_half(const FiberTraceDomain& d, const FiberTr
   const double reach_limit = o.attachment_reach * d.locator->typical_edge();
   bool into_other_region = false;
   double reach = 0;
-  // Arrived: the line's potential is within the range its attachment spans (the flux
-  // condition does not hold an attachment at one potential), and the line is near it.
-  double arrive = sign > 0 ? 1.0 : 0.0;
-  for (int n : sign > 0 ? *d.insertion : *d.origin)
-    arrive = sign > 0 ? std::min(arrive, d.field->potential[n])
-                      : std::max(arrive, d.field->potential[n]);
-  const auto arrived = [&](double u) {
-    return (sign > 0 ? u >= arrive : u <= arrive) &&
-           distance_to(mesh, target, pts.back()) <= reach_limit;
+  // Arrived: at the attachment's surface. Not at a potential: the flux condition does not hold
+  // an attachment at one, and an aponeurosis spans a range of them along its length, within
+  // which a fibre that has only begun already lies.
+  const double arrival = kArrivalOverStep * h;
+  const auto arrived = [&](const Eigen::Vector3d& x) {
+    return !ends.empty() && distance_to(ends, x) <= arrival;
   };
   std::vector<double> potential{potential_at(d, seed)};
   for (;;) {
-    if (arrived(potential.back())) {
+    if (arrived(pts.back())) {
+      // Within half a step of the attachment: on to where the line crosses its surface, while
+      // it nears it (a line that runs along the surface ends here).
+      double gap = distance_to(ends, pts.back());
+      for (int i = 0; i < kFinalSteps; ++i) {
+        if (!line.step(pts.back(), h, &next, &exit, &beyond)) {
+          if (arrived(exit) && (exit - pts.back()).norm() > 0) pts.push_back(exit);
+          break;
+        }
+        const double g = distance_to(ends, next);
+        if (!(g < gap)) break;
+        pts.push_back(next);
+        gap = g;
+      }
       reach = 0;
       break;
     }
@@ -189,8 +255,13 @@ std::vector<Eigen::Vector3d> trace_half(const FiberTraceDomain& d, const FiberTr
       if ((exit - pts.back()).norm() > 0) pts.push_back(exit);
       into_other_region = line.in_other_region(beyond);
       reach = distance_to(mesh, target, exit);
-      // Into a tendon: an end. The outer surface: slide along it while it leads on; where it
-      // does not, the line ends well only near its attachment.
+      // Through the attachment's surface, or into a tendon: an end. The outer surface: slide
+      // along it while it leads on; where it does not, the line ends well only near its
+      // attachment.
+      if (arrived(exit)) {
+        reach = 0;
+        break;
+      }
       if (into_other_region || !line.slide(exit, beyond, h, &next)) break;
       pts.push_back(next);
     }
@@ -243,12 +314,16 @@ std::vector<std::vector<Eigen::Vector3d>> trace_fibers(const FiberTraceDomain& d
   std::vector<int> interface;
   for (int n = 0; n < d.mesh->node_count(); ++n)
     if (in_muscle[n] && in_other[n]) interface.push_back(n);
+  const Surface surface = extract_surface(*d.mesh);
+  const Triangles origin = attachment_surface(*d.mesh, surface, *d.origin),
+                  insertion = attachment_surface(*d.mesh, surface, *d.insertion);
   std::vector<std::vector<Eigen::Vector3d>> out;
   out.reserve(seeds.size());
   for (size_t f = 0; f < seeds.size(); ++f) {
     const int id = static_cast<int>(f);
-    std::vector<Eigen::Vector3d> back = trace_half(d, o, interface, id, seeds[f], -1.0);
-    const std::vector<Eigen::Vector3d> fwd = trace_half(d, o, interface, id, seeds[f], +1.0);
+    std::vector<Eigen::Vector3d> back = trace_half(d, o, interface, origin, id, seeds[f], -1.0);
+    const std::vector<Eigen::Vector3d> fwd =
+        trace_half(d, o, interface, insertion, id, seeds[f], +1.0);
     std::reverse(back.begin(), back.end());
     back.insert(back.end(), fwd.begin() + 1, fwd.end());
     out.push_back(resample_polyline(back, o.elements + 1));
