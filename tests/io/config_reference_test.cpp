@@ -28,8 +28,12 @@ const fs::path kReference = kSource / "docs" / "daemon.md";
 // the digits the code writes, e.g. 1e-4).
 constexpr double kDefaultRelativeTolerance = 1e-9;
 
+// One folder per test: ctest runs the tests of this file side by side, and a probe one test
+// wrote while another read it made that one fail (seen on a full run, -j2).
 fs::path probe_dir() {
-  const fs::path d = fs::temp_directory_path() / "myofem_config_reference_test";
+  const fs::path d = fs::temp_directory_path() /
+                     ("myofem_config_reference_" +
+                      std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   fs::create_directories(d);
   return d;
 }

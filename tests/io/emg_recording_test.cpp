@@ -14,7 +14,11 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path temp(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / "myofem_emg_test";
+  const fs::path d = fs::temp_directory_path() /
+                     ("myofem_emg_test_" +
+                      std::string(::testing::UnitTest::GetInstance()
+                                      ->current_test_info()
+                                      ->name()));  // one per test: ctest runs them side by side
   fs::create_directories(d);
   return d / name;
 }

@@ -122,8 +122,8 @@ TEST(MuscleLoader, AUnipennateSlabsFibresRunFromAponeurosisToAponeurosisAtTheBui
   // The origin aponeurosis, spanned by y and (cos a, 0, sin a); the muscle is it swept 35 mm
   // along x, so the four other faces hold the fibres' direction and the swept face is the
   // insertion aponeurosis.
-  std::ofstream(d / "slab.geo") << "a = " << angle << "; La = " << aponeurosis
-                                << "; W = " << width << "; Lf = " << fibre << R"(;
+  std::ofstream(d / "slab.geo") << "a = " << angle << "; La = " << aponeurosis << "; W = " << width
+                                << "; Lf = " << fibre << R"(;
 Point(1) = {0, 0, 0}; Point(2) = {La * Cos(a), 0, La * Sin(a)};
 Point(3) = {La * Cos(a), W, La * Sin(a)}; Point(4) = {0, W, 0};
 Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};
@@ -139,11 +139,12 @@ Mesh.MeshSizeMax = 0.004;
                          (d / "slab.geo").string() + " > " + (d / "gmsh.log").string() + " 2>&1")
                             .c_str()),
             0);
-  const fs::path cfg = write_config(d, "mesh:\n  file: slab.msh\nattachments:\n"
-                                       "  origin: {surface: origin}\n"
-                                       "  insertion: {surface: insertion, line_of_action: [" +
-                                           std::to_string(std::cos(angle)) + ", 0, " +
-                                           std::to_string(std::sin(angle)) + "]}\n" + R"(fiber:
+  const fs::path cfg = write_config(d,
+                                    "mesh:\n  file: slab.msh\nattachments:\n"
+                                    "  origin: {surface: origin}\n"
+                                    "  insertion: {surface: insertion, line_of_action: [" +
+                                        std::to_string(std::cos(angle)) + ", 0, " +
+                                        std::to_string(std::sin(angle)) + "]}\n" + R"(fiber:
   source: laplace
   count: 20
 fem:
@@ -154,8 +155,8 @@ fem:
   const LoadedMuscle m = load_muscle(rc);
   ASSERT_EQ(m.definition.fibers.lines.size(), 20u);
   // The aponeuroses' planes: through the origin and through (Lf, 0, 0), normal n.
-  const Eigen::Vector3d along(std::cos(angle), 0, std::sin(angle)), n(std::sin(angle), 0,
-                                                                          -std::cos(angle));
+  const Eigen::Vector3d along(std::cos(angle), 0, std::sin(angle)),
+      n(std::sin(angle), 0, -std::cos(angle));
   const auto from_origin_plane = [&](const Eigen::Vector3d& x) { return std::abs(x.dot(n)); };
   const auto from_insertion_plane = [&](const Eigen::Vector3d& x) {
     return std::abs((x - Eigen::Vector3d(fibre, 0, 0)).dot(n));

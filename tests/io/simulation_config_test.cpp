@@ -11,7 +11,11 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string write(const std::string& name, const std::string& text) {
-  const fs::path d = fs::temp_directory_path() / "myofem_config_test";
+  const fs::path d = fs::temp_directory_path() /
+                     ("myofem_config_test_" +
+                      std::string(::testing::UnitTest::GetInstance()
+                                      ->current_test_info()
+                                      ->name()));  // one per test: ctest runs them side by side
   fs::create_directories(d);
   std::ofstream(d / name) << text;
   return (d / name).string();
