@@ -65,7 +65,8 @@ StepReport ImplicitEulerStepper::step(double h, const Eigen::Matrix3Xd& external
   assembly_.subtract_mass_times(s->v, h * o.rayleigh_mass);
   // The field linearised the same way: h f - h^2 K v in the rhs, h^2 K + h D in the matrix.
   if (field != nullptr)
-    field->contribute(s->x, s->v, h, h * h, h * h, h, &assembly_.forces(), &assembly_.matrix());
+    field->contribute(s->x, s->v, {.force = h, .kv = h * h, .k = h * h, .d = h},
+                      &assembly_.forces(), &assembly_.matrix());
   gather_rhs(h, external);
   const BlockSparseMatrix& A = assembly_.finish_system(rhs_.data());
   // Initial guess: dv extrapolated quadratically from the last three steps; CG then starts
@@ -90,7 +91,8 @@ StepReport ImplicitEulerStepper::step(double h, const Eigen::Matrix3Xd& external
     w_ = mass_scale * s->v - v_start_;
     assembly_.subtract_mass_times(w_, 1.0);
     if (field != nullptr)
-      field->contribute(s->x, s->v, h, 0.0, h * h, h, &assembly_.forces(), &assembly_.matrix());
+      field->contribute(s->x, s->v, {.force = h, .kv = 0.0, .k = h * h, .d = h},
+                        &assembly_.forces(), &assembly_.matrix());
     gather_rhs(h, external);
     const BlockSparseMatrix& J = assembly_.finish_system(rhs_.data());
     correction_.setZero();
@@ -134,7 +136,7 @@ void ImplicitEulerStepper::compute_reactions(double h, const Eigen::Matrix3Xd& e
   }
   if (field != nullptr) {
     field_forces_.setZero();
-    field->contribute(s.x, s.v, 1.0, 0.0, 0.0, 0.0, &field_forces_, nullptr);
+    field->contribute(s.x, s.v, {.force = 1.0}, &field_forces_, nullptr);
   }
   const auto& f = assembly_.forces();
   const auto& g = model_.gravity_forces();

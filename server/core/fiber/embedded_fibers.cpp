@@ -168,8 +168,10 @@ Eigen::Vector3d EmbeddedFibers::element_rest_midpoint(const TetMesh& mesh, int k
 }
 
 void EmbeddedFibers::contribute(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v,
-                                double force_scale, double kv_scale, double k_scale, double d_scale,
-                                Eigen::Matrix3Xd* forces, BlockSparseMatrix* matrix) {
+                                const ForceScales& scales, Eigen::Matrix3Xd* forces,
+                                BlockSparseMatrix* matrix) {
+  const double force_scale = scales.force, kv_scale = scales.kv, k_scale = scales.k,
+               d_scale = scales.d;
   double sum_e = 0, sum_rate = 0, total = 0, axial = 0;
   double min_e = std::numeric_limits<double>::infinity(), max_e = -min_e;
   const double f_equal = hill_.max_isometric_force / fiber_count_;  // F0 / Nf (N)

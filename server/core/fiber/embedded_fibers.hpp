@@ -51,9 +51,8 @@ class EmbeddedFibers final : public ForceField {
   /// Scales every optimal length by `ratio` of its rest length (> 0).
   void set_optimal_length_ratio(double ratio);
 
-  void contribute(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v, double force_scale,
-                  double kv_scale, double k_scale, double d_scale, Eigen::Matrix3Xd* forces,
-                  BlockSparseMatrix* matrix) override;
+  void contribute(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v, const ForceScales& scales,
+                  Eigen::Matrix3Xd* forces, BlockSparseMatrix* matrix) override;
 
   /// Statistics and total fiber force at the state of the last contribute() call.
   const FiberStats& stats() const { return stats_; }

@@ -98,10 +98,10 @@ const MuscleOutputs& MuscleSimulator::step(double excitation) {
   } else {
     // Explicit fibers: their force at the start of the step, as an external load.
     no_external_.setZero();
-    fibers_->contribute(state_.x, state_.v, 1.0, 0.0, 0.0, 0.0, &no_external_, nullptr);
+    fibers_->contribute(state_.x, state_.v, {.force = 1.0}, &no_external_, nullptr);
     out_.report = stepper_->step(config_.step, no_external_, &state_);
     // Statistics at the end of the step (force_scale 0 adds nothing), then clear the load.
-    fibers_->contribute(state_.x, state_.v, 0.0, 0.0, 0.0, 0.0, &no_external_, nullptr);
+    fibers_->contribute(state_.x, state_.v, ForceScales{}, &no_external_, nullptr);
     no_external_.setZero();
   }
   time_ += config_.step;

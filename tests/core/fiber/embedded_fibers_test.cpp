@@ -35,7 +35,7 @@ TEST(EmbeddedFibers, ForceIsActivationTimesF0OverNfAndInternal) {
   fib.set_activation(0.5);
   Eigen::Matrix3Xd forces = Eigen::Matrix3Xd::Zero(3, f.mesh.node_count());
   const Eigen::Matrix3Xd v = Eigen::Matrix3Xd::Zero(3, f.mesh.node_count());
-  fib.contribute(f.mesh.rest, v, 1.0, 0.0, 0.0, 0.0, &forces, nullptr);
+  fib.contribute(f.mesh.rest, v, {.force = 1.0}, &forces, nullptr);
   // At rest: eps = 0, eps_dot = 0, each element pulls with a F0 / Nf = 150 N.
   EXPECT_NEAR(fib.contractile_force(), 150.0, 1e-9);
   EXPECT_NEAR(fib.stats().strain_mean, 0.0, 1e-15);
@@ -63,7 +63,7 @@ TEST(EmbeddedFibers, JacobianIsMinusTheForceDerivative) {
   const Eigen::Matrix3Xd v = Eigen::Matrix3Xd::Zero(3, f.mesh.node_count());
   BlockSparseMatrix K = model.pattern();
   Eigen::Matrix3Xd f0 = Eigen::Matrix3Xd::Zero(3, f.mesh.node_count());
-  fib.contribute(x, v, 1.0, 0.0, 1.0, 0.0, &f0, &K);
+  fib.contribute(x, v, {.force = 1.0, .k = 1.0}, &f0, &K);
   const Eigen::MatrixXd Kd = K.to_dense();
   const double d = 1e-8;
   double worst = 0, scale = Kd.cwiseAbs().maxCoeff();
@@ -73,8 +73,8 @@ TEST(EmbeddedFibers, JacobianIsMinusTheForceDerivative) {
     xp(j % 3, j / 3) += d;
     xm(j % 3, j / 3) -= d;
     Eigen::Matrix3Xd fp = Eigen::Matrix3Xd::Zero(3, f.mesh.node_count()), fm = fp;
-    fib.contribute(xp, v, 1.0, 0.0, 0.0, 0.0, &fp, nullptr);
-    fib.contribute(xm, v, 1.0, 0.0, 0.0, 0.0, &fm, nullptr);
+    fib.contribute(xp, v, {.force = 1.0}, &fp, nullptr);
+    fib.contribute(xm, v, {.force = 1.0}, &fm, nullptr);
     const Eigen::Matrix3Xd df = (fp - fm) / (2 * d);
     for (int i = 0; i < 3 * f.mesh.node_count(); ++i)
       worst = std::max(worst, std::abs(-df(i % 3, i / 3) - Kd(i, j)));
