@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "io/fiber_file.hpp"
 #include "io/gmsh_mesh.hpp"
@@ -109,6 +110,35 @@ TEST(MuscleLoader, AFiberFileWithAPointOutsideTheMeshIsRefusedNamingItAndTheKey)
   EXPECT_NE(e.find("lies outside the mesh"), std::string::npos) << e;
 }
 
+// Meshes dir/NAME.geo with the real gmsh into dir/NAME.msh (Gmsh 2.2); false if gmsh fails.
+bool mesh_with_gmsh(const fs::path& d, const std::string& name) {
+  const std::string cmd = "gmsh -3 -format msh22 -o " + (d / (name + ".msh")).string() + " " +
+                          (d / (name + ".geo")).string() + " > " + (d / "gmsh.log").string() +
+                          " 2>&1";
+  return std::system(cmd.c_str()) == 0;
+}
+
+// The config of a pennate test muscle: dir/NAME.msh, its surfaces "origin" and "insertion" the
+// attachments, the tendon along `line`, 20 Laplace fibres, no gravity, 5 ms steps.
+fs::path pennate_config(const fs::path& d, const std::string& name, const Eigen::Vector3d& line) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "mesh:\n  file: " << name << ".msh\nattachments:\n  origin: {surface: origin}\n"
+    << "  insertion: {surface: insertion, line_of_action: [" << line.x() << ", " << line.y() << ", "
+    << line.z() << "]}\nfiber:\n  source: laplace\n  count: 20\n"
+    << "fem:\n  gravity: [0, 0, 0]\n  step_s: 0.005\n";
+  return write_config(d, s.str());
+}
+
+// The muscle of `rc` at a = 1, settled: its tendon force is F0 cos(angle) within 2 %.
+void expect_pulls_f0_cos(const RunConfig& rc, const LoadedMuscle& m, double angle) {
+  MuscleSimulator sim(m.definition, rc.sim);
+  const SettledPoint p = settle(sim, 1.0);
+  ASSERT_TRUE(p.settled);
+  const double f0 = rc.sim.hill.max_isometric_force;
+  EXPECT_NEAR(p.tendon_force, f0 * std::cos(angle), 0.02 * f0 * std::cos(angle));
+}
+
 // A real unipennate geometry, made by the real gmsh: two parallel aponeuroses, 60 mm long and
 // 20 mm wide, at 25 degrees to the fibres that join them (35 mm, along x), 14.8 mm apart, as in
 // the gastrocnemius or the deltoid's middle part; the tendon's line of action runs along the
@@ -135,22 +165,9 @@ Physical Surface("origin") = {1};
 Physical Surface("insertion") = {out[0]};
 Mesh.MeshSizeMax = 0.004;
 )";
-  ASSERT_EQ(std::system(("gmsh -3 -format msh22 -o " + (d / "slab.msh").string() + " " +
-                         (d / "slab.geo").string() + " > " + (d / "gmsh.log").string() + " 2>&1")
-                            .c_str()),
-            0);
-  const fs::path cfg = write_config(d,
-                                    "mesh:\n  file: slab.msh\nattachments:\n"
-                                    "  origin: {surface: origin}\n"
-                                    "  insertion: {surface: insertion, line_of_action: [" +
-                                        std::to_string(std::cos(angle)) + ", 0, " +
-                                        std::to_string(std::sin(angle)) + "]}\n" + R"(fiber:
-  source: laplace
-  count: 20
-fem:
-  gravity: [0, 0, 0]
-  step_s: 0.005
-)");
+  ASSERT_TRUE(mesh_with_gmsh(d, "slab"));
+  const fs::path cfg =
+      pennate_config(d, "slab", Eigen::Vector3d(std::cos(angle), 0, std::sin(angle)));
   const RunConfig rc = load_run_config(cfg.string());
   const LoadedMuscle m = load_muscle(rc);
   ASSERT_EQ(m.definition.fibers.lines.size(), 20u);
@@ -175,11 +192,7 @@ fem:
         << "fiber " << f;
     EXPECT_LT(std::acos(std::min(1.0, dir.x())) * kDegreesPerRadian, 1.0) << "fiber " << f;
   }
-  MuscleSimulator sim(m.definition, rc.sim);
-  const SettledPoint p = settle(sim, 1.0);
-  ASSERT_TRUE(p.settled);
-  const double f0 = rc.sim.hill.max_isometric_force;
-  EXPECT_NEAR(p.tendon_force, f0 * std::cos(angle), 0.02 * f0 * std::cos(angle));
+  expect_pulls_f0_cos(rc, m, angle);
 }
 
 // A unipennate block made by the real gmsh: a box of fibers along n, rotated by the pennation
@@ -197,22 +210,8 @@ Physical Surface("origin") = {5};
 Physical Surface("insertion") = {6};
 Mesh.MeshSizeMax = 0.004;
 )";
-  ASSERT_EQ(std::system(("gmsh -3 -format msh22 -o " + (d / "block.msh").string() + " " +
-                         (d / "block.geo").string() + " > " + (d / "gmsh.log").string() + " 2>&1")
-                            .c_str()),
-            0);
-  const fs::path cfg = write_config(d, R"(mesh:
-  file: block.msh
-attachments:
-  origin: {surface: origin}
-  insertion: {surface: insertion, line_of_action: [0, 0, 1]}
-fiber:
-  source: laplace
-  count: 20
-fem:
-  gravity: [0, 0, 0]
-  step_s: 0.005
-)");
+  ASSERT_TRUE(mesh_with_gmsh(d, "block"));
+  const fs::path cfg = pennate_config(d, "block", Eigen::Vector3d(0, 0, 1));
   const RunConfig rc = load_run_config(cfg.string());
   const LoadedMuscle m = load_muscle(rc);
   const double angle = angle_deg / kDegreesPerRadian;
@@ -224,11 +223,7 @@ fem:
     EXPECT_NEAR(to_z, angle_deg, 1.0) << "fiber " << f;
     EXPECT_LT(std::acos(std::min(1.0, dir.dot(n))) * kDegreesPerRadian, 1.0) << "fiber " << f;
   }
-  MuscleSimulator sim(m.definition, rc.sim);
-  const SettledPoint p = settle(sim, 1.0);
-  ASSERT_TRUE(p.settled);
-  const double f0 = rc.sim.hill.max_isometric_force;
-  EXPECT_NEAR(p.tendon_force, f0 * std::cos(angle), 0.02 * f0 * std::cos(angle));
+  expect_pulls_f0_cos(rc, m, angle);
 }
 
 TEST(MuscleLoader, BadMusclesAreRefusedNamingWhatAndWhere) {
