@@ -65,8 +65,11 @@ class VtuText {
       fail(tag, "DataArray '" + attribute(tag, "Name") + "' has format '" +
                     attribute(tag, "format") +
                     "': only ASCII .vtu is read (save with ascii data in ParaView)");
-    const size_t begin = text_.find('>', tag) + 1, end = text_.find("</DataArray>", begin);
-    if (end == std::string::npos) fail(tag, "DataArray without </DataArray>");
+    const size_t begin = text_.find('>', tag) + 1, close = text_.find("</DataArray>", begin);
+    if (close == std::string::npos) fail(tag, "DataArray without </DataArray>");
+    // The values are the text before any child element: VTK's own writer puts an
+    // <InformationKey> (the array's range) after them, inside the DataArray.
+    const size_t end = std::min(close, text_.find('<', begin));
     std::vector<double> v;
     const char* p = text_.c_str() + begin;
     const char* const stop = text_.c_str() + end;

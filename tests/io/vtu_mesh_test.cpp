@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
+
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -51,6 +54,38 @@ TEST(VtuMesh, ReadsWhatTheProjectWritesWithItsRegions) {
   EXPECT_EQ(l.volume_groups, (std::vector<std::string>{"muscle", "tendon"}));
   // 9 significant digits: positions within a nanometre.
   EXPECT_LT((l.mesh.rest - m.mesh.rest).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+// Not a file of ours: what VTK's own writer saves (Debian's python3-vtk9), Float32 points with
+// an InformationKey inside their array, Int64 connectivity, read as the six tets of the cube it
+// wrote; its default binary (appended, zlib) refused by name.
+TEST(VtuMesh, ReadsTheAsciiVtuVtksOwnWriterSavesAndRefusesItsBinaryByName) {
+  const fs::path d = temp_dir();
+  const std::string script = std::string(MYOFEM_SOURCE_DIR) + "/tests/support/vtk_write_cube.py";
+  for (const char* mode : {"ascii", "binary"})
+    ASSERT_EQ(std::system(("/usr/bin/python3 " + script + " " + (d / mode).string() + ".vtu " +
+                           mode + " > " + (d / "vtk.log").string() + " 2>&1")
+                              .c_str()),
+              0)
+        << "VTK's python module (Debian's python3-vtk9)";
+  const LabelledMesh l = read_vtu((d / "ascii.vtu").string());
+  ASSERT_EQ(l.mesh.node_count(), 8);
+  ASSERT_EQ(l.mesh.tet_count(), 6);
+  double volume = 0;
+  for (const Tet& t : l.mesh.tets) {
+    Eigen::Matrix3d e;
+    for (int k = 0; k < 3; ++k) e.col(k) = l.mesh.rest.col(t[k + 1]) - l.mesh.rest.col(t[0]);
+    volume += e.determinant() / 6;
+  }
+  EXPECT_NEAR(volume, 1.0, 1e-12);  // the unit cube, every tet positive
+  EXPECT_EQ(l.mesh.rest.col(7), Eigen::Vector3d(1, 1, 1));
+  ASSERT_EQ(l.group_of_tet.size(), 6u);
+  EXPECT_EQ(l.group_of_tet[0], l.group_of_tet[2]);
+  EXPECT_NE(l.group_of_tet[2], l.group_of_tet[3]);
+  EXPECT_EQ(l.mesh.region[5], Region::kTendon);  // "region" 2, the project's tendon
+  const std::string e = error_of(d / "binary.vtu");
+  EXPECT_NE(e.find((d / "binary.vtu").string()), std::string::npos) << e;
+  EXPECT_NE(e.find("ASCII"), std::string::npos) << e;
 }
 
 TEST(VtuMesh, AVtuMuscleWithPlaneAttachmentsIsThePaperMuscle) {
