@@ -79,11 +79,11 @@ SignalBlock read_biosig_signals(const std::string& path, const BiosigHeader& h) 
     for (size_t c = 0; c < ns; ++c) {
       const BiosigHeader::Scale& s = h.scales[c];
       const int bytes = biosig_sample_bytes(s.sample_type);
-      // physical = offset + gain * digital, libbiosig's form (its sread), so that a sample is
-      // the same double through either reader.
+      // physical = offset + gain * digital with offset = physical_min - gain * digital_min,
+      // libbiosig's form (its Cal and Off), each operation rounded on its own (no fused
+      // multiply-add: see CMakeLists.txt), so that a sample is the same double through either.
       const double gain = (s.physical_max - s.physical_min) / (s.digital_max - s.digital_min);
-      const double offset = (s.digital_max * s.physical_min - s.digital_min * s.physical_max) /
-                            (s.digital_max - s.digital_min);
+      const double offset = s.physical_min - gain * s.digital_min;
       double* x = out.samples[c].data() + static_cast<size_t>(r) * per_record;
       for (size_t i = 0; i < per_record; ++i, p += bytes) {
         const double d = stored_sample(p, s.sample_type);

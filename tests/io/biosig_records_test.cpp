@@ -130,5 +130,37 @@ TEST(BiosigRecords, AGdf251ThatSave2gdfWritesFromA2kHzEdfReadsAsThatEdf) {
   expect_same_as_libbiosig(gdf.string(), GDF);
 }
 
+// The same EDF as save2gdf writes it in BDF (24-bit) and EDF again: each read as that EDF,
+// within two of its 16-bit steps (save2gdf digitises again on a scale of its own: one step of
+// each), and exactly as libbiosig reads it.
+TEST(BiosigRecords, TheBdfAndEdfThatSave2gdfWritesReadAsTheirSource) {
+  if (std::system("command -v save2gdf > /dev/null 2>&1") != 0)
+    GTEST_FAIL() << "save2gdf not installed (Debian's biosig-tools)";
+  const fs::path dir = test::test_temp_dir("myofem_biosig_save2gdf_formats");
+  EmgRecording rec;
+  rec.sample_rate_hz = 1000;
+  rec.channels = {"EMG"};
+  rec.data.assign(1, {});
+  for (int i = 0; i < 3000; ++i)
+    rec.data[0].push_back(2e-3 * std::sin(0.05 * i) * std::cos(0.001 * i));
+  const fs::path edf = dir / "source.edf";
+  write_emg_edf(edf.string(), rec);
+  const EmgRecording source = read_emg(edf.string());
+  double peak = 0;
+  for (double x : source.data[0]) peak = std::max(peak, std::abs(x));
+  for (const auto& [format, type] : {std::pair{"BDF", BDF}, std::pair{"EDF", EDF}}) {
+    const fs::path out = dir / (std::string("out.") + (type == BDF ? "bdf" : "edf"));
+    const std::string cmd = std::string("save2gdf -f=") + format + " " + edf.string() + " " +
+                            out.string() + " > " + (dir / "save2gdf.log").string() + " 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    const EmgRecording theirs = read_emg(out.string());
+    EXPECT_DOUBLE_EQ(theirs.sample_rate_hz, 1000.0) << format;
+    ASSERT_EQ(theirs.sample_count(), source.sample_count()) << format;
+    for (size_t i = 0; i < source.sample_count(); ++i)
+      ASSERT_NEAR(theirs.data[0][i], source.data[0][i], 2.02 * peak / 32767) << format << " " << i;
+    expect_same_as_libbiosig(out.string(), type);
+  }
+}
+
 }  // namespace
 }  // namespace myofem::io
