@@ -57,8 +57,8 @@ MuscleHost::MuscleHost(const io::MuscleHostConfig& muscle, const MuscleDefinitio
       publisher_(muscle.name, participant, d.status_rate_hz, d.deterministic, channels_) {
   channels_.counters.mvc.store(muscle.mvc);
   sim_.set_tasks(step_threads_);
-  // The first factorisation happens on the first step, as offline (a warm-up step here would
-  // change the trajectory); its 20 ms are the one stall of a run.
+  // The rest state's factor is made (and pinned) when the simulator is built, as offline: the
+  // first step of a live stream does not factorise.
 }
 
 MuscleHost::~MuscleHost() { stop(); }

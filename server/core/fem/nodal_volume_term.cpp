@@ -218,8 +218,8 @@ void NodalVolumeTerm::update_patch_gradients(double scale, const std::vector<int
 
 void NodalVolumeTerm::multiply_add(const double* x, double* y) const {
   if (empty()) return;
-  // The halves' patches hold only their own half's nodes, so they write disjoint entries of y;
-  // the separator's patches follow, in one order whatever the threads.
+  // On the calling thread alone, part after part (the halves', then the separator's), in one
+  // order: the result does not depend on how the rest of the step was split.
   for (const std::vector<int>& part : node_parts_) multiply_add_patches(part, x, y);
 }
 
