@@ -18,7 +18,7 @@ hog=$!
 trap 'kill "$hog" 2>/dev/null || true; wait 2>/dev/null; rm -rf "$work"' EXIT
 declare -A passed failed
 for r in $(seq "$rounds"); do
-  (cd "$build" && ctest -j2 -R "$pattern" >"$work/round_$r.log" 2>&1) || true
+  (cd "$build" && ctest -j2 --output-on-failure -R "$pattern" >"$work/round_$r.log" 2>&1) || true
   while read -r name verdict; do
     if [ "$verdict" = Passed ]; then passed[$name]=$((${passed[$name]:-0} + 1))
     else failed[$name]=$((${failed[$name]:-0} + 1)); cp "$work/round_$r.log" "/tmp/loaded_runs_failure_${r}.log"; fi
