@@ -78,7 +78,11 @@ function daemonConfig() {
     .replace(/domain_id: 0/, `domain_id: ${domain}`)
     .replace(/config: cyclonedds-loopback.xml/, `config: ${root}/config/cyclonedds-loopback.xml`)
     .replace(/simulation: paper.yaml/, `simulation: ${root}/config/paper.yaml`)
-    .replace(/\.\.\/data\//g, `${root}/data/`);
+    .replace(/\.\.\/data\//g, `${root}/data/`)
+    // The page is watched live, on the wall clock: the real-time mode, which skips rather than
+    // lag (a deterministic daemon on a busy machine was seconds behind the replay, so it went
+    // stale seconds after the replay stopped and its time advanced slower than the page's).
+    .replace(/deterministic: true/, 'deterministic: false');
   // A second muscle on the same stream, stepping every 8 ms (cheap on two cores): one panel
   // per muscle on the domain.
   const second = cfg.slice(cfg.indexOf('  - name: paper')).replace('name: paper', 'name: second')

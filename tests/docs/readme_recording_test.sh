@@ -40,8 +40,13 @@ daemon=$!
 recorder=$!
 # The recorder has matched the daemon's writers once it holds the daemon's (transient-local)
 # status: only then may the EMG go, or the first states would pass it by.
+# Read-only, and only once the recorder made the file: a sqlite3 that opened it first would
+# create it, and the recorder refuses a file that exists (seen on a busy machine).
+recorded() { # SQL: its answer from the recording, 0 before there is one
+  [ -f "$work/run.db" ] && sqlite3 -readonly "$work/run.db" "$1" 2>/dev/null || echo 0
+}
 for _ in $(seq 600); do
-  rows="$(sqlite3 "$work/run.db" "SELECT count(*) FROM server_status" 2>/dev/null || echo 0)"
+  rows="$(recorded "SELECT count(*) FROM server_status")"
   [ "${rows:-0}" -gt 0 ] && break
   sleep 0.1
 done
@@ -49,11 +54,11 @@ check "the recorder sees the daemon" test "${rows:-0}" -gt 0
 check "the README's replay exits 0" $replay_cmd >"$work/replay.log" 2>&1
 steps=31500 # 63 s at 1000 Hz, two samples a 2 ms step
 for _ in $(seq 1200); do
-  rows="$(sqlite3 "$work/run.db" "SELECT count(*) FROM muscle_state" 2>/dev/null || echo 0)"
+  rows="$(recorded "SELECT count(*) FROM muscle_state")"
   [ "${rows:-0}" -ge "$steps" ] && break
   sleep 0.1
 done
-kill -INT "$recorder"
+kill -INT "$recorder" 2>/dev/null || true
 check "the recorder exits 0" wait "$recorder"
 recorder=
 check "the README's offline run exits 0" $offline_cmd >"$work/simulate.log" 2>&1

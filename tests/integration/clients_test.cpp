@@ -156,7 +156,9 @@ TEST(Clients, RecordingOfADaemonRunExportsStateAndOpenSimStorage) {
       << out;
   // paper.yaml's 1 ms steps run behind real time here (and further on a busy machine): the
   // recording is over once it holds every step of the second.
+  // (Only once the recorder made the file: a sqlite3 that opened it first would create it.)
   const auto states = [&] {
+    if (!fs::exists(db)) return std::string("0");
     return sqlite(db, "SELECT COUNT(*) FROM muscle_state WHERE source_time_ns <= 1000000000;", dir);
   };
   for (int i = 0; i < 600 && states() != "1000"; ++i) std::this_thread::sleep_for(100ms);
