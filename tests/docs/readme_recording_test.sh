@@ -72,7 +72,11 @@ live = con.execute("SELECT sim_time_ns, excitation, activation, force_n, ce_stra
                    "volume_ratio, contractile_force_n FROM muscle_state ORDER BY seq").fetchall()
 rows = list(csv.DictReader(open(state_csv)))
 print(f"{len(live)} live states, {len(rows)} offline rows")
-assert len(live) == steps == len(rows), "the step counts differ"
+assert len(rows) == steps and len(live) >= steps, "the step counts differ"
+# After the recording the stream goes stale and the daemon steps on the wall clock with zero
+# excitation (the time model) until the recorder stops: those states are no offline row's.
+assert all(l[1] == 0.0 for l in live[steps:]), "a state after the recording's end was driven"
+live = live[:steps]
 names = ["excitation", "activation", "force_N", "ce_strain_mean", "volume_ratio",
          "contractile_force_N"]
 for k, (l, r) in enumerate(zip(live, rows)):
