@@ -84,7 +84,7 @@ TRACKED_ROOTS = ("config/", "data/", "docs/", "scripts/", "tests/", "server/", "
 
 def named_paths(text):
     """Files of the checkout that `text` names: words under TRACKED_ROOTS, a :LINE or trailing
-    punctuation dropped; patterns and placeholders (*, <name>, NNNNN, {a,b}) are not names."""
+    punctuation dropped; patterns and templates (*, <name>, NNNNN, {a,b}) are not names."""
     for word in re.findall(r"[\w./<>*{}-]+(?::\d+)?", text):
         word = re.sub(r":\d+$", "", word).rstrip(".,;:)")
         if not word.startswith(TRACKED_ROOTS) or re.search(r"[<>*{}]|NNNN|XXX|\.\.\.", word):
