@@ -91,12 +91,35 @@ TEST(BiosigRecords, AGdfInMicrovoltsIsReadInVolts) {
     ASSERT_DOUBLE_EQ(volts.data[0][i], counts.data[0][i] * 1e-6) << i;
 }
 
+// save2gdf (Debian's biosig-tools) converts `edf` to `format` (GDF, BDF, EDF) at `out`.
+::testing::AssertionResult save2gdf(const fs::path& edf, const char* format, const fs::path& out) {
+  if (std::system("command -v save2gdf > /dev/null 2>&1") != 0)
+    return ::testing::AssertionFailure() << "save2gdf not installed (Debian's biosig-tools)";
+  const std::string cmd = std::string("save2gdf -f=") + format + " " + edf.string() + " " +
+                          out.string() + " > " + out.string() + ".log 2>&1";
+  if (std::system(cmd.c_str()) != 0) return ::testing::AssertionFailure() << cmd;
+  return ::testing::AssertionSuccess();
+}
+
+// `theirs` holds `source`'s samples at its rate, each within `steps` of the source channel's
+// 16-bit steps (its peak / 32767): save2gdf digitises again, on a scale of its own.
+void expect_within_steps(const EmgRecording& theirs, const EmgRecording& source, double steps) {
+  EXPECT_DOUBLE_EQ(theirs.sample_rate_hz, source.sample_rate_hz) << theirs.source;
+  ASSERT_EQ(theirs.channels.size(), source.channels.size()) << theirs.source;
+  ASSERT_EQ(theirs.sample_count(), source.sample_count()) << theirs.source;
+  for (size_t c = 0; c < source.channels.size(); ++c) {
+    double peak = 0;
+    for (double x : source.data[c]) peak = std::max(peak, std::abs(x));
+    for (size_t i = 0; i < source.sample_count(); ++i)
+      ASSERT_NEAR(theirs.data[c][i], source.data[c][i], steps * 1.01 * peak / 32767)
+          << theirs.source << " channel " << c << " sample " << i;
+  }
+}
+
 // The reference tool's own output, not a file of ours: BioSig's save2gdf turns a valid 2000 Hz
 // EDF of 0.5 ms records (one sample each) into GDF 2.51, whose record duration is a float64
 // of 0.0005 s. Read as the rational of GDF 2.20 and before it was 3.5e-9 s (a 0.3 GHz "rate").
 TEST(BiosigRecords, AGdf251ThatSave2gdfWritesFromA2kHzEdfReadsAsThatEdf) {
-  if (std::system("command -v save2gdf > /dev/null 2>&1") != 0)
-    GTEST_FAIL() << "save2gdf not installed (Debian's biosig-tools)";
   const fs::path dir = test::test_temp_dir("myofem_biosig_save2gdf");
   EmgRecording rec;
   rec.sample_rate_hz = 2000;
@@ -108,34 +131,20 @@ TEST(BiosigRecords, AGdf251ThatSave2gdfWritesFromA2kHzEdfReadsAsThatEdf) {
   }
   const fs::path edf = dir / "emg_2k.edf", gdf = dir / "emg_2k.gdf";
   write_emg_edf(edf.string(), rec, /*samples_per_record=*/1);
-  const std::string cmd = "save2gdf -f=GDF " + edf.string() + " " + gdf.string() + " > " +
-                          (dir / "save2gdf.log").string() + " 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  ASSERT_TRUE(save2gdf(edf, "GDF", gdf));
   std::ifstream in(gdf, std::ios::binary);
   char magic[9] = {};
   in.read(magic, 8);
   EXPECT_EQ(std::string(magic), "GDF 2.51") << "save2gdf writes another version now";
-  const EmgRecording from_edf = read_emg(edf.string()), from_gdf = read_emg(gdf.string());
+  const EmgRecording from_gdf = read_emg(gdf.string());
   EXPECT_DOUBLE_EQ(from_gdf.sample_rate_hz, 2000.0);
-  ASSERT_EQ(from_gdf.channels.size(), 2u);
-  ASSERT_EQ(from_gdf.sample_count(), from_edf.sample_count());
-  // save2gdf digitises the samples again, on its own scale: within one of the EDF's 16-bit
-  // steps (the channel's peak / 32767), not bit for bit.
-  for (size_t c = 0; c < 2; ++c) {
-    double peak = 0;
-    for (double x : from_edf.data[c]) peak = std::max(peak, std::abs(x));
-    for (size_t i = 0; i < from_edf.sample_count(); ++i)
-      ASSERT_NEAR(from_gdf.data[c][i], from_edf.data[c][i], 1.01 * peak / 32767) << c << " " << i;
-  }
+  expect_within_steps(from_gdf, read_emg(edf.string()), 1);
   expect_same_as_libbiosig(gdf.string(), GDF);
 }
 
 // The same EDF as save2gdf writes it in BDF (24-bit) and EDF again: each read as that EDF,
-// within two of its 16-bit steps (save2gdf digitises again on a scale of its own: one step of
-// each), and exactly as libbiosig reads it.
+// within two of its 16-bit steps (one step of each scale), and exactly as libbiosig reads it.
 TEST(BiosigRecords, TheBdfAndEdfThatSave2gdfWritesReadAsTheirSource) {
-  if (std::system("command -v save2gdf > /dev/null 2>&1") != 0)
-    GTEST_FAIL() << "save2gdf not installed (Debian's biosig-tools)";
   const fs::path dir = test::test_temp_dir("myofem_biosig_save2gdf_formats");
   EmgRecording rec;
   rec.sample_rate_hz = 1000;
@@ -146,18 +155,10 @@ TEST(BiosigRecords, TheBdfAndEdfThatSave2gdfWritesReadAsTheirSource) {
   const fs::path edf = dir / "source.edf";
   write_emg_edf(edf.string(), rec);
   const EmgRecording source = read_emg(edf.string());
-  double peak = 0;
-  for (double x : source.data[0]) peak = std::max(peak, std::abs(x));
   for (const auto& [format, type] : {std::pair{"BDF", BDF}, std::pair{"EDF", EDF}}) {
     const fs::path out = dir / (std::string("out.") + (type == BDF ? "bdf" : "edf"));
-    const std::string cmd = std::string("save2gdf -f=") + format + " " + edf.string() + " " +
-                            out.string() + " > " + (dir / "save2gdf.log").string() + " 2>&1";
-    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-    const EmgRecording theirs = read_emg(out.string());
-    EXPECT_DOUBLE_EQ(theirs.sample_rate_hz, 1000.0) << format;
-    ASSERT_EQ(theirs.sample_count(), source.sample_count()) << format;
-    for (size_t i = 0; i < source.sample_count(); ++i)
-      ASSERT_NEAR(theirs.data[0][i], source.data[0][i], 2.02 * peak / 32767) << format << " " << i;
+    ASSERT_TRUE(save2gdf(edf, format, out));
+    expect_within_steps(read_emg(out.string()), source, 2);
     expect_same_as_libbiosig(out.string(), type);
   }
 }
