@@ -3,10 +3,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "emg/emg_excitation.hpp"
 #include "io/emg_recording.hpp"
 #include "io/muscle_loader.hpp"
-#include "sim/emg_step_schedule.hpp"
 
 namespace myofem::bench {
 
@@ -26,22 +24,22 @@ MuscleRun load_muscle_run(const std::string& config_path, int refine, double ste
   if (overrides.amg_smooth) pcg.amg.smooth = true;
   if (overrides.amg_refresh_growth >= 0) pcg.amg.refresh_growth = overrides.amg_refresh_growth;
   const io::EmgRecording rec = io::read_emg((source / "data/emg/sample_emg.csv").string());
-  const std::vector<double>& emg = rec.data[0];
+  run.emg = rec.data[0];
   const double fs = rec.sample_rate_hz;
-  run.config.emg.mvc = calibrate_mvc(run.config.emg, fs, emg, 0, emg.size());
-  EmgExcitation chain(run.config.emg, fs);
-  const double h = run.config.sim.step;
-  const long steps = static_cast<long>(emg.size() / fs / h + 1e-9);
-  size_t next = 0;
-  double u = 0;
-  for (long k = 0; k < steps; ++k) {
-    while (next < emg.size() && sample_due_before_step_end(static_cast<long>(next), k, fs, h))
-      u = chain.step(static_cast<float>(emg[next++]));
-    run.excitation.push_back(u);
-  }
-  run.simulator =
-      std::make_unique<MuscleSimulator>(io::load_muscle(run.config).definition, run.config.sim);
+  run.config.emg.mvc = calibrate_mvc(run.config.emg, fs, run.emg, 0, run.emg.size());
+  run.driver = std::make_unique<MuscleDriver>(io::load_muscle(run.config).definition,
+                                              run.config.sim, run.config.emg, fs);
+  run.driver->begin_timeline(0);
   return run;
+}
+
+const MuscleOutputs& MuscleRun::step() {
+  if (next >= emg.size() && !driver->step_due()) {
+    next = 0;
+    driver->begin_timeline(0);
+  }
+  next = driver->feed_until_due(emg, next);
+  return driver->step();
 }
 
 double peak_rss_mb() {

@@ -1,21 +1,32 @@
 #pragma once
 // The paper muscle as `myofemd simulate` runs it (config/paper.yaml, the bundled recording, its
-// fibers), for benchmarks: the excitation of every step computed up front, so that a timed
-// loop holds nothing but the simulator's steps.
+// fibers, through the same MuscleDriver), for benchmarks. Feeding a step's samples to the EMG
+// chain costs about a hundred nanoseconds against a step's milliseconds: a timed step is the
+// driver's step.
 
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "io/simulation_config.hpp"
-#include "sim/muscle_simulator.hpp"
+#include "sim/muscle_driver.hpp"
 
 namespace myofem::bench {
 
 struct MuscleRun {
   io::RunConfig config;
-  std::unique_ptr<MuscleSimulator> simulator;
-  std::vector<double> excitation;  ///< per step of config.sim.step, the recording's length
+  std::vector<double> emg;  ///< the recording's channel (V)
+  std::unique_ptr<MuscleDriver> driver;
+  size_t next = 0;  ///< the next sample of `emg` to feed
+
+  /// Steps of config.sim.step the recording covers.
+  long recording_steps() const {
+    return driver->schedule().steps_covering(static_cast<long>(emg.size()));
+  }
+  /// Feeds the next step's samples and takes it; past the recording's end, starts it again on a
+  /// new timeline (the muscle goes on from its state).
+  const MuscleOutputs& step();
+  MuscleSimulator& simulator() { return driver->simulator(); }
 };
 
 /// Settings a benchmark may override (each only when given).
@@ -29,8 +40,8 @@ struct MuscleOverrides {
 };
 
 /// Loads `config_path` (relative to the source tree unless absolute) with mesh.refine set to
-/// `refine` (and fem.step_s to `step_s` when > 0), and the excitation of
-/// data/emg/sample_emg.csv through its EMG chain, with `overrides` applied.
+/// `refine` (and fem.step_s to `step_s` when > 0), driven by data/emg/sample_emg.csv (its MVC
+/// calibrated over the whole recording), with `overrides` applied.
 MuscleRun load_muscle_run(const std::string& config_path, int refine, double step_s = 0,
                           const MuscleOverrides& overrides = {});
 

@@ -59,19 +59,19 @@ int main(int argc, char** argv) {
                                    .amg_refresh_growth = amg_refresh_growth};
   bench::MuscleRun run = bench::load_muscle_run(config, refine, step_s, overrides);
   StepThreads pool(threads);
-  MuscleSimulator& sim = *run.simulator;
+  MuscleSimulator& sim = run.simulator();
   sim.set_tasks(pool);
   const double startup_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const long steps = std::min<long>(static_cast<long>(seconds / step_s + 0.5),
-                                    static_cast<long>(run.excitation.size()));
+  const long steps =
+      std::min<long>(static_cast<long>(seconds / step_s + 0.5), run.recording_steps());
   const long refreshes_before = sim.preconditioner_counts().refreshes;
   std::vector<double> ms(steps);
   double iterations = 0, peak_force = 0;
   long failed = 0;
   for (long k = 0; k < steps; ++k) {
     const auto a = std::chrono::steady_clock::now();
-    const MuscleOutputs& out = sim.step(run.excitation[k]);
+    const MuscleOutputs& out = run.step();
     ms[k] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count();
     iterations += out.report.solve.iterations;
     failed += !out.report.ok;

@@ -104,13 +104,14 @@ constexpr const char* kPaperConfigs[] = {"config/paper.yaml", "config/paper-inco
 void BM_PaperMuscle(benchmark::State& state) {
   bench::MuscleRun run = bench::load_muscle_run(kPaperConfigs[state.range(1)], 1);
   StepThreads threads(static_cast<int>(state.range(0)));
-  MuscleSimulator& sim = *run.simulator;
+  MuscleSimulator& sim = run.simulator();
   sim.set_tasks(threads);
   const long refreshes_before = sim.preconditioner_counts().refreshes;
   long k = 0;
   double iterations = 0, worst = 0;
   for (auto _ : state) {
-    const MuscleOutputs& out = sim.step(run.excitation[k++ % run.excitation.size()]);
+    const MuscleOutputs& out = run.step();
+    ++k;
     if (!out.report.ok) {
       state.SkipWithError("step failed");
       break;

@@ -27,6 +27,7 @@ myofem_test(fiber_tests
   core/fiber/hill_muscle_tendon_test.cpp
   core/fiber/fiber_field_test.cpp
   core/sim/muscle_simulator_test.cpp
+  core/sim/muscle_driver_test.cpp
   core/sim/motion_track_test.cpp)
 myofem_test(fem_tests
   core/fem/material_test.cpp

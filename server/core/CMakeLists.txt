@@ -72,6 +72,7 @@ add_library(myofem_sim
   sim/muscle_definition.cpp
   sim/paper_muscle.cpp
   sim/muscle_simulator.cpp
+  sim/muscle_driver.cpp
   sim/motion_track.cpp
   sim/paper_experiments.cpp
   sim/force_velocity_ramps.cpp)

@@ -49,10 +49,10 @@ int64_t MotionFeed::wait_left_ns(int64_t now_ns) const {
   return std::max<int64_t>(0, left - now_ns);
 }
 
-double MotionFeed::take(int64_t t_ns, bool* held) {
+bool MotionFeed::take(int64_t t_ns) {
   wait_since_ns_ = 0;
-  *held = held_ = !track_.covers(t_ns);
-  return track_.change_at(t_ns);
+  held_ = !track_.covers(t_ns);
+  return held_;
 }
 
 }  // namespace myofem::daemon

@@ -1,7 +1,8 @@
 #pragma once
-// A driven muscle's motion in the step loop: the motion queue's samples pushed onto a
-// MotionTrack as the steps need them (never further ahead, the track's rule), and the decision
-// whether a step whose sample has not come waits for it. The rule, in order:
+// A driven muscle's motion in the step loop: the motion queue's samples pushed onto the
+// driver's MotionTrack (MuscleDriver::motion) as the steps need them (never further ahead, the
+// track's rule), and the decision whether a step whose sample has not come waits for it. The rule,
+// in order:
 //
 //   covered  the queue brought every sample the step takes: it steps with them (as offline);
 //   silent   no motion frame yet, or none for stale_timeout: it steps at once, holding the last
@@ -26,9 +27,12 @@ namespace myofem::daemon {
 
 class MotionFeed {
  public:
-  MotionFeed(SpscQueue<EmgSlot>& queue, int64_t stale_timeout_ns, int64_t wait_ns,
-             int64_t max_lag_ns)
+  /// @param track the driver's (MuscleDriver::motion), which reads it at each step; it outlives
+  /// the feed.
+  MotionFeed(SpscQueue<EmgSlot>& queue, MotionTrack& track, int64_t stale_timeout_ns,
+             int64_t wait_ns, int64_t max_lag_ns)
       : queue_(queue),
+        track_(track),
         stale_timeout_ns_(stale_timeout_ns),
         wait_ns_(wait_ns),
         max_lag_ns_(max_lag_ns) {}
@@ -38,17 +42,17 @@ class MotionFeed {
   bool ready(int64_t t_ns, int64_t now_ns);
   /// How long the loop may sleep before ready() could turn true without a new frame (ns).
   int64_t wait_left_ns(int64_t now_ns) const;
-  /// The change for the step ending at `t_ns`, and whether it held the last pose (its samples
-  /// had not come); ends the step's wait.
-  double take(int64_t t_ns, bool* held);
+  /// The step ending at `t_ns` is taken now: whether it holds the last pose (its samples have
+  /// not come). Ends the step's wait.
+  bool take(int64_t t_ns);
 
  private:
   /// Pushes queued samples until the track covers `t_ns` or the queue runs dry.
   void pull(int64_t t_ns);
 
   SpscQueue<EmgSlot>& queue_;
+  MotionTrack& track_;
   int64_t stale_timeout_ns_, wait_ns_, max_lag_ns_;
-  MotionTrack track_;
   EmgSlot* cur_ = nullptr;  // the frame being pushed, still in the queue
   size_t pos_ = 0;          // its next sample
   long fill_ = 0;           // gap samples still to hold before it

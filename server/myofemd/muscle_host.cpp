@@ -32,8 +32,9 @@ MuscleHost::MuscleHost(const io::MuscleHostConfig& muscle, const MuscleDefinitio
     : cfg_(muscle),
       step_threads_(muscle.run.threads > 0 ? muscle.run.threads
                                            : StepThreads::machine_default_beside_one()),
-      sim_(definition, live_config(muscle.run.sim, d.deterministic)),
-      surface_(extract_surface(sim_.model().mesh())),
+      driver_(definition, live_config(muscle.run.sim, d.deterministic), muscle.run.emg,
+              muscle.sample_rate_hz),
+      surface_(extract_surface(driver_.simulator().model().mesh())),
       channels_(ChannelSizes{
           .emg_frames = static_cast<size_t>(d.queue_frames),
           .samples_per_frame = static_cast<size_t>(d.max_frame_samples / muscle.channel_count),
@@ -43,9 +44,8 @@ MuscleHost::MuscleHost(const io::MuscleHostConfig& muscle, const MuscleDefinitio
           .surface_vertices = surface_.node_of_vertex.size()}),
       reception_(cfg_, d, participant, channels_, definition.moves()),
       step_loop_(
-          sim_, surface_, muscle.run.emg,
+          driver_, surface_,
           StepLoopSettings{
-              .sample_rate_hz = muscle.sample_rate_hz,
               .mesh_every = std::max(1L, std::lround(1.0 / (d.mesh_rate_hz * muscle.run.sim.step))),
               .stale_timeout_ns = std::llround(d.stale_timeout_s * 1e9),
               .max_lag_ns = std::llround(d.max_lag_s * 1e9),
@@ -56,7 +56,7 @@ MuscleHost::MuscleHost(const io::MuscleHostConfig& muscle, const MuscleDefinitio
           channels_, refresh_bell),
       publisher_(muscle.name, participant, d.status_rate_hz, d.deterministic, channels_) {
   channels_.counters.mvc.store(muscle.mvc);
-  sim_.set_tasks(step_threads_);
+  driver_.simulator().set_tasks(step_threads_);
   // The rest state's factor is made (and pinned) when the simulator is built, as offline: the
   // first step of a live stream does not factorise.
 }
@@ -65,7 +65,7 @@ MuscleHost::~MuscleHost() { stop(); }
 
 std::vector<std::string> MuscleHost::start(bool realtime) {
   std::vector<std::string> warnings;
-  publisher_.publish_topology(surface_, sim_.model().mesh().rest);
+  publisher_.publish_topology(surface_, driver_.simulator().model().mesh().rest);
   publisher_thread_ = std::thread([this] { publisher_.run(); });
   step_thread_ = std::thread([this] { step_loop_.run(); });
   reception_thread_ = std::thread([this] { reception_.run(); });
@@ -96,14 +96,14 @@ msgs::HostedMuscle MuscleHost::description() const {
   h.name = msgs::borrow(cfg_.name);
   h.emg_stream = msgs::borrow(cfg_.emg_stream);
   h.channel = static_cast<uint32_t>(cfg_.channel);
-  h.nodes = static_cast<uint32_t>(sim_.model().node_count());
-  h.tetrahedra = static_cast<uint32_t>(sim_.model().mesh().tets.size());
+  h.nodes = static_cast<uint32_t>(driver_.simulator().model().node_count());
+  h.tetrahedra = static_cast<uint32_t>(driver_.simulator().model().mesh().tets.size());
   h.surface_vertices = static_cast<uint32_t>(surface_.node_of_vertex.size());
   h.surface_triangles = static_cast<uint32_t>(surface_.triangles.size());
   h.step_s = cfg_.run.sim.step;
   return h;
 }
 
-void MuscleHost::run_pending_refresh() { sim_.refresh_preconditioner(); }
+void MuscleHost::run_pending_refresh() { driver_.simulator().refresh_preconditioner(); }
 
 }  // namespace myofem::daemon

@@ -3,9 +3,10 @@
 // own sharing one HostChannels (queues, doorbells, counters):
 //
 //   reception  EmgReception: DDS -> EmgFrameCheck -> EMG queue; commands -> command queue
-//   step       StepLoop: the real-time loop, EMG queue -> EMG chain -> step -> state / mesh /
-//              reply queues; no allocation, logging, locks or DDS calls; StepTiming decides
-//              when to step, skip or step on the wall clock
+//   step       StepLoop: the real-time loop, EMG queue -> MuscleDriver (the EMG chain, the
+//              schedule and the simulator `myofemd simulate` uses) -> state / mesh / reply
+//              queues; no allocation, logging, locks or DDS calls; StepTiming decides when to
+//              step, skip or step on the wall clock
 //   publisher  StatePublisher: queues -> DDS writers; ServerStatus_ at the status rate
 //
 // The step thread may have a worker beside it (StepThreads, fem.threads) for the step's halves;
@@ -20,7 +21,7 @@
 #include "host_channels.hpp"
 #include "io/daemon_config.hpp"
 #include "mesh/tet_mesh.hpp"
-#include "sim/muscle_simulator.hpp"
+#include "sim/muscle_driver.hpp"
 #include "state_publisher.hpp"
 #include "step_loop.hpp"
 #include "step_threads.hpp"
@@ -52,8 +53,8 @@ class MuscleHost {
 
  private:
   io::MuscleHostConfig cfg_;
-  StepThreads step_threads_;  // the step's second core (fem.threads); outlives sim_
-  MuscleSimulator sim_;
+  StepThreads step_threads_;  // the step's second core (fem.threads); outlives driver_
+  MuscleDriver driver_;
   Surface surface_;
   HostChannels channels_;
   EmgReception reception_;

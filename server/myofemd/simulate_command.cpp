@@ -18,7 +18,6 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "emg/emg_excitation.hpp"
 #include "installed_paths.hpp"
 #include "io/emg_recording.hpp"
 #include "io/motion_recording.hpp"
@@ -26,9 +25,7 @@
 #include "io/simulation_config.hpp"
 #include "io/vtk_writer.hpp"
 #include "mesh/surface_extraction.hpp"
-#include "sim/emg_step_schedule.hpp"
-#include "sim/motion_track.hpp"
-#include "sim/muscle_simulator.hpp"
+#include "sim/muscle_driver.hpp"
 #include "step_threads.hpp"
 
 namespace myofem::cli {
@@ -47,17 +44,18 @@ struct SimulateOptions {
   double step_s = 0;          // overrides the config's fem.step_s (0: keep it)
 };
 
-// The driven attachments' motion from a file, pushed to the track as a punctual live stream
-// would bring it: each step gets the samples up to its end, as float32 values (the wire's).
+// The driven attachments' motion from a file, pushed to the driver's track as a punctual live
+// stream would bring it: each step gets the samples up to its end, as float32 values (the
+// wire's).
 struct FileMotion {
   io::MotionRecording file;
-  MotionTrack track;
   size_t next = 0;
 
-  /// The change for the step ending at `t_ns` (source clock).
-  double change_at(int64_t t_ns) {
-    while (!track.covers(t_ns) && next < file.value.size()) track.push(file.wire_value(next++));
-    return track.change_at(t_ns);
+  /// Pushes the samples the step ending at `t_ns` (source clock) takes onto `track`.
+  void cover(int64_t t_ns, MotionTrack* track) {
+    if (!track->begun())
+      track->begin(std::llround(file.time_s.front() * 1e9), file.sample_rate_hz());
+    while (!track->covers(t_ns) && next < file.value.size()) track->push(file.wire_value(next++));
   }
 };
 
@@ -99,7 +97,6 @@ std::unique_ptr<FileMotion> load_motion(const SimulateOptions& o, const MuscleDe
                   m.time_s.front(), m.time_s.back(), rec.start_time_s, last_end);
     throw std::runtime_error(o.motion + what);
   }
-  feed->track.begin(std::llround(m.time_s.front() * 1e9), m.sample_rate_hz());
   return feed;
 }
 
@@ -153,10 +150,12 @@ void run_simulate(const SimulateOptions& o) {
   for (const std::string& w : muscle.warnings) std::cerr << "warning: " << w << "\n";
   std::unique_ptr<FileMotion> motion;
   if (!o.motion.empty()) motion = load_motion(o, muscle.definition, rec, cfg.sim.step);
-  MuscleSimulator sim(muscle.definition, cfg.sim);
+  // The daemon's own driver: the same samples, rounded to float32 (the wire's precision), to the
+  // same steps, as a live replay of the file.
+  MuscleDriver driver(muscle.definition, cfg.sim, cfg.emg, fs_emg);
+  MuscleSimulator& sim = driver.simulator();
   StepThreads threads(cfg.threads > 0 ? cfg.threads : StepThreads::machine_default());
   sim.set_tasks(threads);
-  EmgExcitation chain(cfg.emg, fs_emg);
   const Surface surface = extract_surface(sim.model().mesh());
   io::PvdSeries series((fs::path(o.out) / "surface.pvd").string());
   std::ofstream csv(fs::path(o.out) / "state.csv");
@@ -166,23 +165,19 @@ void run_simulate(const SimulateOptions& o) {
 
   const double h = cfg.sim.step;
   const double duration = emg.size() / fs_emg;
-  const long steps = static_cast<long>(duration / h + 1e-9);
+  const long steps = driver.schedule().steps_covering(static_cast<long>(emg.size()));
   const long frame_every = std::max(1L, std::lround(1.0 / (cfg.surface_rate_hz * h)));
   const bool tty = isatty(STDERR_FILENO);
-  const int64_t start_ns = std::llround(rec.start_time_s * 1e9);
+  driver.begin_timeline(std::llround(rec.start_time_s * 1e9));
   size_t next_sample = 0;
-  double u = 0;
   long failures = 0, frame = 0;
   double first_failure_s = 0;
   char row[512];
   const auto t0 = std::chrono::steady_clock::now();
   for (long k = 0; k < steps; ++k) {
-    // Step k covers (k h, (k + 1) h]: feed the EMG samples up to its end.
-    while (next_sample < emg.size() &&
-           sample_due_before_step_end(static_cast<long>(next_sample), k, fs_emg, h))
-      u = chain.step(static_cast<float>(emg[next_sample++]));  // the wire's precision
-    if (motion) sim.set_motion(motion->change_at(step_end_ns(start_ns, k, h)));
-    const MuscleOutputs& out = sim.step(u);
+    next_sample = driver.feed_until_due(emg, next_sample);
+    if (motion) motion->cover(driver.due_end_ns(), &driver.motion());
+    const MuscleOutputs& out = driver.step();
     if (!out.report.ok && failures++ == 0) first_failure_s = rec.start_time_s + out.time;
     std::snprintf(
         row, sizeof row,

@@ -13,18 +13,20 @@ constexpr int64_t kPausedSleepNs = 50'000'000;
 
 }  // namespace
 
-StepLoop::StepLoop(MuscleSimulator& sim, const Surface& surface, const EmgFilterParams& emg,
-                   const StepLoopSettings& s, HostChannels& channels, Doorbell* refresh_bell)
-    : sim_(sim),
+StepLoop::StepLoop(MuscleDriver& driver, const Surface& surface, const StepLoopSettings& s,
+                   HostChannels& channels, Doorbell* refresh_bell)
+    : driver_(driver),
+      sim_(driver.simulator()),
       surface_(surface),
-      chain_(emg, s.sample_rate_hz),
-      strain_map_(std::make_unique<SurfaceStrainMap>(sim.model().mesh(), surface, sim.fibers())),
+      strain_map_(std::make_unique<SurfaceStrainMap>(sim_.model().mesh(), surface, sim_.fibers())),
       ch_(channels),
       refresh_bell_(refresh_bell),
-      timing_(sim.config().step, s.sample_rate_hz, s.stale_timeout_ns, s.max_lag_ns,
+      timing_(sim_.config().step, s.stale_timeout_ns, s.max_lag_ns,
               /*skip_behind=*/!s.deterministic),
       mesh_every_(s.mesh_every) {
-  if (s.driven) motion_.emplace(ch_.motion, s.stale_timeout_ns, s.motion_wait_ns, s.max_lag_ns);
+  if (s.driven)
+    motion_.emplace(ch_.motion, driver.motion(), s.stale_timeout_ns, s.motion_wait_ns,
+                    s.max_lag_ns);
 }
 
 void StepLoop::reply(const CommandSlot& c, bool ok, const char* message) {
@@ -63,11 +65,22 @@ void StepLoop::emit_mesh() {
   ch_.mesh.end_push();
 }
 
-void StepLoop::take_step(double u, int64_t arrival_ns, int64_t source_time_ns) {
-  HostCounters& counters = ch_.counters;
+void StepLoop::take_stream_step(int64_t arrival_ns) {
+  const int64_t source_ns = driver_.due_end_ns();
   const int64_t start = monotonic_ns();
-  const MuscleOutputs& o = sim_.step(u);
-  const double compute_us = static_cast<double>(monotonic_ns() - start) * 1e-3;
+  const MuscleOutputs& o = driver_.step();
+  publish_step(o, static_cast<double>(monotonic_ns() - start) * 1e-3, arrival_ns, source_ns);
+}
+
+void StepLoop::take_wall_clock_step() {
+  const int64_t start = monotonic_ns();
+  const MuscleOutputs& o = driver_.step_without_stream();
+  publish_step(o, static_cast<double>(monotonic_ns() - start) * 1e-3, 0, wall_ns());
+}
+
+void StepLoop::publish_step(const MuscleOutputs& o, double compute_us, int64_t arrival_ns,
+                            int64_t source_time_ns) {
+  HostCounters& counters = ch_.counters;
   if (sim_.preconditioner_refresh_pending()) refresh_bell_->ring();
 
   counters.steps.fetch_add(1, std::memory_order_relaxed);
@@ -118,10 +131,7 @@ void StepLoop::take_step(double u, int64_t arrival_ns, int64_t source_time_ns) {
   ch_.publish_bell.ring();
 }
 
-void StepLoop::apply_motion(int64_t source_ns) {
-  if (!motion_) return;
-  bool held = false;
-  sim_.set_motion(motion_->take(source_ns, &held));
+void StepLoop::note_motion_hold(bool held) {
   if (held) ch_.counters.motion_holds.fetch_add(1, std::memory_order_relaxed);
   if (held != ch_.counters.motion_stale.load(std::memory_order_relaxed)) {
     ch_.counters.motion_stale.store(held, std::memory_order_relaxed);
@@ -129,8 +139,7 @@ void StepLoop::apply_motion(int64_t source_ns) {
   }
 }
 
-void StepLoop::skip_steps(long steps) {
-  sim_.skip(steps);
+void StepLoop::count_skipped(long steps) {
   ch_.counters.deadline_misses.fetch_add(static_cast<uint64_t>(steps), std::memory_order_relaxed);
 }
 
@@ -138,14 +147,13 @@ void StepLoop::run_commands() {
   while (CommandSlot* c = ch_.commands.front()) {
     switch (c->kind) {
       case myofem_msg_dds__RESET:
-        sim_.reset();
-        chain_.reset();
+        driver_.reset();
         drop_current();
         set_mode(RunMode::kWaiting);
         reply(*c, true, "reset to rest; the next EMG frame starts a new timeline");
         break;
       case myofem_msg_dds__SET_MVC:
-        chain_.set_mvc(c->value);  // > 0: checked on reception
+        driver_.set_mvc(c->value);  // > 0: checked on reception
         ch_.counters.mvc.store(c->value, std::memory_order_relaxed);
         reply(*c, true, "MVC set");
         break;
@@ -158,7 +166,7 @@ void StepLoop::run_commands() {
         reply(*c, true, "resumed: the next EMG frame starts a new timeline");
         break;
       case myofem_msg_dds__ACTIVATION_OVERRIDE:
-        sim_.set_activation_override(c->value);
+        driver_.set_activation_override(c->value);
         reply(*c, true, c->value < 0 ? "activation follows the EMG" : "activation overridden");
         break;
     }
@@ -167,25 +175,24 @@ void StepLoop::run_commands() {
 }
 
 bool StepLoop::feed_samples() {
-  while (!timing_.step_due()) {
+  while (!(timing_.streaming() && driver_.step_due())) {
     if (cur_ == nullptr) {
       cur_ = ch_.emg.front();
       if (cur_ == nullptr) return false;
       pos_ = 0;
       fill_ = cur_->fill;
       const RunMode before = timing_.mode();
-      if (timing_.begin_frame(cur_->restart, cur_->t0_ns, cur_->arrival_ns)) {
-        u_ = 0;
+      if (timing_.begin_frame(cur_->restart, cur_->arrival_ns)) {
+        driver_.begin_timeline(cur_->t0_ns);
         fill_ = 0;
-        chain_.reset();
         if (before != RunMode::kStream) set_mode(RunMode::kStream);
       }
     }
     if (fill_ > 0) {
-      u_ = chain_.step(0.0);
+      driver_.feed(0.0f);
       --fill_;
     } else if (pos_ < cur_->count) {
-      u_ = chain_.step(cur_->samples[pos_++]);
+      driver_.feed(cur_->samples[pos_++]);
     } else {
       drop_current();
       continue;
@@ -207,24 +214,29 @@ void StepLoop::run() {
     }
     if (feed_samples()) {
       // A driven muscle's step waits (briefly) for the motion sample of its time.
-      if (motion_ && !motion_->ready(timing_.due_source_ns(), monotonic_ns())) {
+      if (motion_ && !motion_->ready(driver_.due_end_ns(), monotonic_ns())) {
         ch_.step_bell.wait(ticket, motion_->wait_left_ns(monotonic_ns()));
         continue;
       }
+      if (motion_) note_motion_hold(motion_->take(driver_.due_end_ns()));
       const StepTiming::StreamStep s = timing_.take_stream_step(monotonic_ns(), ch_.emg.size());
-      apply_motion(s.source_ns);  // a skipped step's too: the next step moves on from it
-      if (s.skip)
-        skip_steps(1);
-      else
-        take_step(u_, s.arrival_ns, s.source_ns);
+      if (s.skip) {
+        driver_.skip_step();  // its motion too: the next step moves on from it
+        count_skipped(1);
+      } else {
+        take_stream_step(s.arrival_ns);
+      }
       continue;
     }
     const int64_t now = monotonic_ns();
     const StepTiming::WallStep w = timing_.wall_clock(now);
     if (w.went_stale) set_mode(RunMode::kStale);
     if (w.due) {
-      if (w.skipped > 0) skip_steps(w.skipped);
-      take_step(0.0, 0, wall_ns());
+      if (w.skipped > 0) {
+        driver_.skip_without_stream(w.skipped);
+        count_skipped(w.skipped);
+      }
+      take_wall_clock_step();
       continue;
     }
     ch_.step_bell.wait(ticket, timing_.wait_timeout_ns(now));

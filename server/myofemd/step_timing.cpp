@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/emg_step_schedule.hpp"
-
 namespace myofem::daemon {
 namespace {
 
@@ -13,46 +11,27 @@ constexpr int64_t kMaxSleepNs = 50'000'000;
 
 }  // namespace
 
-StepTiming::StepTiming(double step_s, double sample_rate_hz, int64_t stale_timeout_ns,
-                       int64_t max_lag_ns, bool skip_behind)
-    : h_(step_s),
-      fs_(sample_rate_hz),
-      h_ns_(std::llround(step_s * 1e9)),
+StepTiming::StepTiming(double step_s, int64_t stale_timeout_ns, int64_t max_lag_ns,
+                       bool skip_behind)
+    : h_ns_(std::llround(step_s * 1e9)),
       stale_timeout_ns_(stale_timeout_ns),
       max_lag_ns_(max_lag_ns),
       skip_behind_(skip_behind) {}
 
-bool StepTiming::begin_frame(bool restart, int64_t t0_ns, int64_t arrival_ns) {
+bool StepTiming::begin_frame(bool restart, int64_t arrival_ns) {
   last_arrival_ = arrival_ns;
   if (!restart && mode_ == RunMode::kStream) return false;
-  // A new timeline: its first sample belongs to the next step.
-  mode_ = RunMode::kStream;
-  k_ = 0;
-  n_ = 0;
-  t0_ns_ = t0_ns;
+  mode_ = RunMode::kStream;  // a new timeline: its first sample belongs to the next step
   return true;
 }
 
-void StepTiming::sample_fed(int64_t arrival_ns) {
-  ++n_;
-  step_arrival_ = arrival_ns;
-}
-
-bool StepTiming::step_due() const {
-  return mode_ == RunMode::kStream && !sample_due_before_step_end(n_, k_, fs_, h_);
-}
-
-int64_t StepTiming::due_source_ns() const { return step_end_ns(t0_ns_, k_, h_); }
-
 StepTiming::StreamStep StepTiming::take_stream_step(int64_t now_ns, size_t frames_queued) {
   StreamStep s;
-  s.source_ns = due_source_ns();
   s.arrival_ns = step_arrival_;
   // Behind real time by more than max_lag: skip up to the newest frame, then step on from it.
   if (skip_behind_ && !catching_up_ && now_ns - step_arrival_ > max_lag_ns_) catching_up_ = true;
   if (catching_up_ && frames_queued <= 1) catching_up_ = false;
   s.skip = catching_up_;
-  ++k_;
   return s;
 }
 

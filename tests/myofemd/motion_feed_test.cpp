@@ -29,8 +29,15 @@ struct MotionStream {
                                       .stale_timeout_ns = kStaleNs,
                                       .max_abs_sample = 10.0},
                      0};
-  MotionFeed feed{queue, kStaleNs, kWaitNs, kMaxLagNs};
+  MotionTrack track;  // the driver's, which the step reads
+  MotionFeed feed{queue, track, kStaleNs, kWaitNs, kMaxLagNs};
   uint64_t seq = 0;
+
+  // The step ending at t_ns taken: the change the driver's step reads, and whether it held.
+  double take(int64_t t_ns, bool* held) {
+    *held = feed.take(t_ns);
+    return track.change_at(t_ns);
+  }
 
   bool send(int64_t t0_ns, float value, int64_t arrival_ns) {
     return intake.offer({seq++, t0_ns, 100.0, 1, &value, 1}, arrival_ns, queue, counters);
@@ -44,7 +51,7 @@ TEST(MotionFeed, AStepWithItsSamplesTakesTheirInterpolationAndOneWithoutWaitsThe
   ASSERT_TRUE(m.send(10 * kMs, 0.21f, 10 * kMs));
   bool held = true;
   ASSERT_TRUE(m.feed.ready(15 * kMs, 15 * kMs));
-  EXPECT_NEAR(m.feed.take(15 * kMs, &held), 0.005, 1e-8);  // halfway, less the first
+  EXPECT_NEAR(m.take(15 * kMs, &held), 0.005, 1e-8);  // halfway, less the first
   EXPECT_FALSE(held);
   // The step ending at 25 ms needs the 20 ms sample: the stream is live, so it waits...
   EXPECT_FALSE(m.feed.ready(25 * kMs, 25 * kMs));
@@ -53,21 +60,21 @@ TEST(MotionFeed, AStepWithItsSamplesTakesTheirInterpolationAndOneWithoutWaitsThe
   // ... and the sample that comes in time is taken.
   ASSERT_TRUE(m.send(20 * kMs, 0.25f, 30 * kMs));
   ASSERT_TRUE(m.feed.ready(25 * kMs, 30 * kMs));
-  EXPECT_NEAR(m.feed.take(25 * kMs, &held), 0.03, 1e-7);  // 0.21 + 0.5 (0.25 - 0.21) - 0.20
+  EXPECT_NEAR(m.take(25 * kMs, &held), 0.03, 1e-7);  // 0.21 + 0.5 (0.25 - 0.21) - 0.20
   EXPECT_FALSE(held);
   // The 30 ms sample never comes: after the wait, the step holds the latest sample.
   EXPECT_FALSE(m.feed.ready(35 * kMs, 35 * kMs));
   ASSERT_TRUE(m.feed.ready(35 * kMs, 35 * kMs + kWaitNs));
-  EXPECT_NEAR(m.feed.take(35 * kMs, &held), 0.05, 1e-7);
+  EXPECT_NEAR(m.take(35 * kMs, &held), 0.05, 1e-7);
   EXPECT_TRUE(held);
   // Held once, the next steps do not wait; the stream's next sample ends the hold.
   ASSERT_TRUE(m.feed.ready(40 * kMs, 40 * kMs));
-  m.feed.take(40 * kMs, &held);
+  m.take(40 * kMs, &held);
   EXPECT_TRUE(held);
   ASSERT_TRUE(m.send(30 * kMs, 0.26f, 41 * kMs));
   ASSERT_TRUE(m.send(40 * kMs, 0.27f, 41 * kMs));
   ASSERT_TRUE(m.feed.ready(45 * kMs, 45 * kMs));
-  EXPECT_NEAR(m.feed.take(45 * kMs, &held), 0.065, 1e-7);
+  EXPECT_NEAR(m.take(45 * kMs, &held), 0.065, 1e-7);
   EXPECT_FALSE(held);
   EXPECT_FALSE(m.feed.ready(55 * kMs, 55 * kMs));  // covered again: waits again
 }
@@ -76,13 +83,13 @@ TEST(MotionFeed, NoStreamOrASilentOneOrOneFarBehindIsNotWaitedFor) {
   MotionStream m;
   bool held = false;
   ASSERT_TRUE(m.feed.ready(5 * kMs, 5 * kMs));  // nothing ever came: step at rest, at once
-  EXPECT_EQ(m.feed.take(5 * kMs, &held), 0.0);
+  EXPECT_EQ(m.take(5 * kMs, &held), 0.0);
   EXPECT_TRUE(held);
   ASSERT_TRUE(m.send(0, 0.20f, 0));
   ASSERT_TRUE(m.send(10 * kMs, 0.22f, 10 * kMs));
   // Silent for longer than the stale timeout: no wait.
   ASSERT_TRUE(m.feed.ready(30 * kMs, 10 * kMs + kStaleNs + 1));
-  EXPECT_NEAR(m.feed.take(30 * kMs, &held), 0.02, 1e-7);
+  EXPECT_NEAR(m.take(30 * kMs, &held), 0.02, 1e-7);
   EXPECT_TRUE(held);
   // Live, but 21 samples (210 ms) behind the step, more than max_lag: a stream on another
   // clock, not a late frame; no wait.
@@ -99,10 +106,10 @@ TEST(MotionFeed, AGapHoldsTheLastValueAndKeepsTheTimeline) {
   EXPECT_EQ(m.counters.gaps_filled.load(), 1u);
   bool held = true;
   ASSERT_TRUE(m.feed.ready(35 * kMs, 40 * kMs));
-  EXPECT_NEAR(m.feed.take(35 * kMs, &held), 0.01, 1e-7);  // between two held samples
+  EXPECT_NEAR(m.take(35 * kMs, &held), 0.01, 1e-7);  // between two held samples
   EXPECT_FALSE(held);
   ASSERT_TRUE(m.feed.ready(45 * kMs, 45 * kMs));
-  EXPECT_NEAR(m.feed.take(45 * kMs, &held), 0.01 + 0.5 * 0.09, 1e-7);  // 30 ms -> 40 ms
+  EXPECT_NEAR(m.take(45 * kMs, &held), 0.01 + 0.5 * 0.09, 1e-7);  // 30 ms -> 40 ms
 }
 
 }  // namespace

@@ -160,4 +160,20 @@ void ImplicitEulerStepper::reset() {
   solver_->reset();
 }
 
+ImplicitEulerStepper::Memory ImplicitEulerStepper::memory() const {
+  return {.dv = dv_, .dv_prev = dv_prev_, .dv_prev2 = dv_prev2_, .solver = solver_->memory()};
+}
+
+void ImplicitEulerStepper::restore(const Memory& m) {
+  if (m.dv.size() != dv_.size() || m.dv_prev.size() != dv_.size() ||
+      m.dv_prev2.size() != dv_.size())
+    throw std::invalid_argument("ImplicitEulerStepper::restore: a memory of " +
+                                std::to_string(m.dv.size()) + " free dofs, the model has " +
+                                std::to_string(dv_.size()));
+  dv_ = m.dv;
+  dv_prev_ = m.dv_prev;
+  dv_prev2_ = m.dv_prev2;
+  solver_->restore(m.solver);
+}
+
 }  // namespace myofem

@@ -67,6 +67,17 @@ class ImplicitEulerStepper {
   /// as the first step of a fresh stepper would be (bit for bit).
   void reset();
 
+  /// What the next steps depend on besides the state: the last three steps' dv (the warm
+  /// start's extrapolation) and the solver's memory. A copyable value (may allocate).
+  struct Memory {
+    Eigen::VectorXd dv, dv_prev, dv_prev2;
+    SolverMemory solver;
+  };
+  Memory memory() const;
+  /// Back to `memory`, so that the next steps repeat the saved stepper's bit for bit.
+  /// @throws std::invalid_argument for a memory of another model's size.
+  void restore(const Memory& memory);
+
  private:
   void gather_rhs(double h, const Eigen::Matrix3Xd& external);
   void compute_reactions(double h, const Eigen::Matrix3Xd& external, const FemState& s,

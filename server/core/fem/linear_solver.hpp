@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -21,6 +22,26 @@ struct SolveReport {
   bool ok = true;                ///< false on a factorisation failure or non-convergence
 };
 
+/// What a solver carries from one solve to the next (its preconditioner), as a value: restored
+/// into a solver of the same kind, options and pattern, the next solves give the bits the saved
+/// solver's would have given. Empty for a solver that carries nothing (a direct solve).
+struct SolverMemory {
+  bool carried = false;  ///< the solver carries a preconditioner (the fields below mean something)
+  bool stale = true;     ///< the next solve factorises afresh
+  /// The active factor is the pinned one (PcgSolver::pin_preconditioner), else it is of
+  /// active_matrix: the values of the matrix it was factorised from (its pattern the solver's).
+  bool active_pinned = false;
+  std::vector<double> active_matrix;
+  /// A deferred refresh was requested and not yet swapped in: the snapshot it factorises, and
+  /// the solve that swaps it in (counted like `solves`).
+  bool refresh_requested = false;
+  std::vector<double> refresh_matrix;
+  long solves = 0, swap_at = 0;
+  bool swap_late = false;
+  int baseline_iterations = -1;
+  long deferred_swaps = 0, inline_refactors = 0, late_swaps = 0, waited_swaps = 0;
+};
+
 class LinearSolver {
  public:
   virtual ~LinearSolver() = default;
@@ -34,6 +55,15 @@ class LinearSolver {
   virtual std::string name() const = 0;
   /// Forgets everything learnt from earlier solves (preconditioners), as if just analysed.
   virtual void reset() {}
+  /// What the next solves depend on besides A and b (may allocate: not for the step loop).
+  virtual SolverMemory memory() const { return {}; }
+  /// Back to `memory` (refactorising what it names; may allocate). A refresh being factorised
+  /// on another thread is waited for and dropped. @pre `memory` came from a solver of this
+  /// kind, options and pattern, or is empty (then: as reset()).
+  virtual void restore(const SolverMemory& memory) {
+    (void)memory;
+    reset();
+  }
   /// Threads for the solve's parallel parts (default: the caller's alone); the result is the
   /// same bits whatever `tasks` has. @pre `tasks` outlives the solver.
   virtual void set_tasks(ParallelTasks& tasks) { (void)tasks; }

@@ -45,6 +45,7 @@ void PcgSolver::analyze(const BlockSparseMatrix& A) {
       analyze_factors(term_ != nullptr ? full_ : A);
     if (options_.refresh_lag_solves > 0)
       snapshot_ = std::make_unique<BlockSparseMatrix>(term_ != nullptr ? full_ : A);
+    active_source_ = std::make_unique<BlockSparseMatrix>(term_ != nullptr ? full_ : A);
   }
   refresh_.store(kIdle, std::memory_order_release);
   stale_ = true;
@@ -83,6 +84,7 @@ void PcgSolver::prepare(const BlockSparseMatrix& A, SolveReport* report) {
     }
     const BlockSparseMatrix& F = factor_matrix(A, &full_);
     if (!factorize_into(active_, F, coarse_step_)) report->ok = false;
+    std::copy(F.values().begin(), F.values().end(), active_source_->values().begin());
     stale_ = false;
     if (options_.refresh_lag_solves > 0 && !spare_allocated_) {
       // The spare's first factorisation allocates its numeric storage: do it here, at start-up,
@@ -240,6 +242,7 @@ void PcgSolver::swap_in_refresh(SolveReport* report) {
   }
   if (state == kReady) {
     active_ = refresh_target_;
+    active_source_->values().swap(snapshot_->values());  // no copy: the next request refills it
     ++deferred_swaps_;
     report->refactored = true;
   }
@@ -286,6 +289,71 @@ void PcgSolver::reset() {
   } else {
     stale_ = true;
   }
+}
+
+}  // namespace myofem
+
+namespace myofem {
+
+SolverMemory PcgSolver::memory() const {
+  SolverMemory m;
+  if (!uses_factor()) return m;
+  m.carried = true;
+  m.stale = stale_;
+  m.active_pinned = active_ == pinned_;
+  if (!stale_ && !m.active_pinned) m.active_matrix = active_source_->values();
+  const int state = refresh_.load(std::memory_order_acquire);
+  m.refresh_requested = state != kIdle && !discard_refresh_;
+  if (m.refresh_requested) m.refresh_matrix = snapshot_->values();
+  m.solves = solves_;
+  m.swap_at = swap_at_;
+  m.swap_late = swap_late_;
+  m.baseline_iterations = baseline_iterations_;
+  m.deferred_swaps = deferred_swaps_;
+  m.inline_refactors = inline_refactors_;
+  m.late_swaps = late_swaps_;
+  m.waited_swaps = waited_swaps_;
+  return m;
+}
+
+void PcgSolver::restore(const SolverMemory& m) {
+  // A factorisation in flight on another thread owns the snapshot and its target: let it end.
+  while (refresh_.load(std::memory_order_acquire) == kWorking)
+    refresh_.wait(kWorking, std::memory_order_acquire);
+  refresh_.store(kIdle, std::memory_order_release);
+  discard_refresh_ = false;
+  if (!m.carried || !uses_factor()) {
+    reset();
+    return;
+  }
+  const auto same_size = [](const std::vector<double>& v, const BlockSparseMatrix* into) {
+    if (into == nullptr || v.size() != into->values().size())
+      throw std::invalid_argument("PcgSolver::restore: the memory is of another matrix pattern");
+  };
+  stale_ = m.stale;
+  if (!stale_ && m.active_pinned && pinned_ >= 0) {
+    active_ = pinned_;
+  } else if (!stale_) {
+    same_size(m.active_matrix, active_source_.get());
+    active_ = free_factor();
+    std::copy(m.active_matrix.begin(), m.active_matrix.end(), active_source_->values().begin());
+    // The two-level cycle's coarse space was built by the first solve (a simulator's at rest).
+    stale_ = true;
+  }
+  if (m.refresh_requested) {
+    same_size(m.refresh_matrix, snapshot_.get());
+    std::copy(m.refresh_matrix.begin(), m.refresh_matrix.end(), snapshot_->values().begin());
+    refresh_target_ = spare();
+    refresh_.store(kRequested, std::memory_order_release);
+  }
+  solves_ = m.solves;
+  swap_at_ = m.swap_at;
+  swap_late_ = m.swap_late;
+  baseline_iterations_ = m.baseline_iterations;
+  deferred_swaps_ = m.deferred_swaps;
+  inline_refactors_ = m.inline_refactors;
+  late_swaps_ = m.late_swaps;
+  waited_swaps_ = m.waited_swaps;
 }
 
 }  // namespace myofem

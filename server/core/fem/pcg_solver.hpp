@@ -62,6 +62,11 @@ class PcgSolver final : public LinearSolver {
   /// Back to the pinned factor; a refresh in progress on the other thread is discarded when
   /// it completes (reset() does not wait for it).
   void reset() override;
+  /// The factor's source (the matrix it is of, or the pinned one), a requested refresh's
+  /// snapshot and the swap schedule: what a restored solver refactorises to continue bit for
+  /// bit. Callable while a refresh thread factorises (it reads what that thread only reads).
+  SolverMemory memory() const override;
+  void restore(const SolverMemory& memory) override;
   /// Factors swapped in by deferred refreshes, refactorisations done inside solve(), and
   /// swaps that came late (the factor was not ready at its step).
   long deferred_refreshes() const { return deferred_swaps_; }
@@ -112,6 +117,9 @@ class PcgSolver final : public LinearSolver {
   bool stale_ = true;
   bool spare_allocated_ = false;
   std::unique_ptr<BlockSparseMatrix> snapshot_;
+  // The values the active factor is of (a matrix of the factors' pattern), for memory(); the
+  // swap exchanges it with the snapshot's, an inline refactorisation copies into it.
+  std::unique_ptr<BlockSparseMatrix> active_source_;
   // With a matrix-free term: it, the full pattern's matrix the solving thread factorises, and
   // where A's blocks sit in it.
   const MatrixFreeTerm* term_ = nullptr;

@@ -28,6 +28,8 @@ class MotionTrack {
   void push(double value);
 
   bool begun() const { return begun_; }
+  /// Samples pushed since the timeline began: the index of the next one.
+  int64_t samples_pushed() const { return count_; }
   /// Whether the step ending at `t_ns` has every sample it takes (false before begin()).
   bool covers(int64_t t_ns) const { return missing(t_ns) == 0; }
   /// How many samples the step ending at `t_ns` still needs (1 before begin()): how far the

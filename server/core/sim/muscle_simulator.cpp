@@ -185,6 +185,34 @@ void MuscleSimulator::place_attachments() {
   }
 }
 
+SimulatorState MuscleSimulator::save() const {
+  return {.fem = state_,
+          .stepper = stepper_->memory(),
+          .activation = activation_,
+          .time = time_,
+          .activation_override = override_,
+          .motion = motion_,
+          .failures = failures_,
+          .outputs = out_};
+}
+
+void MuscleSimulator::restore(const SimulatorState& s) {
+  if (s.fem.x.cols() != model_->node_count() || s.fem.v.cols() != model_->node_count())
+    throw std::invalid_argument("MuscleSimulator::restore: a state of " +
+                                std::to_string(s.fem.x.cols()) + " nodes, the muscle has " +
+                                std::to_string(model_->node_count()));
+  if (s.activation.index() != activation_.index())
+    throw std::invalid_argument("MuscleSimulator::restore: a state of another activation model");
+  stepper_->restore(s.stepper);
+  state_ = s.fem;
+  activation_ = s.activation;
+  time_ = s.time;
+  override_ = s.activation_override;
+  motion_ = s.motion;
+  failures_ = s.failures;
+  out_ = s.outputs;
+}
+
 void MuscleSimulator::reset() {
   state_.set_rest(*model_);
   std::visit([](auto& a) { a.reset(); }, activation_);

@@ -63,6 +63,20 @@ struct MuscleOutputs {
   StepReport report;
 };
 
+/// Everything a MuscleSimulator's next steps depend on besides its definition and config: the
+/// FEM state, the stepper's warm start and solver memory, the activation dynamics, the clock,
+/// the motion and the override. A copyable value (MuscleSimulator::save / restore).
+struct SimulatorState {
+  FemState fem;
+  ImplicitEulerStepper::Memory stepper;
+  std::variant<FirstOrderActivation, NeuralActivation> activation;
+  double time = 0;                  ///< s
+  double activation_override = -1;  ///< negative: the dynamics'
+  double motion = 0;                ///< m or rad (set_motion)
+  long failures = 0;
+  MuscleOutputs outputs;  ///< the last step's
+};
+
 class MuscleSimulator {
  public:
   /// @throws std::invalid_argument for an invalid muscle (validate_muscle_definition) or
@@ -122,6 +136,16 @@ class MuscleSimulator {
   double motion() const { return motion_; }
   /// The muscle-tendon length at rest (m; see MuscleOutputs::mtu_length).
   double rest_mtu_length() const { return rest_mtu_length_; }
+
+  /// The simulator as it is, to restore() later or into another simulator of the same
+  /// definition and config: the steps after restore() repeat those after save() bit for bit.
+  /// Allocates (not for a real-time step); a refresh thread may run meanwhile.
+  SimulatorState save() const;
+  /// Back to `state` (refactorising the preconditioner it names; allocates). A refresh being
+  /// factorised on another thread is waited for and dropped. The fibers' per-element figures
+  /// (fibers()) are the last step's until the next step. @throws std::invalid_argument for a
+  /// state of another model.
+  void restore(const SimulatorState& state);
 
   const MuscleOutputs& outputs() const { return out_; }
   const FemState& state() const { return state_; }

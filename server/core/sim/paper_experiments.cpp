@@ -1,6 +1,7 @@
 #include "sim/paper_experiments.hpp"
 
 #include "fiber/hill_muscle_tendon.hpp"
+#include "sim/muscle_driver.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -89,21 +90,19 @@ std::vector<SettledPoint> sweep_optimal_length(const MuscleDefinition& muscle,
 HillComparison compare_with_hill_1d(const MuscleDefinition& muscle, const SimulatorConfig& config,
                                     const EmgFilterParams& emg, double fs,
                                     std::span<const double> samples) {
-  MuscleSimulator sim(muscle, config);
-  EmgExcitation chain(emg, fs);
+  // The 3D muscle driven as `myofemd simulate` drives it; the 1D unit by its activation.
+  MuscleDriver driver(muscle, config, emg, fs);
+  driver.begin_timeline(0);
   HillMuscleTendonParams hp;
   hp.hill = config.hill;
   HillMuscleTendon hill(hp);
   const double h = config.step;
-  const long steps = static_cast<long>(samples.size() / fs / h + 1e-9);
+  const long steps = driver.schedule().steps_covering(static_cast<long>(samples.size()));
   HillComparison r;
   size_t next = 0;
-  double e = 0;
   for (long k = 0; k < steps; ++k) {
-    // Step k covers (k h, (k + 1) h]: the EMG up to its end drives it.
-    while (next < samples.size() && next / fs < (k + 1) * h - 1e-12)
-      e = chain.step(samples[next++]);
-    const MuscleOutputs& out = sim.step(e);
+    next = driver.feed_until_due(samples, next);
+    const MuscleOutputs& out = driver.step();
     r.time.push_back(out.time);
     r.excitation.push_back(out.excitation);
     r.activation.push_back(out.activation);
