@@ -338,7 +338,7 @@ void PcgSolver::restore(const SolverMemory& m) {
     active_ = free_factor();
     std::copy(m.active_matrix.begin(), m.active_matrix.end(), active_source_->values().begin());
     // The two-level cycle's coarse space was built by the first solve (a simulator's at rest).
-    stale_ = true;
+    if (!factorize_into(active_, *active_source_, coarse_step_)) stale_ = true;
   }
   if (m.refresh_requested) {
     same_size(m.refresh_matrix, snapshot_.get());
