@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const long steps =
       std::min<long>(static_cast<long>(seconds / step_s + 0.5), run.recording_steps());
-  const long refreshes_before = sim.preconditioner_counts().refreshes;
+  const long refreshes_before = sim.background().counts().refreshes;
   std::vector<double> ms(steps);
   double iterations = 0, peak_force = 0;
   long failed = 0;
@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
               sim.model().element_count(), sim.model().free_dof_count(), pool.threads(), step_s,
               steps, startup_s, total_ms / steps, sorted[steps / 2], 1e3 * steps / total_ms,
               iterations / steps,
-              (sim.preconditioner_counts().refreshes - refreshes_before) / (steps * step_s),
+              (sim.background().counts().refreshes - refreshes_before) / (steps * step_s),
               bench::peak_rss_mb(), peak_force, failed, to_string(run.config.sim.solver).c_str());
   return failed == 0 ? 0 : 1;
 }

@@ -106,7 +106,7 @@ void BM_PaperMuscle(benchmark::State& state) {
   StepThreads threads(static_cast<int>(state.range(0)));
   MuscleSimulator& sim = run.simulator();
   sim.set_tasks(threads);
-  const long refreshes_before = sim.preconditioner_counts().refreshes;
+  const long refreshes_before = sim.background().counts().refreshes;
   long k = 0;
   double iterations = 0, worst = 0;
   for (auto _ : state) {
@@ -123,7 +123,7 @@ void BM_PaperMuscle(benchmark::State& state) {
   state.counters["steps_per_s"] = benchmark::Counter(double(k), benchmark::Counter::kIsRate);
   state.counters["cg_iters"] = iterations / std::max<long>(k, 1);
   state.counters["refreshes_per_s"] =
-      (sim.preconditioner_counts().refreshes - refreshes_before) / simulated_s;
+      (sim.background().counts().refreshes - refreshes_before) / simulated_s;
   state.counters["max_rel_residual"] = worst;
   state.counters["threads"] = threads.threads();
   state.counters["peak_rss_MB"] = peak_rss_mb();

@@ -41,7 +41,8 @@ myofem_test(fem_tests
   core/fem/linear_solver_test.cpp
   core/fem/two_level_test.cpp
   core/fem/two_thread_step_test.cpp
-  runtime/step_threads_test.cpp)
+  runtime/step_threads_test.cpp
+  runtime/refresh_worker_test.cpp)
 target_link_libraries(fem_tests PRIVATE myofem_runtime)
 myofem_test(io_tests
   io/gmsh_mesh_test.cpp
@@ -141,11 +142,12 @@ else()
 endif()
 
 # The threaded tests alone, for the ThreadSanitizer build (.ci/run): the worker pool, the
-# two-thread step, the queues and the frame intake, without the rest of their suites' heavy
+# refresh worker, the two-thread step, the queues and the frame intake, without the rest of their suites' heavy
 # translation units. The daemon's own threads run under TSan in tests/tsan/daemon_smoke.sh.
 if(MYOFEM_SANITIZE MATCHES "thread")
   myofem_test(threaded_tests
     runtime/step_threads_test.cpp
+    runtime/refresh_worker_test.cpp
     core/fem/two_thread_step_test.cpp
     myofemd/spsc_queue_test.cpp
     myofemd/frame_intake_test.cpp)

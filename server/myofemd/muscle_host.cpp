@@ -104,6 +104,4 @@ msgs::HostedMuscle MuscleHost::description() const {
   return h;
 }
 
-void MuscleHost::run_pending_refresh() { driver_.simulator().refresh_preconditioner(); }
-
 }  // namespace myofem::daemon

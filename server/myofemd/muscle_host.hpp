@@ -47,9 +47,10 @@ class MuscleHost {
   const std::string& name() const { return cfg_.name; }
   /// What MuscleInfo_ lists for it (strings point into this host).
   msgs::HostedMuscle description() const;
-  /// For the daemon's refresh worker: factorises a pending preconditioner snapshot (the step
-  /// never waits for it; one that comes late is counted in ServerStatus_.late_refreshes).
-  void run_pending_refresh();
+  /// The simulator's work off the step, for the daemon's RefreshWorker (real time: the step
+  /// never waits for it, a late factor is counted in ServerStatus_.late_refreshes;
+  /// deterministic: the swap waits, counted in refresh_waits).
+  BackgroundRefresh& background_work() { return driver_.simulator().background(); }
 
  private:
   io::MuscleHostConfig cfg_;

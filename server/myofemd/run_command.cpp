@@ -13,13 +13,13 @@
 #include <thread>
 
 #include "commands.hpp"
-#include "doorbell.hpp"
 #include "installed_paths.hpp"
 #include "io/daemon_config.hpp"
 #include "io/muscle_loader.hpp"
 #include "msgs/topics.hpp"
 #include "muscle_host.hpp"
 #include "realtime.hpp"
+#include "refresh_worker.hpp"
 
 namespace myofem::cli {
 namespace {
@@ -29,40 +29,6 @@ struct RunOptions {
   int domain_id = -1;
   std::string dds_config;
   std::string log_level;
-};
-
-// Refactorises the muscles' CG preconditioners beside their step loops (PcgSolver's deferred
-// refresh): the step thread rings, this thread factorises the snapshot on another core. At
-// normal priority: a late factor leaves the step on a stale one, whose extra CG iterations
-// cost more than the share of a core the refresh takes (measured: SCHED_IDLE made 40 of 60
-// swaps late at 2 ms steps, a 0.15 s lag instead pushed the p99 latency from 9 to 66 ms).
-class RefreshWorker {
- public:
-  explicit RefreshWorker(std::vector<std::unique_ptr<daemon::MuscleHost>>* hosts) : hosts_(hosts) {}
-  ~RefreshWorker() {
-    stop_ = true;
-    bell_.ring();
-    if (thread_.joinable()) thread_.join();
-  }
-  daemon::Doorbell* bell() { return &bell_; }
-  /// Starts the thread, once every host is built: it reads the list (before, it ran from the
-  /// start and could read the vector while it grew).
-  void start() {
-    thread_ = std::thread([this] { loop(); });
-  }
-
- private:
-  void loop() {
-    while (!stop_) {
-      const uint32_t ticket = bell_.ticket();
-      for (auto& h : *hosts_) h->run_pending_refresh();
-      bell_.wait(ticket, 100'000'000);
-    }
-  }
-  std::vector<std::unique_ptr<daemon::MuscleHost>>* hosts_;
-  daemon::Doorbell bell_;
-  std::atomic<bool> stop_{false};
-  std::thread thread_;
 };
 
 int run_daemon(const RunOptions& o) {
@@ -86,7 +52,8 @@ int run_daemon(const RunOptions& o) {
 
   msgs::Participant participant({cfg.domain_id, cfg.dds_config});
   std::vector<std::unique_ptr<daemon::MuscleHost>> hosts;
-  RefreshWorker refresh(&hosts);
+  // The muscles' preconditioner refreshes, off their step threads (one worker for all).
+  RefreshWorker refresh;
   for (const io::MuscleHostConfig& m : cfg.muscles) {
     spdlog::info("[{}] building from {} (EMG stream '{}', channel {}, {} Hz, MVC {:.6g})", m.name,
                  m.run.path, m.emg_stream, m.channel, m.sample_rate_hz, m.mvc);
@@ -100,6 +67,7 @@ int run_daemon(const RunOptions& o) {
     for (const std::string& w : muscle.warnings) spdlog::warn("[{}] {}", m.name, w);
     hosts.push_back(std::make_unique<daemon::MuscleHost>(m, muscle.definition, cfg, participant,
                                                          refresh.bell()));
+    refresh.add(hosts.back()->background_work());
   }
 
   char host[128] = "localhost";
@@ -136,6 +104,7 @@ int run_daemon(const RunOptions& o) {
   }
   spdlog::info("{}: stopping", sig == SIGINT ? "SIGINT" : "SIGTERM");
   for (auto& h : hosts) h->stop();
+  refresh.stop();
   spdlog::info("stopped");
   return 0;
 }

@@ -81,7 +81,7 @@ void StepLoop::take_wall_clock_step() {
 void StepLoop::publish_step(const MuscleOutputs& o, double compute_us, int64_t arrival_ns,
                             int64_t source_time_ns) {
   HostCounters& counters = ch_.counters;
-  if (sim_.preconditioner_refresh_pending()) refresh_bell_->ring();
+  if (sim_.background().pending()) refresh_bell_->ring();
 
   counters.steps.fetch_add(1, std::memory_order_relaxed);
   if (!o.report.ok) counters.simulation_resets.fetch_add(1, std::memory_order_relaxed);
@@ -91,7 +91,7 @@ void StepLoop::publish_step(const MuscleOutputs& o, double compute_us, int64_t a
   while (compute_us > max_us && !counters.step_us_max.compare_exchange_weak(
                                     max_us, compute_us, std::memory_order_relaxed)) {
   }
-  const MuscleSimulator::PreconditionerCounts pc = sim_.preconditioner_counts();
+  const PreconditionerCounts pc = sim_.background().counts();
   counters.refreshes.store(static_cast<uint64_t>(pc.refreshes), std::memory_order_relaxed);
   counters.late_refreshes.store(static_cast<uint64_t>(pc.late_swaps), std::memory_order_relaxed);
   counters.refresh_waits.store(static_cast<uint64_t>(pc.waits), std::memory_order_relaxed);

@@ -1,5 +1,6 @@
 #pragma once
-// The FEM's state: a copyable value (save it, compare it, replay from it).
+// The FEM's state: a copyable value (save it, compare it). A run resumes from the whole
+// simulation's state, of which this is a part (MuscleDriver::save, sim/muscle_driver.hpp).
 
 #include <Eigen/Core>
 

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "fem/background_refresh.hpp"
 #include "fem/block_sparse_matrix.hpp"
 #include "fem/matrix_free_term.hpp"
 #include "fem/parallel_tasks.hpp"
@@ -53,8 +54,19 @@ class LinearSolver {
   /// @pre analyze() was called with this pattern; b and x of size A.rows().
   virtual SolveReport solve(const BlockSparseMatrix& A, const double* b, double* x) = 0;
   virtual std::string name() const = 0;
-  /// Forgets everything learnt from earlier solves (preconditioners), as if just analysed.
+  /// Forgets everything learnt from earlier solves (preconditioners), as if just analysed, or
+  /// back to the pinned preconditioner.
   virtual void reset() {}
+  /// The current preconditioner becomes the one reset() returns to (a host pins its rest
+  /// state's, so that no run starts with a factorisation and every run after reset() starts
+  /// alike); solvers without one ignore it.
+  virtual void pin_preconditioner() {}
+  /// The solver's work off the step (a deferred preconditioner refresh) and its counters; a
+  /// solver with none returns an object that is never pending. Lives as long as the solver.
+  virtual BackgroundRefresh& background() {
+    static NoBackgroundRefresh none;  // stateless: shared by every solver without work
+    return none;
+  }
   /// What the next solves depend on besides A and b (may allocate: not for the step loop).
   virtual SolverMemory memory() const { return {}; }
   /// Back to `memory` (refactorising what it names; may allocate). A refresh being factorised
@@ -142,8 +154,9 @@ struct PcgOptions {
   /// kPcgFactor: 0 refactors at the next solve. L > 0 refreshes off the step path: the matrix
   /// is copied when a solve needs more than refresh_iterations, and the factor of that copy
   /// replaces the old one exactly L solves later, so the result does not depend on when the
-  /// factorisation ran (another thread: PcgSolver::factorize_pending; else inline at the swap).
-  /// A solve that does not converge with the old factor still refactors at once.
+  /// factorisation ran (another thread: background().run_pending(); else inline at the swap).
+  /// A solve that does not converge with the old factor refactors at once, unless late_factor
+  /// is kSkip (a real-time host's): then it fails, and a refresh is requested off the step.
   int refresh_lag_solves = 0;
   /// With refresh_lag_solves > 0: what the swap does when its factor is not ready.
   LateFactor late_factor = LateFactor::kWait;

@@ -179,8 +179,13 @@ SolveReport PcgSolver::solve(const BlockSparseMatrix& A, const double* b, double
   prepare(A, &report);
   if (!report.ok) return report;
   report.iterations = iterate(A, bv, xv, &report.relative_residual);
-  if (report.relative_residual > options_.tolerance && uses_factor() && !report.refactored) {
-    // The preconditioner went stale mid-run: refresh it and finish from where CG stopped.
+  const bool real_time =
+      options_.late_factor == LateFactor::kSkip && options_.refresh_lag_solves > 0;
+  if (report.relative_residual > options_.tolerance && uses_factor() && !report.refactored &&
+      !real_time) {
+    // The preconditioner went stale mid-run: refresh it and finish from where CG stopped. Not
+    // in a real-time host's step, which never factorises: there the solve fails (reported,
+    // the simulator restarts from rest) and asks for a refresh below, off the step.
     stale_ = true;
     prepare(A, &report);
     if (!report.ok) return report;
@@ -208,7 +213,7 @@ SolveReport PcgSolver::solve(const BlockSparseMatrix& A, const double* b, double
   return report;
 }
 
-bool PcgSolver::factorize_pending() {
+bool PcgSolver::run_pending() {
   int expected = kRequested;
   if (!refresh_.compare_exchange_strong(expected, kWorking, std::memory_order_acq_rel))
     return false;
@@ -228,7 +233,7 @@ void PcgSolver::swap_in_refresh(SolveReport* report) {
     return;
   }
   if (options_.late_factor == LateFactor::kWait) {
-    factorize_pending();  // inline, unless another thread has it: then wait for that thread
+    run_pending();  // inline, unless another thread has it: then wait for that thread
     if (refresh_.load(std::memory_order_acquire) == kWorking) {
       ++waited_swaps_;
       refresh_.wait(kWorking, std::memory_order_acquire);

@@ -22,7 +22,7 @@ enum class Preconditioner {
   kTwoLevel,
 };
 
-class PcgSolver final : public LinearSolver {
+class PcgSolver final : public LinearSolver, private BackgroundRefresh {
  public:
   PcgSolver(Preconditioner preconditioner, const PcgOptions& options);
   void analyze(const BlockSparseMatrix& A) override;
@@ -40,25 +40,18 @@ class PcgSolver final : public LinearSolver {
 
   /// Deferred refresh (PcgOptions::refresh_lag_solves = L > 0): when a solve needs more than
   /// refresh_iterations, solve() copies the matrix into a snapshot (no allocation) and raises
-  /// refresh_pending(); another thread may then call factorize_pending(), which touches only
-  /// the snapshot and a spare factor. The L-th solve after the request swaps the fresh factor
-  /// in. If it is not ready then, PcgOptions::late_factor decides: kWait factorises it there,
-  /// inline, or waits for the thread that is factorising it (a waited swap); kSkip keeps the
-  /// old factor and swaps the new one in at the first solve after it is ready (a late swap).
-  /// Thread-safe between one solving thread and one factorising thread.
-  bool refresh_pending() const { return refresh_.load(std::memory_order_acquire) == kRequested; }
-  /// A refresh is requested or being factorised (not yet ready).
-  bool refresh_in_flight() const {
-    const int state = refresh_.load(std::memory_order_acquire);
-    return state == kRequested || state == kWorking;
-  }
-  /// Factorises the pending snapshot into the spare factor; returns false when none was
-  /// pending. A snapshot that is not positive definite is dropped (the old factor stays).
-  bool factorize_pending();
+  /// background().pending(); another thread may then call background().run_pending(), which
+  /// touches only the snapshot and a spare factor. The L-th solve after the request swaps the
+  /// fresh factor in. If it is not ready then, PcgOptions::late_factor decides: kWait
+  /// factorises it there, inline, or waits for the thread that is factorising it (a waited
+  /// swap); kSkip keeps the old factor and swaps the new one in at the first solve after it is
+  /// ready (a late swap). Thread-safe between one solving thread and one factorising thread.
+  /// The counters are the factor preconditioners' (refreshes inline or deferred).
+  BackgroundRefresh& background() override { return *this; }
   /// With deferred refresh: the current factor becomes the one reset() returns to (a host
   /// pins the factor of its rest state, so no run starts with a 20 ms factorisation and every
   /// run after reset() starts alike). Without it, reset() refactors at the next solve.
-  void pin_preconditioner();
+  void pin_preconditioner() override;
   /// Back to the pinned factor; a refresh in progress on the other thread is discarded when
   /// it completes (reset() does not wait for it).
   void reset() override;
@@ -67,15 +60,26 @@ class PcgSolver final : public LinearSolver {
   /// bit. Callable while a refresh thread factorises (it reads what that thread only reads).
   SolverMemory memory() const override;
   void restore(const SolverMemory& memory) override;
-  /// Factors swapped in by deferred refreshes, refactorisations done inside solve(), and
-  /// swaps that came late (the factor was not ready at its step).
+  /// Factors swapped in by deferred refreshes and refactorisations done inside solve().
   long deferred_refreshes() const { return deferred_swaps_; }
   long inline_refactors() const { return inline_refactors_; }
-  long late_swaps() const { return late_swaps_; }
-  /// Swaps that waited for the factorising thread (LateFactor::kWait).
-  long waited_swaps() const { return waited_swaps_; }
 
  private:
+  // BackgroundRefresh: the deferred refresh's side for the factorising thread.
+  bool pending() const override { return refresh_.load(std::memory_order_acquire) == kRequested; }
+  bool in_flight() const override {
+    const int state = refresh_.load(std::memory_order_acquire);
+    return state == kRequested || state == kWorking;
+  }
+  /// Factorises the pending snapshot into the spare factor; false when none was pending. A
+  /// snapshot that is not positive definite is dropped (the old factor stays).
+  bool run_pending() override;
+  PreconditionerCounts counts() const override {
+    return {.refreshes = deferred_swaps_ + inline_refactors_,
+            .late_swaps = late_swaps_,
+            .waits = waited_swaps_};
+  }
+
   void prepare(const BlockSparseMatrix& A, SolveReport* report);
   /// Symbolic analysis of the factors (the active one, and the refresh's with a lag) for A.
   void analyze_factors(const BlockSparseMatrix& A);

@@ -58,29 +58,9 @@ MuscleSimulator::MuscleSimulator(const MuscleDefinition& muscle, const Simulator
   // One step at rest with zero excitation factorises the preconditioner (and sizes every
   // workspace); pinned, it is where every run, and every run after reset(), starts from: no
   // 20 ms factorisation on the first step of a live stream, and the same start offline.
-  pcg_ = dynamic_cast<PcgSolver*>(&stepper_->solver());
   step(0.0);
-  if (pcg_ != nullptr) pcg_->pin_preconditioner();
+  stepper_->solver().pin_preconditioner();
   reset();
-}
-
-bool MuscleSimulator::preconditioner_refresh_pending() const {
-  return pcg_ != nullptr && pcg_->refresh_pending();
-}
-
-bool MuscleSimulator::preconditioner_refresh_in_flight() const {
-  return pcg_ != nullptr && pcg_->refresh_in_flight();
-}
-
-bool MuscleSimulator::refresh_preconditioner() {
-  return pcg_ != nullptr && pcg_->factorize_pending();
-}
-
-MuscleSimulator::PreconditionerCounts MuscleSimulator::preconditioner_counts() const {
-  if (pcg_ == nullptr) return {};
-  return {.refreshes = pcg_->deferred_refreshes() + pcg_->inline_refactors(),
-          .late_swaps = pcg_->late_swaps(),
-          .waits = pcg_->waited_swaps()};
 }
 
 double MuscleSimulator::activate(double u) {

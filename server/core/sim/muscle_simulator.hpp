@@ -9,7 +9,7 @@
 #include "activation/first_order_activation.hpp"
 #include "activation/neural_activation.hpp"
 #include "fem/implicit_euler.hpp"
-#include "fem/pcg_solver.hpp"
+#include "fem/linear_solver.hpp"
 #include "fiber/embedded_fibers.hpp"
 #include "sim/muscle_definition.hpp"
 
@@ -98,24 +98,12 @@ class MuscleSimulator {
   /// The implicit step's linear solver.
   const LinearSolver& linear_solver() const { return stepper_->solver(); }
 
-  /// The factor preconditioner's refresh off the step (SimulatorConfig::refresh_lag_s), for a
-  /// host's refresh thread. Offline nothing calls these: the step factorises at the swap. A
-  /// factor not ready at its swap is waited for (pcg.late_factor kWait, counted: waits; the run
-  /// is offline's bit for bit) or swapped in later (kSkip, counted: late_swaps; the run then
-  /// differs from offline, and the host says so).
-  /// A refreshed factor is wanted (callable from any thread).
-  bool preconditioner_refresh_pending() const;
-  /// A refreshed factor is wanted or being factorised, not yet ready (any thread).
-  bool preconditioner_refresh_in_flight() const;
-  /// Factorises the wanted factor (the refresh thread, never the step's); false if none was.
-  bool refresh_preconditioner();
-  struct PreconditionerCounts {
-    long refreshes = 0;   ///< factors swapped in, off the step or inline
-    long late_swaps = 0;  ///< swaps that came after their step (the refresh thread was late)
-    long waits = 0;       ///< swaps that waited for the refresh thread (LateFactor::kWait)
-  };
-  /// Read by the step thread (the counters are its own).
-  PreconditionerCounts preconditioner_counts() const;
+  /// The preconditioner's refresh off the step (SimulatorConfig::refresh_lag_s) and its
+  /// counters, for a host's refresh thread (runtime/RefreshWorker). Offline nothing runs it:
+  /// the step factorises at the swap. A factor not ready at its swap is waited for
+  /// (pcg.late_factor kWait, counted: waits; the run is offline's bit for bit) or swapped in
+  /// later (kSkip, counted: late_swaps; the run then differs from offline, and the host says so).
+  BackgroundRefresh& background() { return stepper_->solver().background(); }
 
   /// Threads for the step's element pass and preconditioner solve (default: the caller's
   /// alone). A step gives the same bits with one thread or two. @pre `tasks` outlives this.
@@ -180,7 +168,6 @@ class MuscleSimulator {
   std::unique_ptr<EmbeddedFibers> fibers_;  // before model_: build() fills it
   std::unique_ptr<FemModel> model_;
   std::unique_ptr<ImplicitEulerStepper> stepper_;
-  PcgSolver* pcg_ = nullptr;  // the stepper's solver when it is one
   std::variant<FirstOrderActivation, NeuralActivation> activation_;
   FemState state_;
   Eigen::Matrix3Xd no_external_;

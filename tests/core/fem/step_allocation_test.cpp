@@ -99,11 +99,11 @@ TEST(StepAllocation, MuscleSimulatorStepWithTheTwoLevelSolverAllocatesNothing) {
   config.pcg.amg.refresh_growth = 1;  // refresh whenever a solve needs more than the first
   MuscleSimulator sim(make_paper_definition(), config);
   for (int k = 0; k < 5; ++k) sim.step(0.5);
-  const long refreshes = sim.preconditioner_counts().refreshes;
+  const long refreshes = sim.background().counts().refreshes;
   test::MallocCounter counter;
   for (int k = 0; k < 300; ++k) sim.step(k % 100 < 50 ? 1.0 : 0.0);
   EXPECT_EQ(counter.count(), 0);
-  EXPECT_GT(sim.preconditioner_counts().refreshes, refreshes);  // the refresh path ran
+  EXPECT_GT(sim.background().counts().refreshes, refreshes);  // the refresh path ran
 }
 
 // Two threads: neither the caller nor the worker touches the heap in a step.

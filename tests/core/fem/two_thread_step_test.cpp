@@ -126,7 +126,7 @@ void expect_same_bits_on_one_thread_and_two(
   EXPECT_EQ(one.state().x, two.state().x);
   EXPECT_EQ(one.state().v, two.state().v);
   EXPECT_GT(one.outputs().force, 0.0);
-  EXPECT_GT(one.preconditioner_counts().refreshes, 1);  // refreshed after the first factor
+  EXPECT_GT(one.background().counts().refreshes, 1);  // refreshed after the first factor
 }
 
 TEST(TwoThreadStep, MuscleWithFibersStepsTheSameBitsOnOneThreadAndTwo) {

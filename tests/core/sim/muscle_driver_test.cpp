@@ -92,10 +92,10 @@ void expect_a_saved_run_resumes_bit_for_bit(const SimulatorConfig& config) {
   long k = 0;
   for (; k < 1200; ++k) {
     ASSERT_TRUE(drive_step(original, emg, &next).report.ok) << k;
-    if (k >= 500 && original.simulator().preconditioner_refresh_in_flight()) break;
+    if (k >= 500 && original.simulator().background().in_flight()) break;
   }
   ASSERT_LT(k, 1200) << "no refresh in flight to save";
-  const long refreshes_at_save = original.simulator().preconditioner_counts().refreshes;
+  const long refreshes_at_save = original.simulator().background().counts().refreshes;
   ASSERT_GE(refreshes_at_save, 1);  // the active factor is a refreshed one
   const DriverState saved = original.save();
   const size_t next_at_save = next;
@@ -103,7 +103,7 @@ void expect_a_saved_run_resumes_bit_for_bit(const SimulatorConfig& config) {
   std::vector<MuscleOutputs> after;
   for (int i = 0; i < 500; ++i) after.push_back(drive_step(original, emg, &next));
   const Eigen::Matrix3Xd end_x = original.simulator().state().x;
-  EXPECT_GT(original.simulator().preconditioner_counts().refreshes, refreshes_at_save + 1)
+  EXPECT_GT(original.simulator().background().counts().refreshes, refreshes_at_save + 1)
       << "the resumed steps should swap in the saved refresh and more";
 
   const auto expect_same_run = [&](MuscleDriver& d, const char* which) {

@@ -108,7 +108,7 @@ void expect_deferred_refresh_on_another_thread_gives_the_same_bits(const Simulat
   std::atomic<bool> stop{false};
   std::thread worker([&] {
     while (!stop) {
-      if (!threaded_sim.refresh_preconditioner()) std::this_thread::yield();
+      if (!threaded_sim.background().run_pending()) std::this_thread::yield();
     }
   });
   std::vector<double> first_forces;
@@ -122,14 +122,14 @@ void expect_deferred_refresh_on_another_thread_gives_the_same_bits(const Simulat
     first_forces.push_back(a.force);
     // This host waits for the refresh thread between steps (the step itself never does), so
     // no factor comes late.
-    while (threaded_sim.preconditioner_refresh_in_flight()) std::this_thread::yield();
+    while (threaded_sim.background().in_flight()) std::this_thread::yield();
   }
   stop = true;
   worker.join();
-  const auto counts = threaded_sim.preconditioner_counts();
+  const auto counts = threaded_sim.background().counts();
   EXPECT_GE(counts.refreshes, 2);  // refreshes did happen, off the thread
   EXPECT_EQ(counts.late_swaps, 0);
-  EXPECT_EQ(inline_sim.preconditioner_counts().refreshes, counts.refreshes);
+  EXPECT_EQ(inline_sim.background().counts().refreshes, counts.refreshes);
 
   inline_sim.reset();
   for (int k = 0; k < 300; ++k) ASSERT_EQ(drive(inline_sim, k).force, first_forces[k]) << k;
@@ -164,22 +164,22 @@ TEST(MuscleSimulator, ASwapThatWaitsForASlowRefreshThreadKeepsTheTrajectoryBitFo
     ASSERT_TRUE(a.report.ok && b.report.ok);
     ASSERT_EQ(a.force, b.force) << "step " << k;
     ASSERT_EQ(a.report.solve.iterations, b.report.solve.iterations) << "step " << k;
-    if (!threaded_sim.preconditioner_refresh_pending()) continue;
+    if (!threaded_sim.background().pending()) continue;
     // A thread takes the request; the next step (its swap) comes while that thread factorises
     // (a few ms on the paper mesh, against microseconds from here to the swap), and waits.
-    std::thread worker([&] { threaded_sim.refresh_preconditioner(); });
-    while (threaded_sim.preconditioner_refresh_pending()) std::this_thread::yield();
+    std::thread worker([&] { threaded_sim.background().run_pending(); });
+    while (threaded_sim.background().pending()) std::this_thread::yield();
     const MuscleOutputs a2 = drive(inline_sim, ++k);
     const MuscleOutputs b2 = drive(threaded_sim, k);
     worker.join();
     ASSERT_EQ(a2.force, b2.force) << "step " << k;
     ASSERT_TRUE(b2.report.solve.refactored) << "the swap took the thread's factor";
   }
-  const auto counts = threaded_sim.preconditioner_counts();
+  const auto counts = threaded_sim.background().counts();
   EXPECT_GE(counts.refreshes, 3);
   EXPECT_EQ(counts.late_swaps, 0);
-  EXPECT_EQ(inline_sim.preconditioner_counts().refreshes, counts.refreshes);
-  EXPECT_EQ(inline_sim.preconditioner_counts().waits, 0);  // alone: it factorised inline
+  EXPECT_EQ(inline_sim.background().counts().refreshes, counts.refreshes);
+  EXPECT_EQ(inline_sim.background().counts().waits, 0);  // alone: it factorised inline
   // Each swap found the thread at work, unless that thread finished before the step began
   // (a preemption of milliseconds between two lines): the swaps waited at least once.
   EXPECT_GE(counts.waits, 1);
@@ -188,6 +188,34 @@ TEST(MuscleSimulator, ASwapThatWaitsForASlowRefreshThreadKeepsTheTrajectoryBitFo
 // A solve that does not converge on the old factor refactors inline; right after reset() the
 // active factor is the pinned rest-state one, which that refactorisation must leave alone, or
 // every run after the next reset() would start from another factor.
+// A real-time host's step never factorises (LateFactor::kSkip): a solve that does not converge
+// with the old factor fails, reported, and asks for a refresh off the step; with kWait (offline,
+// deterministic) it refactorises inline and converges.
+TEST(MuscleSimulator, ARealTimeStepNeverRefactorisesInsideItself) {
+  const auto run = [](LateFactor late, long* failed) {
+    SimulatorConfig config;
+    config.pcg.late_factor = late;
+    config.pcg.max_iterations = 2;  // the rest state's factor, stale under contraction, needs more
+    MuscleSimulator sim(make_paper_definition(), config);
+    const long refreshes_at_start = sim.background().counts().refreshes;
+    *failed = 0;
+    for (int k = 0; k < 60; ++k) {
+      const MuscleOutputs& out = sim.step(0.9);
+      if (!out.report.ok) ++*failed;
+      if (late == LateFactor::kSkip) {
+        EXPECT_FALSE(out.report.solve.refactored) << k;
+      }
+    }
+    return sim.background().counts().refreshes - refreshes_at_start;
+  };
+  long failed = 0;
+  // Nobody factorises the requested refresh: no factor is ever swapped in, none made inline.
+  EXPECT_EQ(run(LateFactor::kSkip, &failed), 0);
+  EXPECT_GT(failed, 0);
+  EXPECT_GE(run(LateFactor::kWait, &failed), 1);
+  EXPECT_EQ(failed, 0);
+}
+
 TEST(MuscleSimulator, AnInlineRefactorisationLeavesThePinnedRestFactorAlone) {
   SimulatorConfig few_iterations;
   few_iterations.pcg.max_iterations = 2;  // onsets need more: their solves refactor inline
@@ -209,20 +237,19 @@ TEST(MuscleSimulator, ALateRefreshIsNotWaitedForButCountedAndSwappedInWhenReady)
   SimulatorConfig never_waits;
   never_waits.pcg.late_factor = LateFactor::kSkip;
   MuscleSimulator sim(make_paper_definition(), never_waits);
-  const long refreshes = sim.preconditioner_counts().refreshes;  // the rest state's, pinned
-  for (int k = 0; k < 400 && !sim.preconditioner_refresh_pending(); ++k)
-    ASSERT_TRUE(sim.step(0.9).report.ok);
-  ASSERT_TRUE(sim.preconditioner_refresh_pending()) << "no refresh was requested";
+  const long refreshes = sim.background().counts().refreshes;  // the rest state's, pinned
+  for (int k = 0; k < 400 && !sim.background().pending(); ++k) ASSERT_TRUE(sim.step(0.9).report.ok);
+  ASSERT_TRUE(sim.background().pending()) << "no refresh was requested";
   // Nobody factorises: the swap's step (30 steps on) and those after it keep the old factor.
   for (int i = 0; i < 60; ++i) ASSERT_TRUE(sim.step(0.9).report.ok);
-  EXPECT_EQ(sim.preconditioner_counts().late_swaps, 1);
-  EXPECT_EQ(sim.preconditioner_counts().refreshes, refreshes);
-  EXPECT_TRUE(sim.preconditioner_refresh_pending());
+  EXPECT_EQ(sim.background().counts().late_swaps, 1);
+  EXPECT_EQ(sim.background().counts().refreshes, refreshes);
+  EXPECT_TRUE(sim.background().pending());
   // Now a refresh thread does it; the next step swaps it in.
-  EXPECT_TRUE(sim.refresh_preconditioner());
+  EXPECT_TRUE(sim.background().run_pending());
   EXPECT_TRUE(sim.step(0.9).report.solve.refactored);
-  EXPECT_EQ(sim.preconditioner_counts().refreshes, refreshes + 1);
-  EXPECT_EQ(sim.preconditioner_counts().late_swaps, 1);
+  EXPECT_EQ(sim.background().counts().refreshes, refreshes + 1);
+  EXPECT_EQ(sim.background().counts().late_swaps, 1);
 }
 
 }  // namespace
