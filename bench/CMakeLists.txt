@@ -1,7 +1,7 @@
 find_package(benchmark REQUIRED)
 # The paper muscle as `myofemd simulate` runs it, for the benchmarks.
 add_library(myofem_bench_run STATIC muscle_run.cpp)
-target_link_libraries(myofem_bench_run PUBLIC myofem_core myofem_io)
+target_link_libraries(myofem_bench_run PUBLIC myofem_core myofem_setup)
 target_compile_definitions(myofem_bench_run PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(step_benchmark step_benchmark.cpp)
@@ -17,7 +17,7 @@ target_link_libraries(kernel_benchmark PRIVATE myofem_core myofem_runtime benchm
 add_library(myofem_bench_daemon STATIC daemon_process.cpp)
 add_executable(rt_latency rt_latency.cpp)
 target_link_libraries(rt_latency PRIVATE myofem_bench_daemon)
-target_link_libraries(rt_latency PRIVATE myofem_client myofem_io)
+target_link_libraries(rt_latency PRIVATE myofem_client myofem_formats)
 target_compile_definitions(rt_latency PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MYOFEMD_PATH="$<TARGET_FILE:myofemd>")
 add_dependencies(rt_latency myofemd)

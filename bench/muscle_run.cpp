@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "io/emg_recording.hpp"
-#include "io/muscle_loader.hpp"
+#include "formats/emg_recording.hpp"
+#include "setup/muscle_loader.hpp"
 
 namespace myofem::bench {
 

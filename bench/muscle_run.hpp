@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "io/simulation_config.hpp"
+#include "setup/simulation_config.hpp"
 #include "sim/muscle_driver.hpp"
 
 namespace myofem::bench {

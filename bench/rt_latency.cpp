@@ -29,7 +29,7 @@
 
 #include "client_options.hpp"
 #include "daemon_process.hpp"
-#include "io/emg_recording.hpp"
+#include "formats/emg_recording.hpp"
 #include "msgs/topics.hpp"
 
 namespace {

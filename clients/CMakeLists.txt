@@ -20,12 +20,12 @@ target_link_libraries(myofem_recording PUBLIC SQLite::SQLite3)
 add_executable(myofem-record record/record_main.cpp)
 target_link_libraries(myofem-record PRIVATE myofem_client myofem_recording)
 add_executable(myofem-export export/export_main.cpp)
-# The surfaces' .vtu/.pvd writer is server/io's (the project's one VTK writer).
-target_link_libraries(myofem-export PRIVATE myofem_recording myofem_io myofem_common CLI11::CLI11)
+# The surfaces' .vtu/.pvd writer is server/formats' (the project's one VTK writer).
+target_link_libraries(myofem-export PRIVATE myofem_recording myofem_formats myofem_common CLI11::CLI11)
 add_executable(myofem-replay replay/replay_main.cpp)
-target_link_libraries(myofem-replay PRIVATE myofem_client myofem_io myofem_recording)
+target_link_libraries(myofem-replay PRIVATE myofem_client myofem_formats myofem_recording)
 add_executable(myofem-synth synth/synth_main.cpp)
-target_link_libraries(myofem-synth PRIVATE myofem_client myofem_io)
+target_link_libraries(myofem-synth PRIVATE myofem_client myofem_synthetic_emg)
 
 # The biofeedback dashboard: a libwebsockets bridge serving dashboard/web.
 find_package(PkgConfig REQUIRED)

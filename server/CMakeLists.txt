@@ -1,4 +1,5 @@
 add_subdirectory(core)
 add_subdirectory(runtime)
-add_subdirectory(io)
+add_subdirectory(formats)
+add_subdirectory(setup)
 add_subdirectory(myofemd)

@@ -8,7 +8,7 @@ target_link_libraries(myofem_test_support PUBLIC myofem_core GTest::gtest GTest:
 # One test executable per stage keeps link times down on two cores.
 function(myofem_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE myofem_test_support myofem_io)
+  target_link_libraries(${name} PRIVATE myofem_test_support myofem_setup myofem_synthetic_emg)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "MYOFEM_BIN=$<TARGET_FILE:myofemd>")
 endfunction()
@@ -45,18 +45,18 @@ myofem_test(fem_tests
   runtime/refresh_worker_test.cpp)
 target_link_libraries(fem_tests PRIVATE myofem_runtime)
 myofem_test(io_tests
-  io/gmsh_mesh_test.cpp
-  io/tetgen_mesh_test.cpp
-  io/emg_recording_test.cpp
-  io/motion_recording_test.cpp
-  io/biosig_header_test.cpp
-  io/biosig_records_test.cpp
-  io/file_limits_test.cpp
-  io/simulation_config_test.cpp
-  io/muscle_loader_test.cpp
-  io/vtu_mesh_test.cpp
-  io/myofemd_cli_test.cpp
-  io/config_reference_test.cpp)
+  formats/gmsh_mesh_test.cpp
+  formats/tetgen_mesh_test.cpp
+  formats/emg_recording_test.cpp
+  formats/motion_recording_test.cpp
+  formats/biosig_header_test.cpp
+  formats/biosig_records_test.cpp
+  formats/file_limits_test.cpp
+  setup/simulation_config_test.cpp
+  setup/muscle_loader_test.cpp
+  formats/vtu_mesh_test.cpp
+  myofemd/myofemd_cli_test.cpp
+  setup/config_reference_test.cpp)
 target_compile_definitions(io_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # libbiosig cross-checks the project's EDF/GDF reader (its pkg-config file carries malformed -D
 # flags: found by hand).
@@ -74,6 +74,9 @@ add_dependencies(io_tests myofemd)
 # Lint: the core stays pure, and the tree is clang-formatted.
 add_test(NAME lint.core_is_pure
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/core_is_pure.sh ${PROJECT_SOURCE_DIR}/server/core)
+add_test(NAME lint.formats_know_meshes_only
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/formats_know_meshes_only.sh
+    ${PROJECT_SOURCE_DIR}/server/formats)
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)
   add_test(NAME lint.clang_format
@@ -96,8 +99,8 @@ myofem_test(daemon_unit_tests
   myofemd/spsc_queue_test.cpp
   myofemd/step_timing_test.cpp
   myofemd/motion_feed_test.cpp
-  io/daemon_config_test.cpp
-  io/synthetic_emg_test.cpp)
+  setup/daemon_config_test.cpp
+  formats/synthetic_emg_test.cpp)
 target_link_libraries(daemon_unit_tests PRIVATE myofemd_service)
 target_compile_definitions(daemon_unit_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "build_info.hpp"
-#include "io/vtk_writer.hpp"
+#include "formats/vtk_writer.hpp"
 #include "recording_schema.hpp"
 #include "sqlite_db.hpp"
 

@@ -20,8 +20,8 @@
 
 #include "build_info.hpp"
 #include "client_options.hpp"
-#include "io/emg_recording.hpp"
-#include "io/motion_recording.hpp"
+#include "formats/emg_recording.hpp"
+#include "formats/motion_recording.hpp"
 #include "msgs/topics.hpp"
 #include "recording_schema.hpp"
 #include "sqlite_db.hpp"

@@ -11,8 +11,8 @@
 
 #include "build_info.hpp"
 #include "client_options.hpp"
-#include "io/emg_recording.hpp"
-#include "io/synthetic_emg.hpp"
+#include "formats/emg_recording.hpp"
+#include "formats/synthetic_emg.hpp"
 #include "msgs/topics.hpp"
 
 namespace myofem::clients {

@@ -4,8 +4,8 @@
 #include <CLI/App.hpp>
 #include <filesystem>
 
-#include "io/emg_recording.hpp"
-#include "io/simulation_config.hpp"
+#include "formats/emg_recording.hpp"
+#include "setup/simulation_config.hpp"
 
 namespace myofem::cli {
 

@@ -12,7 +12,7 @@
 
 #include "commands.hpp"
 #include "fem/implicit_euler.hpp"
-#include "io/vtk_writer.hpp"
+#include "formats/vtk_writer.hpp"
 #include "mesh/surface_extraction.hpp"
 #include "sim/paper_muscle.hpp"
 

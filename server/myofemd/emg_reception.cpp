@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "io/emg_recording.hpp"
-#include "io/motion_recording.hpp"
+#include "formats/emg_recording.hpp"
+#include "formats/motion_recording.hpp"
 #include "realtime.hpp"
 
 namespace myofem::daemon {

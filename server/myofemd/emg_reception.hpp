@@ -9,8 +9,8 @@
 #include "command_check.hpp"
 #include "frame_intake.hpp"
 #include "host_channels.hpp"
-#include "io/daemon_config.hpp"
 #include "msgs/dds.hpp"
+#include "setup/daemon_config.hpp"
 
 namespace myofem::daemon {
 

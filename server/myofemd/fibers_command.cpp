@@ -9,10 +9,10 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "formats/fiber_file.hpp"
+#include "formats/fiber_vtk_writer.hpp"
 #include "installed_paths.hpp"
-#include "io/fiber_file.hpp"
-#include "io/fiber_vtk_writer.hpp"
-#include "io/muscle_loader.hpp"
+#include "setup/muscle_loader.hpp"
 
 namespace myofem::cli {
 namespace {
@@ -94,7 +94,8 @@ void run_fibers(const FibersOptions& o) {
   std::cout << "wrote " << fibers_vtu.string() << " and " << fibers_csv.string();
   if (m.field) {
     const fs::path field_vtu = fs::path(o.out) / "fiber_field.vtu";
-    io::write_vtu_fiber_field(field_vtu.string(), d, *m.field);
+    io::write_vtu_fiber_field(field_vtu.string(), d.mesh, d.region_of_tet, m.field->potential,
+                              m.field->tet_direction);
     std::cout << " and " << field_vtu.string();
   }
   std::cout << " (open in ParaView)\n";

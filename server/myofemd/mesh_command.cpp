@@ -4,8 +4,8 @@
 #include <stdexcept>
 
 #include "commands.hpp"
-#include "io/gmsh_mesh.hpp"
-#include "io/vtk_writer.hpp"
+#include "formats/gmsh_mesh.hpp"
+#include "formats/vtk_writer.hpp"
 #include "mesh/fusiform_muscle.hpp"
 #include "mesh/labelled_mesh.hpp"
 

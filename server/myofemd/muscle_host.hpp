@@ -19,8 +19,8 @@
 
 #include "emg_reception.hpp"
 #include "host_channels.hpp"
-#include "io/daemon_config.hpp"
 #include "mesh/tet_mesh.hpp"
+#include "setup/daemon_config.hpp"
 #include "sim/muscle_driver.hpp"
 #include "state_publisher.hpp"
 #include "step_loop.hpp"

@@ -14,12 +14,12 @@
 
 #include "commands.hpp"
 #include "installed_paths.hpp"
-#include "io/daemon_config.hpp"
-#include "io/muscle_loader.hpp"
 #include "msgs/topics.hpp"
 #include "muscle_host.hpp"
 #include "realtime.hpp"
 #include "refresh_worker.hpp"
+#include "setup/daemon_config.hpp"
+#include "setup/muscle_loader.hpp"
 
 namespace myofem::cli {
 namespace {

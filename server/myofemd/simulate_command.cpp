@@ -18,13 +18,13 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "formats/emg_recording.hpp"
+#include "formats/motion_recording.hpp"
+#include "formats/vtk_writer.hpp"
 #include "installed_paths.hpp"
-#include "io/emg_recording.hpp"
-#include "io/motion_recording.hpp"
-#include "io/muscle_loader.hpp"
-#include "io/simulation_config.hpp"
-#include "io/vtk_writer.hpp"
 #include "mesh/surface_extraction.hpp"
+#include "setup/muscle_loader.hpp"
+#include "setup/simulation_config.hpp"
 #include "sim/muscle_driver.hpp"
 #include "step_threads.hpp"
 

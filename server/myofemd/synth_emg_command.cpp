@@ -4,8 +4,8 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "io/emg_recording.hpp"
-#include "io/synthetic_emg.hpp"
+#include "formats/emg_recording.hpp"
+#include "formats/synthetic_emg.hpp"
 
 namespace myofem::cli {
 

@@ -94,7 +94,7 @@ def named_paths(text):
 
 def check_paths(path, n, text, faults):
     for word in named_paths(text):
-        # A component is named without its extension (server/io/biosig_header: .hpp and .cpp).
+        # A component is named without its extension (server/formats/biosig_header: .hpp and .cpp).
         if not os.path.exists(word.rstrip("/")) and not glob.glob(glob.escape(word) + ".*"):
             faults.append(f"{path}:{n}: '{word}': no such file in the checkout")
 

@@ -1,6 +1,6 @@
 // The daemon's config (myofemd run --config).
 #include "fuzz_input.hpp"
-#include "io/daemon_config.hpp"
+#include "setup/daemon_config.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const myofem::fuzz::FuzzFile f(myofem::fuzz::as_text(data, size), "daemon", ".yaml");

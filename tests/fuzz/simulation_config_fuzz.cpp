@@ -1,6 +1,6 @@
 // The simulation config (myofemd simulate --config, and each hosted muscle's).
 #include "fuzz_input.hpp"
-#include "io/simulation_config.hpp"
+#include "setup/simulation_config.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const myofem::fuzz::FuzzFile f(myofem::fuzz::as_text(data, size), "config", ".yaml");

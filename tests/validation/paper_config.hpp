@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "io/simulation_config.hpp"
+#include "setup/simulation_config.hpp"
 
 namespace myofem::test {
 

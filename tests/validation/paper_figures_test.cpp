@@ -6,10 +6,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "io/emg_recording.hpp"
-#include "io/simulation_config.hpp"
+#include "formats/emg_recording.hpp"
 #include "mesh/fusiform_muscle.hpp"
 #include "paper_config.hpp"
+#include "setup/simulation_config.hpp"
 #include "sim/paper_experiments.hpp"
 #include "sim/paper_muscle.hpp"
 

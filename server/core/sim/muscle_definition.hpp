@@ -1,7 +1,7 @@
 #pragma once
 // A muscle as data (docs/muscles.md): a tet mesh with named material regions,
 // named attachments and its fibers. The paper's spindle is one instance (paper_muscle.hpp); a
-// mesh file with a computed fiber field is another (server/io/muscle_loader.hpp). Everything
+// mesh file with a computed fiber field is another (server/setup/muscle_loader.hpp). Everything
 // downstream - MuscleSimulator, the daemon, the dashboard - takes this and nothing else.
 
 #include <string>
@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "fem/material.hpp"
+#include "mesh/fiber_layout.hpp"
 #include "mesh/tet_mesh.hpp"
 
 namespace myofem {
@@ -38,15 +39,6 @@ struct Attachment {
   AttachmentKind kind = AttachmentKind::kFixed;
   Eigen::Vector3d joint_axis = Eigen::Vector3d::UnitX();   ///< kRotation: unit axis
   Eigen::Vector3d joint_center = Eigen::Vector3d::Zero();  ///< kRotation: a point on it (m)
-};
-
-/// The contractile fibers: polylines at rest (m), each pair of consecutive points one Hill
-/// element, and each fiber's share of F0.
-struct FiberLayout {
-  std::vector<std::vector<Eigen::Vector3d>> lines;
-  /// Per fiber, summing to 1 (unitless): the cross-sectional area it stands for over the
-  /// whole. Empty: equal shares, F0 / fiber count each.
-  std::vector<double> force_share;
 };
 
 struct MuscleDefinition {

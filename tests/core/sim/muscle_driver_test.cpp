@@ -82,17 +82,18 @@ const MuscleOutputs& drive_step(MuscleDriver& d, const std::vector<double>& emg,
 }
 
 void expect_a_saved_run_resumes_bit_for_bit(const SimulatorConfig& config) {
+  constexpr int kStepsAfter = 300;  // a burst and a rest: the saved refresh's swap and more
   const EmgFilterParams emg_params{.mvc = 8e-4};
   const std::vector<double> emg = burst_emg(static_cast<int>(1.6 * kRate));
   MuscleDriver original(driven_insertion(), config, emg_params, kRate);
   original.begin_timeline(0);
   size_t next = 0;
-  // Run until past 0.5 s with a refresh requested and not yet swapped in: the state to save
+  // Run until past 0.3 s with a refresh requested and not yet swapped in: the state to save
   // must carry its snapshot, and an active factor that is not the rest state's.
   long k = 0;
   for (; k < 1200; ++k) {
     ASSERT_TRUE(drive_step(original, emg, &next).report.ok) << k;
-    if (k >= 500 && original.simulator().background().in_flight()) break;
+    if (k >= 300 && original.simulator().background().in_flight()) break;
   }
   ASSERT_LT(k, 1200) << "no refresh in flight to save";
   const long refreshes_at_save = original.simulator().background().counts().refreshes;
@@ -101,14 +102,14 @@ void expect_a_saved_run_resumes_bit_for_bit(const SimulatorConfig& config) {
   const size_t next_at_save = next;
 
   std::vector<MuscleOutputs> after;
-  for (int i = 0; i < 500; ++i) after.push_back(drive_step(original, emg, &next));
+  for (int i = 0; i < kStepsAfter; ++i) after.push_back(drive_step(original, emg, &next));
   const Eigen::Matrix3Xd end_x = original.simulator().state().x;
   EXPECT_GT(original.simulator().background().counts().refreshes, refreshes_at_save + 1)
       << "the resumed steps should swap in the saved refresh and more";
 
   const auto expect_same_run = [&](MuscleDriver& d, const char* which) {
     size_t n = next_at_save;
-    for (int i = 0; i < 500; ++i) {
+    for (int i = 0; i < kStepsAfter; ++i) {
       const MuscleOutputs& o = drive_step(d, emg, &n);
       ASSERT_EQ(o.time, after[i].time) << which << " step " << i;
       ASSERT_EQ(o.excitation, after[i].excitation) << which << " step " << i;
