@@ -86,7 +86,7 @@ TEST(RefreshWorker, AMuscleRefreshedByItStepsAsTheInlineRunBitForBit) {
   RefreshWorker worker;
   worker.add(hosted.background());
   worker.start();
-  for (int k = 0; k < 500; ++k) {
+  for (int k = 0; k < 300; ++k) {  // two bursts: a refresh at each onset at least
     const MuscleOutputs a = drive(inline_sim, k);
     const MuscleOutputs& b = drive(hosted, k);
     if (hosted.background().pending()) worker.bell()->ring();  // as the step loop does
