@@ -22,7 +22,12 @@ struct Fixture {
   Eigen::VectorXd b, x;
   Fixture() {
     s.x.row(2) *= 1.001;  // a little strain everywhere
-    a.run(s.x, &s.v, 0.101, 1e-3, true, 1.0001, 1e-4 + 1e-6);
+    a.run(s.x, &s.v,
+          {.damping = 0.101,
+           .force = 1e-3,
+           .assemble = true,
+           .mass = 1.0001,
+           .stiffness = 1e-4 + 1e-6});
     b = Eigen::VectorXd::Random(p.model->free_dof_count());
     x = Eigen::VectorXd::Zero(b.size());
   }
@@ -33,7 +38,12 @@ void BM_PaperAssembly(benchmark::State& state) {
   StepThreads threads(static_cast<int>(state.range(0)));
   f.a.set_tasks(threads);
   for (auto _ : state) {
-    f.a.run(f.s.x, &f.s.v, 0.101, 1e-3, true, 1.0001, 1e-4 + 1e-6);
+    f.a.run(f.s.x, &f.s.v,
+            {.damping = 0.101,
+             .force = 1e-3,
+             .assemble = true,
+             .mass = 1.0001,
+             .stiffness = 1e-4 + 1e-6});
     benchmark::DoNotOptimize(f.a.matrix().values().data());
   }
 }
@@ -42,7 +52,8 @@ BENCHMARK(BM_PaperAssembly)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 void BM_PaperForcesOnly(benchmark::State& state) {
   Fixture f;
   for (auto _ : state) {
-    f.a.run(f.s.x, &f.s.v, 0.101, 1e-3, false, 0, 0);
+    f.a.run(f.s.x, &f.s.v,
+            {.damping = 0.101, .force = 1e-3, .assemble = false, .mass = 0, .stiffness = 0});
     benchmark::DoNotOptimize(f.a.forces().data());
   }
 }

@@ -51,9 +51,10 @@ int ElementAssembly::element(int e, const Eigen::Matrix3Xd& x, const Eigen::Matr
   return F.determinant() <= 0.0 ? 1 : 0;
 }
 
-int ElementAssembly::run(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v, double c,
-                         double force_scale, bool assemble, double mass_scale,
-                         double stiffness_scale, bool geometric) {
+int ElementAssembly::run(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v, const Pass& pass) {
+  const double c = pass.damping, force_scale = pass.force, mass_scale = pass.mass,
+               stiffness_scale = pass.stiffness;
+  const bool assemble = pass.assemble, geometric = pass.geometric;
   forces_.setZero();
   if (assemble) {
     // Start from the (constant) mass part: block k is mass_scale * m_k * I.

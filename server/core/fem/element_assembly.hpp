@@ -27,9 +27,20 @@ class ElementAssembly {
     volume_.set_tasks(tasks);
   }
 
-  /// Sets forces() = force_scale * sum_e f_e(F(x) + c L(v), R(x)), i.e. the elastic force plus
-  /// -c K(R) v (pass v = nullptr for c = 0), over all nodes including fixed ones. When
-  /// `assemble` is true also sets matrix() = mass_scale M + stiffness_scale K(R).
+  /// The scales of one pass, named: a swapped pair would compile and silently change the
+  /// linearisation.
+  struct Pass {
+    double damping = 0;      ///< c (s): the force includes -c K(R) v (0 without v)
+    double force = 1;        ///< force_scale: the forces' factor (unitless, or h for impulses)
+    bool assemble = false;   ///< also set the matrix
+    double mass = 0;         ///< mass_scale: the matrix's M factor
+    double stiffness = 0;    ///< stiffness_scale: the matrix's K(R) factor
+    bool geometric = false;  ///< add the initial-stress stiffness (below)
+  };
+
+  /// Sets forces() = force * sum_e f_e(F(x) + c L(v), R(x)), i.e. the elastic force plus
+  /// -c K(R) v (pass v = nullptr for c = 0), over all nodes including fixed ones. With
+  /// `pass.assemble` also sets matrix() = mass M + stiffness K(R).
   /// @return the number of elements with det F <= 0 (inverted or flat) at x.
   /// With `geometric` the matrix also gets the initial-stress (geometric) stiffness
   /// K_sigma,ab = V (g_a^T sigma g_b) I of each element's current stress: the tension
@@ -37,8 +48,7 @@ class ElementAssembly {
   /// volume term's pressure stiffness (not with the tangent kept apart).
   /// The volume term's tangent (stiffness_scale times its own) joins the system in
   /// finish_system(); matrix() holds the rest.
-  int run(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v, double c, double force_scale,
-          bool assemble, double mass_scale, double stiffness_scale, bool geometric = false);
+  int run(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v, const Pass& pass);
 
   /// Same force over `elements` only (no matrix), into forces(), which is zeroed first, plus
   /// the whole nodal volume term (its force at a node depends on the patches around it; cheap

@@ -61,7 +61,12 @@ StepReport ImplicitEulerStepper::step(double h, const Eigen::Matrix3Xd& external
 
   // Linearised step: h f(x, v) - h^2 K v = h [-R K0 (R^T (x + (beta + h) v) - x0)] - h alpha M v
   // + h (external + gravity).
-  assembly_.run(s->x, &s->v, o.rayleigh_stiffness + h, h, true, mass_scale, stiffness_scale);
+  assembly_.run(s->x, &s->v,
+                {.damping = o.rayleigh_stiffness + h,
+                 .force = h,
+                 .assemble = true,
+                 .mass = mass_scale,
+                 .stiffness = stiffness_scale});
   assembly_.subtract_mass_times(s->v, h * o.rayleigh_mass);
   // The field linearised the same way: h f - h^2 K v in the rhs, h^2 K + h D in the matrix.
   if (field != nullptr)
@@ -87,7 +92,12 @@ StepReport ImplicitEulerStepper::step(double h, const Eigen::Matrix3Xd& external
 
   // Newton: G(v') = M (v' - v_n) - h f(x_n + h v', v') = 0 with the same tangent.
   for (int it = 0; it < options_.newton_iterations && report.solve.ok; ++it) {
-    assembly_.run(s->x, &s->v, o.rayleigh_stiffness, h, true, mass_scale, stiffness_scale);
+    assembly_.run(s->x, &s->v,
+                  {.damping = o.rayleigh_stiffness,
+                   .force = h,
+                   .assemble = true,
+                   .mass = mass_scale,
+                   .stiffness = stiffness_scale});
     w_ = mass_scale * s->v - v_start_;
     assembly_.subtract_mass_times(w_, 1.0);
     if (field != nullptr)

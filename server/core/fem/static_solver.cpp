@@ -20,7 +20,11 @@ StaticSolver::StaticSolver(const FemModel& model, std::unique_ptr<LinearSolver> 
 
 double StaticSolver::residual(const Eigen::Matrix3Xd& external, const Eigen::Matrix3Xd& x,
                               bool assemble, double shift) {
-  assembly_.run(x, nullptr, 0.0, 1.0, assemble, shift, 1.0, options_.geometric_stiffness);
+  assembly_.run(x, nullptr,
+                {.assemble = assemble,
+                 .mass = shift,
+                 .stiffness = 1.0,
+                 .geometric = options_.geometric_stiffness});
   const auto& f = assembly_.forces();
   const auto& g = model_.gravity_forces();
   const auto& free = model_.free_nodes();

@@ -25,7 +25,7 @@ Eigen::Matrix<double, 3, 4> skewed_tet() {
 // Largest elastic force (N) over all nodes of the paper muscle at positions x.
 double max_force(const FemModel& model, const Eigen::Matrix3Xd& x) {
   ElementAssembly a(model);
-  a.run(x, nullptr, 0.0, 1.0, false, 0.0, 0.0);
+  a.run(x, nullptr, {});
   return a.forces().colwise().norm().maxCoeff();
 }
 
@@ -167,7 +167,7 @@ TEST(CorotationalElement, PatchTestAffineDisplacementGivesUniformStrainAndNoInte
       ASSERT_TRUE(model.elements()[e].deformation_gradient(ds).isApprox(A, 1e-12));
     }
     ElementAssembly a(model);
-    a.run(x, nullptr, 0.0, 1.0, false, 0.0, 0.0);
+    a.run(x, nullptr, {});
     const double scale = a.forces().colwise().norm().maxCoeff();
     ASSERT_GT(scale, 0);
     for (int n = 0; n < mesh.node_count(); ++n) {

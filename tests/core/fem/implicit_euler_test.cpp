@@ -123,7 +123,12 @@ TEST(ImplicitEuler, NewtonIterationsSolveTheNonlinearStep) {
     // Check the step equation at the result with a fresh assembly.
     ElementAssembly a(model);
     const double h = 0.02;
-    a.run(s.x, &s.v, model.options().rayleigh_stiffness, h, false, 0, 0);
+    a.run(s.x, &s.v,
+          {.damping = model.options().rayleigh_stiffness,
+           .force = h,
+           .assemble = false,
+           .mass = 0,
+           .stiffness = 0});
     a.subtract_mass_times(s.v, h * model.options().rayleigh_mass + 1.0);
     double g = 0, scale = 0;
     for (int n : model.free_nodes()) {

@@ -19,7 +19,12 @@ struct PaperSystem {
   PaperSystem() {
     const double h = 1e-3;
     const FemModel& m = *p.model;
-    a.run(m.mesh().rest, nullptr, 0, h, true, 1 + h * 0.1, h * 0.1 + h * h);
+    a.run(m.mesh().rest, nullptr,
+          {.damping = 0,
+           .force = h,
+           .assemble = true,
+           .mass = 1 + h * 0.1,
+           .stiffness = h * 0.1 + h * h});
     b.resize(m.free_dof_count());
     for (size_t I = 0; I < m.free_nodes().size(); ++I) {
       const int n = m.free_nodes()[I];

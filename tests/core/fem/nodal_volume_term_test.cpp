@@ -74,7 +74,7 @@ TEST(NodalVolumeTerm, ARigidMotionGivesNoForce) {
       Eigen::AngleAxisd(0.9, Eigen::Vector3d(1, -2, 0.5).normalized()).toRotationMatrix();
   const Eigen::Matrix3Xd x = (R * model.mesh().rest).colwise() + Eigen::Vector3d(0.3, -0.1, 0.2);
   const Eigen::Matrix3Xd v = Eigen::Matrix3Xd::Zero(3, model.node_count());
-  assembly.run(x, &v, 0.0, 1.0, false, 0.0, 0.0);
+  assembly.run(x, &v, {});
   // The force scale of a 1 % volume change of one cell: kappa * 0.01 * cell face area.
   const double scale = bulk_modulus(kIncompressible) * 0.01 * 1e-4;
   EXPECT_LT(assembly.forces().cwiseAbs().maxCoeff(), 1e-9 * scale);

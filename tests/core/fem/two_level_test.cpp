@@ -21,7 +21,12 @@ struct PaperMatrix {
   ElementAssembly a{*p.model};
   PaperMatrix() {
     const double h = 1e-2;
-    a.run(p.model->mesh().rest, nullptr, 0, h, true, 1 + h * 0.1, h * 0.1 + h * h);
+    a.run(p.model->mesh().rest, nullptr,
+          {.damping = 0,
+           .force = h,
+           .assemble = true,
+           .mass = 1 + h * 0.1,
+           .stiffness = h * 0.1 + h * h});
   }
   const BlockSparseMatrix& A() const { return a.matrix(); }
   Eigen::Matrix3Xd positions() const { return p.model->free_rest_positions(); }

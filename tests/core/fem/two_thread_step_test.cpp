@@ -77,8 +77,18 @@ TEST(TwoThreadStep, ElementPassGivesTheSameBitsOnTwoThreads) {
   ElementAssembly one_thread(*m.p.model), two_threads(*m.p.model);
   two_threads.set_tasks(two);
   for (int repeat = 0; repeat < 20; ++repeat) {
-    one_thread.run(m.s.x, &m.s.v, 0.101, 1e-3, true, 1.0001, 1e-4 + 1e-6);
-    two_threads.run(m.s.x, &m.s.v, 0.101, 1e-3, true, 1.0001, 1e-4 + 1e-6);
+    one_thread.run(m.s.x, &m.s.v,
+                   {.damping = 0.101,
+                    .force = 1e-3,
+                    .assemble = true,
+                    .mass = 1.0001,
+                    .stiffness = 1e-4 + 1e-6});
+    two_threads.run(m.s.x, &m.s.v,
+                    {.damping = 0.101,
+                     .force = 1e-3,
+                     .assemble = true,
+                     .mass = 1.0001,
+                     .stiffness = 1e-4 + 1e-6});
     ASSERT_EQ(one_thread.forces(), two_threads.forces());
     ASSERT_EQ(one_thread.matrix().values(), two_threads.matrix().values());
   }
@@ -87,7 +97,12 @@ TEST(TwoThreadStep, ElementPassGivesTheSameBitsOnTwoThreads) {
 TEST(TwoThreadStep, FloatFactorSolveSplitsAndGivesTheSameBitsOnTwoThreads) {
   StrainedPaperMuscle m;
   ElementAssembly a(*m.p.model);
-  a.run(m.s.x, &m.s.v, 0.101, 1e-3, true, 1.0001, 1e-4 + 1e-6);
+  a.run(m.s.x, &m.s.v,
+        {.damping = 0.101,
+         .force = 1e-3,
+         .assemble = true,
+         .mass = 1.0001,
+         .stiffness = 1e-4 + 1e-6});
   CholmodFactor factor;
   factor.analyze(a.matrix());
   ASSERT_TRUE(factor.factorize(a.matrix()));
