@@ -6,7 +6,7 @@ add_library(myofemd_service STATIC
   realtime.cpp
   step_timing.cpp
   motion_feed.cpp
-  emg_reception.cpp
+  reception.cpp
   step_loop.cpp
   state_publisher.cpp
   muscle_host.cpp)

@@ -2,7 +2,7 @@
 
 namespace myofem::daemon {
 
-bool FrameIntake::offer(const FrameView& f, int64_t arrival_ns, SpscQueue<EmgSlot>& emg,
+bool FrameIntake::offer(const FrameView& f, int64_t arrival_ns, SpscQueue<SampleFrame>& emg,
                         StreamCounters& counters) {
   const FrameVerdict verdict = check_.check(f, arrival_ns);
   count_lost(f.seq, verdict.restart, counters);
@@ -14,7 +14,7 @@ bool FrameIntake::offer(const FrameView& f, int64_t arrival_ns, SpscQueue<EmgSlo
   // The check has made sample_count a whole multiple of channel_count, at most the frame cap
   // the slots are sized by; a slot smaller than the frame is refused, never overrun.
   const size_t per_channel = f.sample_count / f.channel_count;
-  EmgSlot* s = emg.begin_push();
+  SampleFrame* s = emg.begin_push();
   if (s == nullptr || per_channel > s->samples.size()) {
     const RejectReason why = s == nullptr ? RejectReason::kQueueFull : RejectReason::kTooLarge;
     rejected[static_cast<int>(why)].fetch_add(1, std::memory_order_relaxed);

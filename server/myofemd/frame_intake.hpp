@@ -23,7 +23,7 @@ class FrameIntake {
   /// `counters.frames_lost`; a stream starting over at a lower seq loses none). Allocates
   /// nothing. Called by one thread, the queue's producer.
   /// @returns whether the frame was queued.
-  bool offer(const FrameView& f, int64_t arrival_ns, SpscQueue<EmgSlot>& emg,
+  bool offer(const FrameView& f, int64_t arrival_ns, SpscQueue<SampleFrame>& emg,
              StreamCounters& counters);
 
  private:

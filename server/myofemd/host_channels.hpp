@@ -26,7 +26,7 @@ enum class RunMode : int { kWaiting, kStream, kStale, kPaused };
 
 /// A frame's samples of the muscle's channel (or of its motion stream), as queued for the step
 /// loop.
-struct EmgSlot {
+struct SampleFrame {
   bool restart = false;
   long fill = 0;      // samples missing before these (EMG: zeros; motion: the last held)
   int64_t t0_ns = 0;  // source time of the first sample
@@ -112,34 +112,49 @@ struct ChannelSizes {
   size_t surface_vertices = 0;
 };
 
+// The capacities (slots) of the queues no config sizes (the EMG and motion queues are
+// daemon.queue_frames frames).
+/// Commands from the reception thread to the step loop: a client waits for each reply, so this
+/// many clients may command one muscle at once; one more is refused ("busy").
+inline constexpr size_t kCommandSlots = 32;
+/// Replies (the step loop's) and refusals (the reception thread's) to the publisher; a full
+/// queue drops the reply, and the client times out and retries.
+inline constexpr size_t kReplySlots = 32;
+/// States to the publisher: 1024 steps, 1 s at 1 ms steps, what a publisher held up by its DDS
+/// writer may owe before a state is dropped (counted: state_queue_full).
+inline constexpr size_t kStateSlots = 1024;
+/// Surface frames to the publisher: a viewer wants the latest, not a backlog; a full queue
+/// skips the frame.
+inline constexpr size_t kMeshSlots = 3;
+
 struct HostChannels {
   explicit HostChannels(const ChannelSizes& sizes)
       : emg(sizes.emg_frames,
             [&] {
-              EmgSlot s;
+              SampleFrame s;
               s.samples.resize(sizes.samples_per_frame);
               return s;
             }),
         motion(sizes.motion_frames,
                [&] {
-                 EmgSlot s;
+                 SampleFrame s;
                  s.samples.resize(sizes.motion_samples_per_frame);
                  return s;
                }),
-        mesh(3, [&] {
+        mesh(kMeshSlots, [&] {
           MeshSlot m;
           m.positions.resize(3 * sizes.surface_vertices);
           m.strain.resize(sizes.surface_vertices);
           return m;
         }) {}
 
-  SpscQueue<EmgSlot> emg;
-  SpscQueue<EmgSlot> motion;
-  SpscQueue<CommandSlot> commands{32};
-  SpscQueue<ReplySlot> refusals{32};
-  SpscQueue<StateSlot> states{1024};
+  SpscQueue<SampleFrame> emg;
+  SpscQueue<SampleFrame> motion;
+  SpscQueue<CommandSlot> commands{kCommandSlots};
+  SpscQueue<ReplySlot> refusals{kReplySlots};
+  SpscQueue<StateSlot> states{kStateSlots};
   SpscQueue<MeshSlot> mesh;
-  SpscQueue<ReplySlot> replies{32};
+  SpscQueue<ReplySlot> replies{kReplySlots};
   Doorbell step_bell, publish_bell;
   HostCounters counters;
   LastError last_error;

@@ -29,7 +29,7 @@ class MotionFeed {
  public:
   /// @param track the driver's (MuscleDriver::motion), which reads it at each step; it outlives
   /// the feed.
-  MotionFeed(SpscQueue<EmgSlot>& queue, MotionTrack& track, int64_t stale_timeout_ns,
+  MotionFeed(SpscQueue<SampleFrame>& queue, MotionTrack& track, int64_t stale_timeout_ns,
              int64_t wait_ns, int64_t max_lag_ns)
       : queue_(queue),
         track_(track),
@@ -50,12 +50,12 @@ class MotionFeed {
   /// Pushes queued samples until the track covers `t_ns` or the queue runs dry.
   void pull(int64_t t_ns);
 
-  SpscQueue<EmgSlot>& queue_;
+  SpscQueue<SampleFrame>& queue_;
   MotionTrack& track_;
   int64_t stale_timeout_ns_, wait_ns_, max_lag_ns_;
-  EmgSlot* cur_ = nullptr;  // the frame being pushed, still in the queue
-  size_t pos_ = 0;          // its next sample
-  long fill_ = 0;           // gap samples still to hold before it
+  SampleFrame* cur_ = nullptr;  // the frame being pushed, still in the queue
+  size_t pos_ = 0;              // its next sample
+  long fill_ = 0;               // gap samples still to hold before it
   float last_value_ = 0;
   double rate_hz_ = 1;           // the stream's (the intake checked it)
   int64_t last_arrival_ns_ = 0;  // of the latest frame pulled

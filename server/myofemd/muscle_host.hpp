@@ -2,7 +2,7 @@
 // One hosted muscle of the daemon: its simulator and its three threads, each a class of its
 // own sharing one HostChannels (queues, doorbells, counters):
 //
-//   reception  EmgReception: DDS -> EmgFrameCheck -> EMG queue; commands -> command queue
+//   reception  Reception: DDS -> EmgFrameCheck -> EMG queue; commands -> command queue
 //   step       StepLoop: the real-time loop, EMG queue -> MuscleDriver (the EMG chain, the
 //              schedule and the simulator `myofemd simulate` uses) -> state / mesh / reply
 //              queues; no allocation, logging, locks or DDS calls; StepTiming decides when to
@@ -17,9 +17,9 @@
 #include <thread>
 #include <vector>
 
-#include "emg_reception.hpp"
 #include "host_channels.hpp"
 #include "mesh/tet_mesh.hpp"
+#include "reception.hpp"
 #include "setup/daemon_config.hpp"
 #include "sim/muscle_driver.hpp"
 #include "state_publisher.hpp"
@@ -58,7 +58,7 @@ class MuscleHost {
   MuscleDriver driver_;
   Surface surface_;
   HostChannels channels_;
-  EmgReception reception_;
+  Reception reception_;
   StepLoop step_loop_;
   StatePublisher publisher_;
   std::thread reception_thread_, step_thread_, publisher_thread_;

@@ -31,7 +31,7 @@ StepLoop::StepLoop(MuscleDriver& driver, const Surface& surface, const StepLoopS
 
 void StepLoop::reply(const CommandSlot& c, bool ok, const char* message) {
   ReplySlot* r = ch_.replies.begin_push();
-  if (r == nullptr) return;  // 32 replies unpublished: the client times out and retries
+  if (r == nullptr) return;  // kReplySlots replies unpublished: the client times out, retries
   r->id = c.id;
   r->ok = ok;
   std::memcpy(r->client, c.client, sizeof r->client);

@@ -67,9 +67,9 @@ class StepLoop {
   std::optional<MotionFeed> motion_;  // a driven muscle's
   long mesh_every_;
 
-  EmgSlot* cur_ = nullptr;  // the frame being fed, still in the queue
-  size_t pos_ = 0;          // next sample of it
-  long fill_ = 0;           // gap zeros still to feed before it
+  SampleFrame* cur_ = nullptr;  // the frame being fed, still in the queue
+  size_t pos_ = 0;              // next sample of it
+  long fill_ = 0;               // gap zeros still to feed before it
   uint64_t state_seq_ = 0, mesh_seq_ = 0;
   long steps_since_mesh_ = 0;
 };

@@ -29,8 +29,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                                 1 + in.take<uint16_t>() % 4096, 0.05 + in.take<uint8_t>() / 64.0,
                                 500'000'000};
   const size_t slot_samples = static_cast<size_t>(limits.max_frame_samples / channels);
-  SpscQueue<EmgSlot> queue(1 + in.take<uint8_t>() % 8, [&] {
-    EmgSlot s;
+  SpscQueue<SampleFrame> queue(1 + in.take<uint8_t>() % 8, [&] {
+    SampleFrame s;
     s.samples.resize(slot_samples);
     return s;
   });
@@ -55,7 +55,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     intake.offer(f, arrival_ns, queue, counters);
     ++offered;
     if (in.take<uint8_t>() & 1) {
-      while (EmgSlot* s = queue.front()) {
+      while (SampleFrame* s = queue.front()) {
         if (s->count > s->samples.size() || s->count == 0) finding("slot holds a bad count");
         if (s->fill < 0) finding("negative fill");
         queue.pop();

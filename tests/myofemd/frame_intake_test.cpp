@@ -11,9 +11,9 @@ namespace {
 
 constexpr int64_t kFrameNs = 10'000'000;  // 20 samples at 2 kHz
 
-SpscQueue<EmgSlot> queue_of(size_t slots, size_t samples_per_slot) {
-  return SpscQueue<EmgSlot>(slots, [&] {
-    EmgSlot s;
+SpscQueue<SampleFrame> queue_of(size_t slots, size_t samples_per_slot) {
+  return SpscQueue<SampleFrame>(slots, [&] {
+    SampleFrame s;
     s.samples.resize(samples_per_slot);
     return s;
   });
@@ -36,7 +36,7 @@ TEST(FrameIntake, QueuesTheMusclesChannelOfAnAcceptedFrame) {
   FrameIntake intake(kLimits, /*channel=*/2);
   const std::vector<float> s = interleaved();
   ASSERT_TRUE(intake.offer({1, 0, 2000, 3, s.data(), s.size()}, 0, q, counters));
-  EmgSlot* slot = q.front();
+  SampleFrame* slot = q.front();
   ASSERT_NE(slot, nullptr);
   EXPECT_TRUE(slot->restart);
   ASSERT_EQ(slot->count, 20u);
@@ -77,7 +77,7 @@ TEST(FrameIntake, AFullQueueDropsTheFrameAndTheNextOneRepairsItsGap) {
 
 // Frames are offered with their seq, t0 (consecutive frames of kFrameNs) and arrival time.
 struct Frames {
-  SpscQueue<EmgSlot> q = queue_of(64, 20);
+  SpscQueue<SampleFrame> q = queue_of(64, 20);
   StreamCounters counters;
   FrameIntake intake{kLimits, 0};
   std::vector<float> s = interleaved();

@@ -16,11 +16,11 @@ constexpr int64_t kStaleNs = 500 * kMs, kWaitNs = 20 * kMs, kMaxLagNs = 100 * kM
 
 // A motion stream at 100 Hz, one sample per frame, through the daemon's own intake.
 struct MotionStream {
-  SpscQueue<EmgSlot> queue{16, [] {
-                             EmgSlot s;
-                             s.samples.resize(4);
-                             return s;
-                           }};
+  SpscQueue<SampleFrame> queue{16, [] {
+                                 SampleFrame s;
+                                 s.samples.resize(4);
+                                 return s;
+                               }};
   StreamCounters counters;
   FrameIntake intake{FrameCheckLimits{.channel_count = 1,
                                       .sample_rate_hz = 100,

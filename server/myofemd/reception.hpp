@@ -14,12 +14,12 @@
 
 namespace myofem::daemon {
 
-class EmgReception {
+class Reception {
  public:
   /// Creates the readers and their waitset; the motion reader when `driven` (the muscle has
   /// driven attachments). @throws msgs::DdsError.
-  EmgReception(const io::MuscleHostConfig& muscle, const io::DaemonConfig& daemon,
-               const msgs::Participant& participant, HostChannels& channels, bool driven);
+  Reception(const io::MuscleHostConfig& muscle, const io::DaemonConfig& daemon,
+            const msgs::Participant& participant, HostChannels& channels, bool driven);
 
   /// The thread's body: until channels.stop, then returns.
   void run();

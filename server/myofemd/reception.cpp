@@ -1,4 +1,4 @@
-#include "emg_reception.hpp"
+#include "reception.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -28,9 +28,8 @@ FrameCheckLimits motion_limits(const io::MuscleHostConfig& m, const io::DaemonCo
 
 }  // namespace
 
-EmgReception::EmgReception(const io::MuscleHostConfig& muscle, const io::DaemonConfig& d,
-                           const msgs::Participant& participant, HostChannels& channels,
-                           bool driven)
+Reception::Reception(const io::MuscleHostConfig& muscle, const io::DaemonConfig& d,
+                     const msgs::Participant& participant, HostChannels& channels, bool driven)
     : cfg_(muscle),
       ch_(channels),
       intake_(FrameCheckLimits{.channel_count = muscle.channel_count,
@@ -58,7 +57,7 @@ EmgReception::EmgReception(const io::MuscleHostConfig& muscle, const io::DaemonC
   }
 }
 
-void EmgReception::run() {
+void Reception::run() {
   while (!ch_.stop.load()) {
     if (waitset_.wait(kWaitNs) < 0) ch_.last_error.set("DDS wait failed");
     receive_motion();  // first: a step due on the EMG takes the motion sample of its time
@@ -68,7 +67,7 @@ void EmgReception::run() {
   }
 }
 
-void EmgReception::receive_stream_info() {
+void Reception::receive_stream_info() {
   info_reader_.take([&](const msgs::EmgStreamInfo& info, const dds_sample_info_t&) {
     scope_.labels.clear();
     for (uint32_t i = 0; i < info.channel_labels._length; ++i)
@@ -78,7 +77,7 @@ void EmgReception::receive_stream_info() {
   });
 }
 
-void EmgReception::receive_frames() {
+void Reception::receive_frames() {
   bool any = false;
   for (int batch = 0; batch < kFrameBatches; ++batch) {
     const int got = emg_reader_.take([&](const msgs::EmgFrame& f, const dds_sample_info_t&) {
@@ -92,7 +91,7 @@ void EmgReception::receive_frames() {
   if (any) ch_.step_bell.ring();
 }
 
-void EmgReception::receive_motion() {
+void Reception::receive_motion() {
   if (!driven_) return;
   bool any = false;
   for (int batch = 0; batch < kFrameBatches; ++batch) {
@@ -106,9 +105,9 @@ void EmgReception::receive_motion() {
   if (any) ch_.step_bell.ring();
 }
 
-void EmgReception::refuse(const msgs::Command& c, const std::string& why) {
+void Reception::refuse(const msgs::Command& c, const std::string& why) {
   ReplySlot* r = ch_.refusals.begin_push();
-  if (r == nullptr) return;  // 32 refusals unpublished: the client times out and retries
+  if (r == nullptr) return;  // kReplySlots refusals unpublished: the client times out, retries
   r->id = c.id;
   r->ok = false;
   std::snprintf(r->client, sizeof r->client, "%s", c.client ? c.client : "");
@@ -117,12 +116,13 @@ void EmgReception::refuse(const msgs::Command& c, const std::string& why) {
   ch_.publish_bell.ring();
 }
 
-void EmgReception::receive_commands() {
+void Reception::receive_commands() {
   cmd_reader_.take([&](const msgs::Command& c, const dds_sample_info_t&) {
     const std::string why = command_refusal({static_cast<int>(c.kind), c.value, c.channel}, scope_);
     if (!why.empty()) return refuse(c, why);
     CommandSlot* s = ch_.commands.begin_push();
-    if (s == nullptr) return refuse(c, "busy: 32 commands pending");
+    if (s == nullptr)
+      return refuse(c, "busy: " + std::to_string(kCommandSlots) + " commands pending");
     s->id = c.id;
     s->kind = c.kind;
     s->value = c.value;
