@@ -113,6 +113,140 @@ inline M3 polar_newton(const M3& F) {
   return X;
 }
 
+// The pass over one batch of four elements, phase by phase (BatchedElementPass::run_batches).
+
+// The 4 nodes' 3-vectors of the 4 lanes from `xp` (3 doubles a node); padding lanes hold node
+// -(n+1) and read node n.
+inline void gather(const int* nodes, const double* xp, V3 out[4]) {
+  for (int k = 0; k < 4; ++k) {
+    double px[4], py[4], pz[4];
+    for (int l = 0; l < 4; ++l) {
+      const int n = nodes[4 * k + l];
+      const double* q = xp + 3 * (n >= 0 ? n : -(n + 1));
+      px[l] = q[0];
+      py[l] = q[1];
+      pz[l] = q[2];
+    }
+    out[k] = {load(px), load(py), load(pz)};
+  }
+}
+
+// Each lane's rotation: the QR edge frame times the rest frame^T, the polar factor (lanes that
+// are inverted or did not converge take the exact scalar path, an SVD), or identity.
+inline M3 lane_rotations(RotationMethod method, const M3& ds, const M3& F, const M3& Rt) {
+  M3 R;
+  if (method == RotationMethod::kQr) {
+    const V3 e1{ds.m[0], ds.m[3], ds.m[6]}, e2{ds.m[1], ds.m[4], ds.m[7]};
+    const V3 a = scaled(e1, 1.0 / vsqrt(dot(e1, e1)));
+    V3 cz = cross(e1, e2);
+    cz = scaled(cz, 1.0 / vsqrt(dot(cz, cz)));
+    const V3 bb = cross(cz, a);
+    const M3 frame{{a.x, bb.x, cz.x, a.y, bb.y, cz.y, a.z, bb.z, cz.z}};
+    return mul(frame, Rt);
+  }
+  if (method == RotationMethod::kPolar) {
+    R = polar_newton(F);
+    const v4 det = determinant(F);
+    const M3 RtR = mul_tn(R, R);
+    v4 err = splat(0.0);
+    for (int f = 0; f < 9; ++f) {
+      const v4 d = RtR.m[f] - (f % 4 == 0 ? 1.0 : 0.0);
+      err += d * d;
+    }
+    for (int l = 0; l < 4; ++l) {
+      if (det[l] > 0.0 && err[l] < 1e-24) continue;
+      Eigen::Matrix3d Fl;
+      for (int f = 0; f < 9; ++f) Fl(f / 3, f % 3) = F.m[f][l];
+      const Eigen::Matrix3d Rl = polar_rotation(Fl);
+      for (int f = 0; f < 9; ++f) R.m[f][l] = Rl(f / 3, f % 3);
+    }
+    return R;
+  }
+  for (int f = 0; f < 9; ++f) R.m[f] = splat(f % 4 == 0 ? 1.0 : 0.0);
+  return R;
+}
+
+// The four nodes' forces from P = R (V sigma): g_b (b = 1..3) is row b-1 of dm_inv (`D`),
+// f_b(i) = -sum_j P(i, j) D(b-1, j), and f_0 = -(f_1 + f_2 + f_3).
+inline void node_forces(const M3& P, const M3& D, V3 f[4]) {
+  for (int bn = 1; bn <= 3; ++bn) {
+    const v4 g0 = D.m[3 * (bn - 1)], g1 = D.m[3 * (bn - 1) + 1], g2 = D.m[3 * (bn - 1) + 2];
+    f[bn] = {-(P.m[0] * g0 + P.m[1] * g1 + P.m[2] * g2), -(P.m[3] * g0 + P.m[4] * g1 + P.m[5] * g2),
+             -(P.m[6] * g0 + P.m[7] * g1 + P.m[8] * g2)};
+  }
+  f[0] = {-(f[1].x + f[2].x + f[3].x), -(f[1].y + f[2].y + f[3].y), -(f[1].z + f[2].z + f[3].z)};
+}
+
+// Adds `scale` times the real lanes' node forces into `fp` (3 doubles a node); returns how many
+// of them are inverted or flat (det F <= 0).
+inline int scatter_forces(const int* nodes, const v4& det, const V3 f[4], double scale,
+                          double* fp) {
+  int inverted = 0;
+  for (int l = 0; l < 4; ++l) {
+    if (nodes[l] < 0) continue;  // padding
+    inverted += det[l] <= 0.0;
+    for (int k = 0; k < 4; ++k) {
+      double* o = fp + 3 * nodes[4 * k + l];
+      o[0] += scale * f[k].x[l];
+      o[1] += scale * f[k].y[l];
+      o[2] += scale * f[k].z[l];
+    }
+  }
+  return inverted;
+}
+
+// Stiffness: r_a = R g_a, K_ab = s (V lambda r_a r_b^T + V mu r_b r_a^T + V mu g_a.g_b I)
+// [+ s V (g_a^T sigma(F) g_b) I with `geometric`], added into the blocks `slots` name (an odd
+// slot is the global block (b, a): K_ab^T goes there; negative: a padding lane's).
+inline void add_stiffness(const M3& D, const M3& R, const M3& F, v4 vl, v4 vm,
+                          double stiffness_scale, bool geometric, const int* slots,
+                          double* values) {
+  V3 g[4], rg[4];
+  for (int a = 1; a <= 3; ++a)
+    g[a] = {D.m[3 * (a - 1)], D.m[3 * (a - 1) + 1], D.m[3 * (a - 1) + 2]};
+  g[0] = {-(g[1].x + g[2].x + g[3].x), -(g[1].y + g[2].y + g[3].y), -(g[1].z + g[2].z + g[3].z)};
+  for (int a = 0; a < 4; ++a)
+    rg[a] = {R.m[0] * g[a].x + R.m[1] * g[a].y + R.m[2] * g[a].z,
+             R.m[3] * g[a].x + R.m[4] * g[a].y + R.m[5] * g[a].z,
+             R.m[6] * g[a].x + R.m[7] * g[a].y + R.m[8] * g[a].z};
+  const v4 sl = stiffness_scale * vl, sm = stiffness_scale * vm;
+  M3 sig{};
+  if (geometric) {
+    // V sigma(F) in the rotated frame against the rest gradients:
+    // g_a^T sigma g_b = (R g_a)^T (R sigma R^T) (R g_b).
+    sig = volume_stress(R, F, vl, vm);
+    for (int f2 = 0; f2 < 9; ++f2) sig.m[f2] *= stiffness_scale;
+  }
+  for (int k = 0; k < 10; ++k) {
+    const int a = kTetBlockPairs[k][0], bb = kTetBlockPairs[k][1];
+    const v4 ra[3] = {rg[a].x, rg[a].y, rg[a].z}, rb[3] = {rg[bb].x, rg[bb].y, rg[bb].z};
+    v4 d = sm * dot(g[a], g[bb]);
+    if (geometric) {
+      const V3 sg{sig.m[0] * g[bb].x + sig.m[1] * g[bb].y + sig.m[2] * g[bb].z,
+                  sig.m[3] * g[bb].x + sig.m[4] * g[bb].y + sig.m[5] * g[bb].z,
+                  sig.m[6] * g[bb].x + sig.m[7] * g[bb].y + sig.m[8] * g[bb].z};
+      d += dot(g[a], sg);
+    }
+    v4 K[9];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) K[3 * i + j] = sl * ra[i] * rb[j] + sm * rb[i] * ra[j];
+    K[0] += d;
+    K[4] += d;
+    K[8] += d;
+    for (int l = 0; l < 4; ++l) {
+      const int slot = slots[4 * k + l];
+      if (slot < 0) continue;
+      double* out = values + 9 * (slot >> 1);
+      if (slot & 1) {
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) out[3 * i + j] += K[3 * j + i][l];
+      } else {
+        for (int q = 0; q < 9; ++q) out[q] += K[q][l];
+      }
+    }
+  }
+}
+
 }  // namespace
 
 BatchedElementPass::BatchedElementPass(const FemModel& model) : model_(model) {
@@ -170,31 +304,13 @@ int BatchedElementPass::run(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd* v
 
 int BatchedElementPass::run_batches(int first, int last, const PassInputs& in) const {
   const RotationMethod method = model_.options().rotation;
-  const double* xp = in.x.data();
   const double* vp = in.v ? in.v->data() : nullptr;
-  double* fp = in.forces->data();
-  const double c = in.c, force_scale = in.force_scale, stiffness_scale = in.stiffness_scale;
-  const bool geometric = in.geometric;
-  double* values = in.values;
   int inverted = 0;
   for (int b = first; b < last; ++b) {
     const double* r = rest_.data() + static_cast<size_t>(b) * kFields * 4;
     const int* nodes = nodes_.data() + 16 * b;
-    // Gather the 4 nodes of the 4 lanes (padding lanes read node -(n+1) = n).
     V3 p[4];
-    int node[4][4];
-    for (int k = 0; k < 4; ++k) {
-      double px[4], py[4], pz[4];
-      for (int l = 0; l < 4; ++l) {
-        const int n = nodes[4 * k + l];
-        node[k][l] = n;
-        const double* q = xp + 3 * (n >= 0 ? n : -(n + 1));
-        px[l] = q[0];
-        py[l] = q[1];
-        pz[l] = q[2];
-      }
-      p[k] = {load(px), load(py), load(pz)};
-    }
+    gather(nodes, in.x.data(), p);
     M3 D, Rt;
     for (int f = 0; f < 9; ++f) {
       D.m[f] = load(r + 4 * f);
@@ -203,126 +319,22 @@ int BatchedElementPass::run_batches(int first, int last, const PassInputs& in) c
     const v4 vl = load(r + 4 * 18), vm = load(r + 4 * 19);
     const M3 ds = edges(p);
     const M3 F = mul(ds, D);
-
-    // Rotation: the QR edge frame times the rest frame^T, the polar factor, or identity.
-    M3 R;
-    if (method == RotationMethod::kQr) {
-      const V3 e1{ds.m[0], ds.m[3], ds.m[6]}, e2{ds.m[1], ds.m[4], ds.m[7]};
-      const V3 a = scaled(e1, 1.0 / vsqrt(dot(e1, e1)));
-      V3 cz = cross(e1, e2);
-      cz = scaled(cz, 1.0 / vsqrt(dot(cz, cz)));
-      const V3 bb = cross(cz, a);
-      const M3 frame{{a.x, bb.x, cz.x, a.y, bb.y, cz.y, a.z, bb.z, cz.z}};
-      R = mul(frame, Rt);
-    } else if (method == RotationMethod::kPolar) {
-      R = polar_newton(F);
-      // Lanes that are inverted or did not converge take the exact scalar path (SVD).
-      const v4 det = determinant(F);
-      const M3 RtR = mul_tn(R, R);
-      v4 err = splat(0.0);
-      for (int f = 0; f < 9; ++f) {
-        const v4 d = RtR.m[f] - (f % 4 == 0 ? 1.0 : 0.0);
-        err += d * d;
-      }
-      for (int l = 0; l < 4; ++l) {
-        if (det[l] > 0.0 && err[l] < 1e-24) continue;
-        Eigen::Matrix3d Fl;
-        for (int f = 0; f < 9; ++f) Fl(f / 3, f % 3) = F.m[f][l];
-        const Eigen::Matrix3d Rl = polar_rotation(Fl);
-        for (int f = 0; f < 9; ++f) R.m[f][l] = Rl(f / 3, f % 3);
-      }
-    } else {
-      for (int f = 0; f < 9; ++f) R.m[f] = splat(f % 4 == 0 ? 1.0 : 0.0);
-    }
+    const M3 R = lane_rotations(method, ds, F, Rt);
 
     // Effective gradient F + c L, stress, forces f_b = -R (V sigma) g_b.
     M3 Fe = F;
-    if (vp != nullptr && c != 0.0) {
+    if (vp != nullptr && in.c != 0.0) {
       V3 q[4];
-      for (int k = 0; k < 4; ++k) {
-        double qx[4], qy[4], qz[4];
-        for (int l = 0; l < 4; ++l) {
-          const int n = node[k][l];
-          const double* s = vp + 3 * (n >= 0 ? n : -(n + 1));
-          qx[l] = s[0];
-          qy[l] = s[1];
-          qz[l] = s[2];
-        }
-        q[k] = {load(qx), load(qy), load(qz)};
-      }
+      gather(nodes, vp, q);
       const M3 L = mul(edges(q), D);
-      for (int f = 0; f < 9; ++f) Fe.m[f] += c * L.m[f];
+      for (int f = 0; f < 9; ++f) Fe.m[f] += in.c * L.m[f];
     }
-    const M3 P = mul(R, volume_stress(R, Fe, vl, vm));
-    // g_b (b = 1..3) is row b-1 of dm_inv: f_b(i) = -sum_j P(i, j) D(b-1, j).
     V3 f[4];
-    for (int bn = 1; bn <= 3; ++bn) {
-      const v4 g0 = D.m[3 * (bn - 1)], g1 = D.m[3 * (bn - 1) + 1], g2 = D.m[3 * (bn - 1) + 2];
-      f[bn] = {-(P.m[0] * g0 + P.m[1] * g1 + P.m[2] * g2),
-               -(P.m[3] * g0 + P.m[4] * g1 + P.m[5] * g2),
-               -(P.m[6] * g0 + P.m[7] * g1 + P.m[8] * g2)};
-    }
-    f[0] = {-(f[1].x + f[2].x + f[3].x), -(f[1].y + f[2].y + f[3].y), -(f[1].z + f[2].z + f[3].z)};
-    const v4 det = determinant(F);
-    for (int l = 0; l < 4; ++l) {
-      if (node[0][l] < 0) continue;  // padding
-      inverted += det[l] <= 0.0;
-      for (int k = 0; k < 4; ++k) {
-        double* o = fp + 3 * node[k][l];
-        o[0] += force_scale * f[k].x[l];
-        o[1] += force_scale * f[k].y[l];
-        o[2] += force_scale * f[k].z[l];
-      }
-    }
-    if (values == nullptr) continue;
-
-    // Stiffness: r_a = R g_a, K_ab = s (V lambda r_a r_b^T + V mu r_b r_a^T + V mu g_a.g_b I)
-    // [+ s V (g_a^T sigma(F) g_b) I].
-    V3 g[4], rg[4];
-    for (int a = 1; a <= 3; ++a)
-      g[a] = {D.m[3 * (a - 1)], D.m[3 * (a - 1) + 1], D.m[3 * (a - 1) + 2]};
-    g[0] = {-(g[1].x + g[2].x + g[3].x), -(g[1].y + g[2].y + g[3].y), -(g[1].z + g[2].z + g[3].z)};
-    for (int a = 0; a < 4; ++a)
-      rg[a] = {R.m[0] * g[a].x + R.m[1] * g[a].y + R.m[2] * g[a].z,
-               R.m[3] * g[a].x + R.m[4] * g[a].y + R.m[5] * g[a].z,
-               R.m[6] * g[a].x + R.m[7] * g[a].y + R.m[8] * g[a].z};
-    const v4 sl = stiffness_scale * vl, sm = stiffness_scale * vm;
-    M3 sig{};
-    if (geometric) {
-      // V sigma(F) in the rotated frame against the rest gradients:
-      // g_a^T sigma g_b = (R g_a)^T (R sigma R^T) (R g_b).
-      sig = volume_stress(R, F, vl, vm);
-      for (int f2 = 0; f2 < 9; ++f2) sig.m[f2] *= stiffness_scale;
-    }
-    const int* slots = slots_.data() + 40 * b;
-    for (int k = 0; k < 10; ++k) {
-      const int a = kTetBlockPairs[k][0], bb = kTetBlockPairs[k][1];
-      const v4 ra[3] = {rg[a].x, rg[a].y, rg[a].z}, rb[3] = {rg[bb].x, rg[bb].y, rg[bb].z};
-      v4 d = sm * dot(g[a], g[bb]);
-      if (geometric) {
-        const V3 sg{sig.m[0] * g[bb].x + sig.m[1] * g[bb].y + sig.m[2] * g[bb].z,
-                    sig.m[3] * g[bb].x + sig.m[4] * g[bb].y + sig.m[5] * g[bb].z,
-                    sig.m[6] * g[bb].x + sig.m[7] * g[bb].y + sig.m[8] * g[bb].z};
-        d += dot(g[a], sg);
-      }
-      v4 K[9];
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) K[3 * i + j] = sl * ra[i] * rb[j] + sm * rb[i] * ra[j];
-      K[0] += d;
-      K[4] += d;
-      K[8] += d;
-      for (int l = 0; l < 4; ++l) {
-        const int slot = slots[4 * k + l];
-        if (slot < 0) continue;
-        double* out = values + 9 * (slot >> 1);
-        if (slot & 1) {  // the global block is (b, a): add K_ab^T
-          for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j) out[3 * i + j] += K[3 * j + i][l];
-        } else {
-          for (int q = 0; q < 9; ++q) out[q] += K[q][l];
-        }
-      }
-    }
+    node_forces(mul(R, volume_stress(R, Fe, vl, vm)), D, f);
+    inverted += scatter_forces(nodes, determinant(F), f, in.force_scale, in.forces->data());
+    if (in.values != nullptr)
+      add_stiffness(D, R, F, vl, vm, in.stiffness_scale, in.geometric, slots_.data() + 40 * b,
+                    in.values);
   }
   return inverted;
 }
