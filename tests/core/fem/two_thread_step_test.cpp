@@ -130,8 +130,9 @@ void expect_same_bits_on_one_thread_and_two(
   MuscleSimulator one(muscle, config), two(muscle, config);
   StepThreads threads(2);
   two.set_tasks(threads);
-  for (int k = 0; k < 400; ++k) {
-    const double u = k % 200 < 100 ? 1.0 : 0.1;  // onsets and releases: refreshes happen
+  // Two onsets and a release (refreshes happen): 250 steps, not 400, for the sanitizer runs.
+  for (int k = 0; k < 250; ++k) {
+    const double u = k % 200 < 100 ? 1.0 : 0.1;
     const MuscleOutputs& a = one.step(u);
     const MuscleOutputs& b = two.step(u);
     ASSERT_TRUE(a.report.ok);
