@@ -1,8 +1,8 @@
 #pragma once
 // The paper muscle as `myofemd simulate` runs it (config/paper.yaml, the bundled recording, its
 // fibers, through the same MuscleDriver), for benchmarks. Feeding a step's samples to the EMG
-// chain costs about a hundred nanoseconds against a step's milliseconds: a timed step is the
-// driver's step.
+// chain costs about 15 ns (7 ns a sample with the notch, two samples a step at 2 kHz and 1 ms;
+// measured on the 2-core VM) against a step's milliseconds: a timed step is the driver's step.
 
 #include <memory>
 #include <string>
