@@ -163,6 +163,45 @@ std::vector<RecordedMotion> read_recorded_motion(const std::string& path) {
   return frames;
 }
 
+// The replay's clock, one rule for a recording's frames and a file's, and for their motion
+// samples: what lies `played_s` into the replay is due `played_s / speed` after start() (speed
+// 0: as fast as the readers take it, never waiting).
+class Pacer {
+ public:
+  explicit Pacer(double speed) : speed_(speed) {}
+  void start() { start_ns_ = monotonic_ns(); }
+  /// Seconds of wall time since start().
+  double elapsed_s() const { return static_cast<double>(monotonic_ns() - start_ns_) * 1e-9; }
+  /// Sleeps until `played_s` is due (at once unpaced).
+  void wait(double played_s) const {
+    if (speed_ > 0) sleep_until_ns(due_ns(played_s));
+  }
+  /// As wait(), keeping how late it woke (us) for the summary's percentiles.
+  void wait_measured(double played_s) {
+    if (speed_ <= 0) return;
+    const int64_t due = due_ns(played_s);
+    sleep_until_ns(due);
+    lateness_us_.push_back(static_cast<double>(monotonic_ns() - due) * 1e-3);
+  }
+  const std::vector<double>& lateness_us() const { return lateness_us_; }
+
+ private:
+  int64_t due_ns(double played_s) const {
+    return start_ns_ + std::llround(played_s / speed_ * 1e9);
+  }
+  double speed_;
+  int64_t start_ns_ = 0;
+  std::vector<double> lateness_us_;
+};
+
+// Waits up to `wait_s` while `unmatched()` (frames written before a reader matched would be
+// lost), looking every 10 ms.
+template <class Unmatched>
+void wait_for_readers(Unmatched unmatched, double wait_s) {
+  const int64_t wait_until = monotonic_ns() + static_cast<int64_t>(wait_s * 1e9);
+  while (unmatched() && monotonic_ns() < wait_until) sleep_until_ns(monotonic_ns() + 10'000'000);
+}
+
 // A myofem recording: its frames exactly as recorded (seq, t0, samples), paced by their times;
 // its motion frames too, on their own topics, each before the EMG frame that ends after it.
 int run_recording(const ReplayOptions& o) {
@@ -183,16 +222,16 @@ int run_recording(const ReplayOptions& o) {
           m.topic, msgs::Writer<msgs::MotionFrame>(participant, m.topic, msgs::QosProfile::kEmg));
   size_t next_motion = 0;
   long motion_sent = 0;
-  const int64_t wait_until = monotonic_ns() + static_cast<int64_t>(o.wait_s * 1e9);
-  const auto unmatched = [&] {
-    bool any = writer.matched_readers() < o.readers;
-    for (const auto& [topic, w] : motion_writers) any |= w.matched_readers() < o.readers;
-    return any;
-  };
-  while (unmatched() && monotonic_ns() < wait_until) sleep_until_ns(monotonic_ns() + 10'000'000);
+  wait_for_readers(
+      [&] {
+        bool any = writer.matched_readers() < o.readers;
+        for (const auto& [topic, w] : motion_writers) any |= w.matched_readers() < o.readers;
+        return any;
+      },
+      o.wait_s);
   const int64_t t_first = frames.front().t0_ns;
-  const int64_t start = monotonic_ns();
-  std::vector<double> lateness_us;
+  Pacer pacer(o.speed);
+  pacer.start();
   long sent = 0, failed = 0;
   for (const RecordedFrame& r : frames) {
     const double frame_s = static_cast<double>(r.samples.size() / r.channels) / r.fs;
@@ -200,11 +239,9 @@ int run_recording(const ReplayOptions& o) {
     // The motion samples up to this frame's end, each when its last sample was taken.
     for (; next_motion < motion.size() && motion[next_motion].t0_ns <= end_ns; ++next_motion) {
       const RecordedMotion& m = motion[next_motion];
-      if (o.speed > 0 && m.t0_ns > t_first) {
-        const double last_s = static_cast<double>(m.t0_ns - t_first) * 1e-9 +
-                              static_cast<double>(m.values.size() - 1) / m.fs;
-        sleep_until_ns(start + std::llround(last_s / o.speed * 1e9));
-      }
+      if (m.t0_ns > t_first)
+        pacer.wait(static_cast<double>(m.t0_ns - t_first) * 1e-9 +
+                   static_cast<double>(m.values.size() - 1) / m.fs);
       msgs::MotionFrame f{};
       f.seq = m.seq;
       f.t0_ns = m.t0_ns;
@@ -213,12 +250,7 @@ int run_recording(const ReplayOptions& o) {
       if (!motion_writers.at(m.topic).write(f)) ++failed;
       ++motion_sent;
     }
-    if (o.speed > 0) {
-      const double end_s = static_cast<double>(r.t0_ns - t_first) * 1e-9 + frame_s;
-      const int64_t due = start + std::llround(end_s / o.speed * 1e9);
-      sleep_until_ns(due);
-      lateness_us.push_back(static_cast<double>(monotonic_ns() - due) * 1e-3);
-    }
+    pacer.wait_measured(static_cast<double>(r.t0_ns - t_first) * 1e-9 + frame_s);
     msgs::EmgFrame f{};
     f.seq = r.seq;
     f.t0_ns = r.t0_ns;
@@ -232,9 +264,9 @@ int run_recording(const ReplayOptions& o) {
   writer.wait_for_acks(5'000'000'000);
   std::printf(
       "replayed %ld recorded frames of rt/myofem/emg/%s from %s as rt/myofem/emg/%s in %.3f s",
-      sent, from.c_str(), o.emg.c_str(), o.stream.c_str(),
-      static_cast<double>(monotonic_ns() - start) * 1e-9);
+      sent, from.c_str(), o.emg.c_str(), o.stream.c_str(), pacer.elapsed_s());
   if (motion_sent > 0) std::printf(", and %ld recorded motion frames", motion_sent);
+  const std::vector<double>& lateness_us = pacer.lateness_us();
   if (!lateness_us.empty())
     std::printf("; pacing lateness p50 %.0f us, p99 %.0f us", percentile(lateness_us, 0.5),
                 percentile(lateness_us, 0.99));
@@ -355,12 +387,12 @@ int run(const ReplayOptions& o) {
         o.loop ? static_cast<double>(last - first) / fs : 0.0);
 
   // Frames written before a reader matched would be lost: wait for one (on each topic).
-  const int64_t wait_until = monotonic_ns() + static_cast<int64_t>(o.wait_s * 1e9);
-  const auto unmatched = [&] {
-    return writer.matched_readers() < o.readers ||
-           (motion && motion->writer().matched_readers() < o.readers);
-  };
-  while (unmatched() && monotonic_ns() < wait_until) sleep_until_ns(monotonic_ns() + 10'000'000);
+  wait_for_readers(
+      [&] {
+        return writer.matched_readers() < o.readers ||
+               (motion && motion->writer().matched_readers() < o.readers);
+      },
+      o.wait_s);
   const auto warn_unmatched = [&](const auto& w) {
     if (w.matched_readers() < o.readers)
       std::cerr << "myofem-replay: " << w.matched_readers() << " of " << o.readers
@@ -380,10 +412,10 @@ int run(const ReplayOptions& o) {
 
   const size_t nc = chans.size();
   std::vector<float> buf(static_cast<size_t>(o.frame_samples) * nc);
-  std::vector<double> lateness_us;
   uint64_t seq = 0;
   long frames = 0, failed = 0;
-  const int64_t t_start = monotonic_ns();
+  Pacer pacer(o.speed);
+  pacer.start();
   const double span_s = static_cast<double>(last - first) / fs;
   for (long pass = 0; pass == 0 || o.loop; ++pass) {
     for (long i = first; i < last; i += o.frame_samples) {
@@ -399,17 +431,11 @@ int run(const ReplayOptions& o) {
         const double t_end =
             t_file + static_cast<double>(pass) * span_s + static_cast<double>(n) / fs;
         failed += motion->publish_until(t_end, [&](double t) {
-          if (o.speed > 0 && t > t_begin)
-            sleep_until_ns(t_start + std::llround((t - t_begin) / o.speed * 1e9));
+          if (t > t_begin) pacer.wait(t - t_begin);
         });
       }
-      if (o.speed > 0) {
-        // The frame is due once its last sample has been "acquired".
-        const int64_t due =
-            t_start + std::llround((t_played + static_cast<double>(n) / fs) / o.speed * 1e9);
-        sleep_until_ns(due);
-        lateness_us.push_back(static_cast<double>(monotonic_ns() - due) * 1e-3);
-      }
+      // The frame is due once its last sample has been "acquired".
+      pacer.wait_measured(t_played + static_cast<double>(n) / fs);
       for (long s = 0; s < n; ++s)
         for (size_t c = 0; c < nc; ++c)
           buf[static_cast<size_t>(s) * nc + c] = static_cast<float>(rec.data[chans[c]][i + s]);
@@ -425,12 +451,13 @@ int run(const ReplayOptions& o) {
     }
   }
   writer.wait_for_acks(5'000'000'000);
-  const double wall = static_cast<double>(monotonic_ns() - t_start) * 1e-9;
+  const double wall = pacer.elapsed_s();
   std::printf("replayed %ld frames (%ld samples x %zu channels) of %s in %.3f s", frames,
               last - first, nc, o.emg.c_str(), wall);
   if (motion)
     std::printf(", and %ld motion samples of %s on rt/myofem/%s/motion", motion->sent(),
                 o.motion.c_str(), o.muscle.c_str());
+  const std::vector<double>& lateness_us = pacer.lateness_us();
   if (!lateness_us.empty())
     std::printf("; pacing lateness p50 %.0f us, p99 %.0f us, max %.0f us",
                 percentile(lateness_us, 0.5), percentile(lateness_us, 0.99),
