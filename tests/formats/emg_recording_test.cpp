@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "formats/synthetic_emg.hpp"
+#include "support/temp_dir.hpp"
 
 namespace myofem::io {
 namespace {
@@ -14,12 +15,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path temp(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() /
-                     ("myofem_emg_test_" +
-                      std::string(::testing::UnitTest::GetInstance()
-                                      ->current_test_info()
-                                      ->name()));  // one per test: ctest runs them side by side
-  fs::create_directories(d);
+  const fs::path d =
+      test::test_temp_dir("myofem_emg_test");  // one per test: ctest runs them side by side
   return d / name;
 }
 

@@ -8,6 +8,7 @@
 
 #include "mesh/fusiform_muscle.hpp"
 #include "mesh/surface_extraction.hpp"
+#include "support/temp_dir.hpp"
 
 namespace myofem::io {
 namespace {
@@ -16,10 +17,7 @@ namespace fs = std::filesystem;
 
 fs::path temp_dir() {
   const fs::path d =
-      fs::temp_directory_path() /
-      ("myofem_gmsh_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-       ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  fs::create_directories(d);
+      test::test_temp_dir("myofem_gmsh");  // one per test: ctest runs them side by side
   return d;
 }
 

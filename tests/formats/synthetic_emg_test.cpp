@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "formats/emg_recording.hpp"
+#include "support/temp_dir.hpp"
 
 namespace myofem::io {
 namespace {
@@ -17,12 +18,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path temp(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() /
-                     ("myofem_synth_test_" +
-                      std::string(::testing::UnitTest::GetInstance()
-                                      ->current_test_info()
-                                      ->name()));  // one per test: ctest runs them side by side
-  fs::create_directories(d);
+  const fs::path d =
+      test::test_temp_dir("myofem_synth_test");  // one per test: ctest runs them side by side
   return d / name;
 }
 

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "mesh/surface_extraction.hpp"
+#include "support/temp_dir.hpp"
 
 namespace myofem::io {
 namespace {
@@ -14,10 +15,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path temp_dir() {
-  const fs::path d = fs::temp_directory_path() /
-                     ("myofem_tetgen_" +
-                      std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-  fs::create_directories(d);
+  const fs::path d =
+      test::test_temp_dir("myofem_tetgen");  // one per test: ctest runs them side by side
   return d;
 }
 

@@ -15,6 +15,7 @@
 
 #include "setup/daemon_config.hpp"
 #include "setup/simulation_config.hpp"
+#include "support/temp_dir.hpp"
 
 namespace myofem::io {
 namespace {
@@ -31,10 +32,8 @@ constexpr double kDefaultRelativeTolerance = 1e-9;
 // One folder per test: ctest runs the tests of this file side by side, and a probe one test
 // wrote while another read it made that one fail (seen on a full run, -j2).
 fs::path probe_dir() {
-  const fs::path d = fs::temp_directory_path() /
-                     ("myofem_config_reference_" +
-                      std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-  fs::create_directories(d);
+  const fs::path d =
+      test::test_temp_dir("myofem_config_reference");  // one per test: ctest runs them side by side
   return d;
 }
 

@@ -1,4 +1,5 @@
 #include "setup/simulation_config.hpp"
+#include "support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,12 +12,8 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string write(const std::string& name, const std::string& text) {
-  const fs::path d = fs::temp_directory_path() /
-                     ("myofem_config_test_" +
-                      std::string(::testing::UnitTest::GetInstance()
-                                      ->current_test_info()
-                                      ->name()));  // one per test: ctest runs them side by side
-  fs::create_directories(d);
+  const fs::path d =
+      test::test_temp_dir("myofem_config_test");  // one per test: ctest runs them side by side
   std::ofstream(d / name) << text;
   return (d / name).string();
 }
