@@ -49,7 +49,6 @@ MuscleHost::MuscleHost(const io::MuscleHostConfig& muscle, const MuscleDefinitio
               .mesh_every = std::max(1L, std::lround(1.0 / (d.mesh_rate_hz * muscle.run.sim.step))),
               .stale_timeout_ns = std::llround(d.stale_timeout_s * 1e9),
               .max_lag_ns = std::llround(d.max_lag_s * 1e9),
-              .driven = definition.moves(),
               .motion_wait_ns =
                   std::llround((d.deterministic ? kUnboundedMotionWaitS : d.motion_wait_s) * 1e9),
               .deterministic = d.deterministic},

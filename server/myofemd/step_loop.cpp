@@ -24,7 +24,7 @@ StepLoop::StepLoop(MuscleDriver& driver, const Surface& surface, const StepLoopS
       timing_(sim_.config().step, s.stale_timeout_ns, s.max_lag_ns,
               /*skip_behind=*/!s.deterministic),
       mesh_every_(s.mesh_every) {
-  if (s.driven)
+  if (driver.driven())  // a driven attachment: the muscle follows the motion queue
     motion_.emplace(ch_.motion, driver.motion(), s.stale_timeout_ns, s.motion_wait_ns,
                     s.max_lag_ns);
 }

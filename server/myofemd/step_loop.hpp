@@ -22,7 +22,6 @@ struct StepLoopSettings {
   long mesh_every = 33;  ///< steps between surface frames
   int64_t stale_timeout_ns = 0;
   int64_t max_lag_ns = 0;
-  bool driven = false;         ///< the muscle has driven attachments: it follows the motion queue
   int64_t motion_wait_ns = 0;  ///< MotionFeed's wait for a lagging motion sample
   /// No stream step is skipped to catch up with real time (daemon.deterministic).
   bool deterministic = false;

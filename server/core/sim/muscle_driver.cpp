@@ -4,22 +4,12 @@
 #include <string>
 
 namespace myofem {
-namespace {
-
-bool has_driven_attachment(const MuscleDefinition& muscle) {
-  for (const Attachment& a : muscle.attachments)
-    if (a.kind != AttachmentKind::kFixed) return true;
-  return false;
-}
-
-}  // namespace
-
 MuscleDriver::MuscleDriver(const MuscleDefinition& muscle, const SimulatorConfig& config,
                            const EmgFilterParams& emg, double sample_rate_hz)
     : sim_(muscle, config),
       chain_(emg, sample_rate_hz),
       schedule_(config.step, sample_rate_hz),
-      driven_(has_driven_attachment(muscle)) {}
+      driven_(muscle.moves()) {}
 
 void MuscleDriver::begin_timeline(int64_t anchor_ns) {
   chain_.reset();
