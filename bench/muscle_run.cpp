@@ -19,10 +19,11 @@ MuscleRun load_muscle_run(const std::string& config_path, int refine, double ste
   PcgOptions& pcg = run.config.sim.pcg;
   if (!overrides.solver.empty()) run.config.sim.solver = solver_kind_from_string(overrides.solver);
   if (overrides.refresh_iterations > 0) pcg.refresh_iterations = overrides.refresh_iterations;
-  if (overrides.amg_strength >= 0) pcg.amg.strength = overrides.amg_strength;
-  if (overrides.amg_hops > 0) pcg.amg.hops = overrides.amg_hops;
-  if (overrides.amg_smooth) pcg.amg.smooth = true;
-  if (overrides.amg_refresh_growth >= 0) pcg.amg.refresh_growth = overrides.amg_refresh_growth;
+  if (overrides.two_level_strength >= 0) pcg.two_level.strength = overrides.two_level_strength;
+  if (overrides.two_level_hops > 0) pcg.two_level.hops = overrides.two_level_hops;
+  if (overrides.two_level_smooth) pcg.two_level.smooth = true;
+  if (overrides.two_level_refresh_growth >= 0)
+    pcg.two_level.refresh_growth = overrides.two_level_refresh_growth;
   const io::EmgRecording rec = io::read_emg((source / "data/emg/sample_emg.csv").string());
   run.emg = rec.data[0];
   const double fs = rec.sample_rate_hz;

@@ -31,12 +31,12 @@ struct MuscleRun {
 
 /// Settings a benchmark may override (each only when given).
 struct MuscleOverrides {
-  std::string solver;              ///< fem.solver, when non-empty
-  int refresh_iterations = 0;      ///< fem.refresh_iterations, when > 0
-  double amg_strength = -1;        ///< TwoLevelOptions::strength, when >= 0
-  int amg_hops = 0;                ///< TwoLevelOptions::hops, when > 0
-  bool amg_smooth = false;         ///< TwoLevelOptions::smooth, when true
-  double amg_refresh_growth = -1;  ///< TwoLevelOptions::refresh_growth, when >= 0
+  std::string solver;                    ///< fem.solver, when non-empty
+  int refresh_iterations = 0;            ///< fem.refresh_iterations, when > 0
+  double two_level_strength = -1;        ///< TwoLevelOptions::strength, when >= 0
+  int two_level_hops = 0;                ///< TwoLevelOptions::hops, when > 0
+  bool two_level_smooth = false;         ///< TwoLevelOptions::smooth, when true
+  double two_level_refresh_growth = -1;  ///< TwoLevelOptions::refresh_growth, when >= 0
 };
 
 /// Loads `config_path` (relative to the source tree unless absolute) with mesh.refine set to

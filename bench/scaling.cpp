@@ -4,9 +4,10 @@
 // --header, the header first); bench/scaling.sh runs refine 1, 2 and 4 into one file.
 //
 //   build/bench/scaling --refine 2 [--step 0.01] [--seconds 4] [--threads 2] [--header]
-//                       [--config config/paper.yaml] [--solver pcg-amg] [--refresh-iterations N]
-//                       [--amg-strength 0.3] [--amg-hops 2] [--amg-smooth]
-//                       [--amg-refresh-growth 2]
+//                       [--config config/paper.yaml] [--solver pcg-two-level] [--refresh-iterations
+//                       N]
+//                       [--two-level-strength 0.3] [--two-level-hops 2] [--two-level-smooth]
+//                       [--two-level-refresh-growth 2]
 
 #include <CLI/CLI.hpp>
 
@@ -35,16 +36,18 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   std::string solver;
   int refresh_iterations = 0;
-  app.add_option("--solver", solver, "Override fem.solver (pcg-factor, pcg-amg, ...)");
-  double amg_strength = -1;
-  bool amg_smooth = false;
-  app.add_option("--amg-strength", amg_strength, "pcg-amg: aggregation strength threshold");
-  int amg_hops = 0;
-  app.add_option("--amg-hops", amg_hops, "pcg-amg: an aggregate's reach in strong connections");
-  app.add_flag("--amg-smooth", amg_smooth, "pcg-amg: smoothed aggregation");
-  double amg_refresh_growth = -1;
-  app.add_option("--amg-refresh-growth", amg_refresh_growth,
-                 "pcg-amg: refresh once CG needs this many times its first count (0: past "
+  app.add_option("--solver", solver, "Override fem.solver (pcg-factor, pcg-two-level, ...)");
+  double two_level_strength = -1;
+  bool two_level_smooth = false;
+  app.add_option("--two-level-strength", two_level_strength,
+                 "pcg-two-level: aggregation strength threshold");
+  int two_level_hops = 0;
+  app.add_option("--two-level-hops", two_level_hops,
+                 "pcg-two-level: an aggregate's reach in strong connections");
+  app.add_flag("--two-level-smooth", two_level_smooth, "pcg-two-level: smoothed aggregation");
+  double two_level_refresh_growth = -1;
+  app.add_option("--two-level-refresh-growth", two_level_refresh_growth,
+                 "pcg-two-level: refresh once CG needs this many times its first count (0: past "
                  "--refresh-iterations alone)");
   app.add_option("--refresh-iterations", refresh_iterations,
                  "Override fem.refresh_iterations (refresh past this many CG iterations)");
@@ -53,10 +56,10 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   bench::MuscleOverrides overrides{.solver = solver,
                                    .refresh_iterations = refresh_iterations,
-                                   .amg_strength = amg_strength,
-                                   .amg_hops = amg_hops,
-                                   .amg_smooth = amg_smooth,
-                                   .amg_refresh_growth = amg_refresh_growth};
+                                   .two_level_strength = two_level_strength,
+                                   .two_level_hops = two_level_hops,
+                                   .two_level_smooth = two_level_smooth,
+                                   .two_level_refresh_growth = two_level_refresh_growth};
   bench::MuscleRun run = bench::load_muscle_run(config, refine, step_s, overrides);
   StepThreads pool(threads);
   MuscleSimulator& sim = run.simulator();

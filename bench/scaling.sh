@@ -2,7 +2,7 @@
 # The scaling sweep: bench/scaling on refine 1, 2 and 4 (494k tets: about 5 GB and minutes),
 # one process per mesh, into one CSV. Usage:
 #   bench/scaling.sh [build dir] [out.csv] [refines] [solvers]
-# solvers: "pcg-factor" (the default), "pcg-amg", or both ("pcg-factor pcg-amg"); the solver is
+# solvers: "pcg-factor" (the default), "pcg-two-level", or both ("pcg-factor pcg-two-level"); the solver is
 # the CSV's last column.
 set -e
 build="${1:-build}"

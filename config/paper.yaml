@@ -29,7 +29,7 @@ fem:
   rayleigh_mass: 0.1        # alpha, 1/s
   rayleigh_stiffness: 0.1   # beta, s
   gravity: [0, -9.81, 0]    # m/s^2, across the muscle's axis (+z)
-  solver: pcg-factor        # pcg-factor | cholmod | pcg-jacobi | pcg-amg
+  solver: pcg-factor        # pcg-factor | cholmod | pcg-jacobi | pcg-two-level
   newton_iterations: 0
   refresh_iterations: 3     # refactor the CG preconditioner when a solve needs more
   refresh_lag_s: 0.06       # ... and swap the new factor in this much later (the daemon

@@ -30,6 +30,7 @@ add_library(myofem_fem
   fem/rigid_body_aggregation.cpp
   fem/two_level_cycle.cpp
   fem/cholmod_solver.cpp
+  fem/deferred_factor.cpp
   fem/pcg_solver.cpp
   fem/linear_solver.cpp
   fem/implicit_euler.cpp

@@ -99,7 +99,7 @@ void add_contract_command(CLI::App& app) {
   c->add_option("--refine", opt->refine, "Mesh refinement factor (1: the paper's 7128 tets)")
       ->capture_default_str()
       ->check(CLI::Range(1, 8));
-  c->add_option("--solver", opt->solver, "cholmod, pcg-jacobi, pcg-factor or pcg-amg")
+  c->add_option("--solver", opt->solver, "cholmod, pcg-jacobi, pcg-factor or pcg-two-level")
       ->capture_default_str();
   c->callback([opt] { run_contract(*opt); });
 }

@@ -57,8 +57,9 @@ RunConfig load_run_config(const std::string& path, KeyLog* log) {
       }
     }
   }
-  sim.solver = solver_kind_from_string(r.choice(
-      fem, "solver", "fem", "pcg-factor", {"cholmod", "pcg-factor", "pcg-jacobi", "pcg-amg"}));
+  sim.solver =
+      solver_kind_from_string(r.choice(fem, "solver", "fem", "pcg-factor",
+                                       {"cholmod", "pcg-factor", "pcg-jacobi", "pcg-two-level"}));
   r.integer(fem, "newton_iterations", "fem", &sim.stepper.newton_iterations);
   r.integer(fem, "refresh_iterations", "fem", &sim.pcg.refresh_iterations);
   r.number(fem, "refresh_lag_s", "fem", &sim.refresh_lag_s);

@@ -12,10 +12,11 @@ std::unique_ptr<LinearSolver> make_linear_solver(SolverKind kind, const PcgOptio
   if (options.max_iterations < 1) throw std::invalid_argument("solver.max_iterations must be >= 1");
   if (options.refresh_iterations < 1)
     throw std::invalid_argument("solver.refresh_iterations must be >= 1");
-  const double growth = options.amg.refresh_growth;
-  if (!(options.amg.strength >= 0) || options.amg.hops < 1 || !(growth == 0 || growth >= 1))
+  const double growth = options.two_level.refresh_growth;
+  if (!(options.two_level.strength >= 0) || options.two_level.hops < 1 ||
+      !(growth == 0 || growth >= 1))
     throw std::invalid_argument(
-        "pcg-amg: strength must be >= 0, hops >= 1 and refresh_growth 0 or >= 1");
+        "pcg-two-level: strength must be >= 0, hops >= 1 and refresh_growth 0 or >= 1");
   switch (kind) {
     case SolverKind::kCholmod:
       return std::make_unique<CholmodSolver>();
@@ -23,7 +24,7 @@ std::unique_ptr<LinearSolver> make_linear_solver(SolverKind kind, const PcgOptio
       return std::make_unique<PcgSolver>(Preconditioner::kBlockJacobi, options);
     case SolverKind::kPcgFactor:
       return std::make_unique<PcgSolver>(Preconditioner::kFactor, options);
-    case SolverKind::kPcgAmg:
+    case SolverKind::kPcgTwoLevel:
       return std::make_unique<PcgSolver>(Preconditioner::kTwoLevel, options);
   }
   throw std::invalid_argument("unknown solver kind");
@@ -37,19 +38,19 @@ std::string to_string(SolverKind kind) {
       return "pcg-jacobi";
     case SolverKind::kPcgFactor:
       return "pcg-factor";
-    case SolverKind::kPcgAmg:
-      return "pcg-amg";
+    case SolverKind::kPcgTwoLevel:
+      return "pcg-two-level";
   }
   return "?";
 }
 
 SolverKind solver_kind_from_string(const std::string& name) {
   for (SolverKind k : {SolverKind::kCholmod, SolverKind::kPcgJacobi, SolverKind::kPcgFactor,
-                       SolverKind::kPcgAmg}) {
+                       SolverKind::kPcgTwoLevel}) {
     if (to_string(k) == name) return k;
   }
   throw std::invalid_argument("unknown solver '" + name +
-                              "': accepted are cholmod, pcg-jacobi, pcg-factor, pcg-amg");
+                              "': accepted are cholmod, pcg-jacobi, pcg-factor, pcg-two-level");
 }
 
 }  // namespace myofem

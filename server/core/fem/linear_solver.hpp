@@ -80,7 +80,7 @@ class LinearSolver {
   /// same bits whatever `tasks` has. @pre `tasks` outlives the solver.
   virtual void set_tasks(ParallelTasks& tasks) { (void)tasks; }
   /// The rest position (m) of each block row's node, one column per block row, for solvers
-  /// that build a coarse space from the geometry (pcg-amg); others ignore it. Call before
+  /// that build a coarse space from the geometry (pcg-two-level); others ignore it. Call before
   /// analyze().
   virtual void set_node_positions(const Eigen::Matrix3Xd& positions) { (void)positions; }
   /// Whether set_matrix_free_term() is supported (pcg-factor: its products take the term
@@ -98,17 +98,17 @@ class LinearSolver {
 };
 
 enum class SolverKind {
-  kCholmod,    ///< CHOLMOD sparse Cholesky, refactored every step
-  kPcgJacobi,  ///< CG with 3x3 block-Jacobi preconditioner
-  kPcgFactor,  ///< CG preconditioned by a CHOLMOD factor of an earlier matrix, refreshed
-               ///< when the iteration count says it has gone stale
-  kPcgAmg,     ///< CG preconditioned by a two-level cycle (Gauss-Seidel and a rigid-body
-               ///< aggregation coarse space, its factor refreshed like pcg-factor's)
+  kCholmod,      ///< CHOLMOD sparse Cholesky, refactored every step
+  kPcgJacobi,    ///< CG with 3x3 block-Jacobi preconditioner
+  kPcgFactor,    ///< CG preconditioned by a CHOLMOD factor of an earlier matrix, refreshed
+                 ///< when the iteration count says it has gone stale
+  kPcgTwoLevel,  ///< CG preconditioned by a two-level cycle (Gauss-Seidel and a rigid-body
+                 ///< aggregation coarse space, its factor refreshed like pcg-factor's)
 };
 
-/// The two-level preconditioner's coarse space (pcg-amg; rigid_body_aggregation.hpp). The
+/// The two-level preconditioner's coarse space (pcg-two-level; rigid_body_aggregation.hpp). The
 /// defaults are the best measured on the paper muscle and its refine-2 mesh at 10 ms steps
-/// with fibers (bench/scaling --solver pcg-amg, docs/performance.md).
+/// with fibers (bench/scaling --solver pcg-two-level, docs/performance.md).
 struct TwoLevelOptions {
   /// Aggregate along the connections with ||A_IJ|| > strength sqrt(||A_II|| ||A_JJ||) (0:
   /// all): the tendons' flat elements couple far more strongly across their thickness than
@@ -160,14 +160,14 @@ struct PcgOptions {
   int refresh_lag_solves = 0;
   /// With refresh_lag_solves > 0: what the swap does when its factor is not ready.
   LateFactor late_factor = LateFactor::kWait;
-  /// pcg-amg's coarse space.
-  TwoLevelOptions amg{};
+  /// pcg-two-level's coarse space.
+  TwoLevelOptions two_level{};
 };
 
 /// Builds a solver. @throws std::invalid_argument for non-positive tolerance or iteration limits.
 std::unique_ptr<LinearSolver> make_linear_solver(SolverKind kind, const PcgOptions& options = {});
 
-/// "cholmod", "pcg-jacobi", "pcg-factor", "pcg-amg".
+/// "cholmod", "pcg-jacobi", "pcg-factor", "pcg-two-level".
 std::string to_string(SolverKind kind);
 /// Inverse of to_string. @throws std::invalid_argument listing the accepted names.
 SolverKind solver_kind_from_string(const std::string& name);

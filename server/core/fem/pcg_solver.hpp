@@ -1,13 +1,11 @@
 #pragma once
 // Preconditioned conjugate gradient, warm-started from the caller's guess.
 
-#include <atomic>
-#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
 
-#include "fem/cholmod_factor.hpp"
+#include "fem/deferred_factor.hpp"
 #include "fem/linear_solver.hpp"
 #include "fem/two_level_cycle.hpp"
 
@@ -22,7 +20,7 @@ enum class Preconditioner {
   kTwoLevel,
 };
 
-class PcgSolver final : public LinearSolver, private BackgroundRefresh {
+class PcgSolver final : public LinearSolver, private DeferredFactor::Recipe {
  public:
   PcgSolver(Preconditioner preconditioner, const PcgOptions& options);
   void analyze(const BlockSparseMatrix& A) override;
@@ -35,19 +33,13 @@ class PcgSolver final : public LinearSolver, private BackgroundRefresh {
   void set_matrix_free_term(const MatrixFreeTerm& term,
                             const BlockSparseMatrix& full_pattern) override;
 
-  /// Forces a refactorisation of the kFactor preconditioner on the next solve.
-  void invalidate_preconditioner() { stale_ = true; }
+  /// Forces a refactorisation of the factor preconditioner on the next solve.
+  void invalidate_preconditioner() { factor_.invalidate(); }
 
-  /// Deferred refresh (PcgOptions::refresh_lag_solves = L > 0): when a solve needs more than
-  /// refresh_iterations, solve() copies the matrix into a snapshot (no allocation) and raises
-  /// background().pending(); another thread may then call background().run_pending(), which
-  /// touches only the snapshot and a spare factor. The L-th solve after the request swaps the
-  /// fresh factor in. If it is not ready then, PcgOptions::late_factor decides: kWait
-  /// factorises it there, inline, or waits for the thread that is factorising it (a waited
-  /// swap); kSkip keeps the old factor and swaps the new one in at the first solve after it is
-  /// ready (a late swap). Thread-safe between one solving thread and one factorising thread.
-  /// The counters are the factor preconditioners' (refreshes inline or deferred).
-  BackgroundRefresh& background() override { return *this; }
+  /// The factor's refresh off the step (PcgOptions::refresh_lag_solves > 0): a solve that needs
+  /// more than refresh_iterations requests one; deferred_factor.hpp says how it is swapped in.
+  /// Thread-safe between one solving thread and one factorising thread.
+  BackgroundRefresh& background() override { return factor_; }
   /// With deferred refresh: the current factor becomes the one reset() returns to (a host
   /// pins the factor of its rest state, so no run starts with a 20 ms factorisation and every
   /// run after reset() starts alike). Without it, reset() refactors at the next solve.
@@ -61,42 +53,22 @@ class PcgSolver final : public LinearSolver, private BackgroundRefresh {
   SolverMemory memory() const override;
   void restore(const SolverMemory& memory) override;
   /// Factors swapped in by deferred refreshes and refactorisations done inside solve().
-  long deferred_refreshes() const { return deferred_swaps_; }
-  long inline_refactors() const { return inline_refactors_; }
+  long deferred_refreshes() const { return factor_.deferred_swaps(); }
+  long inline_refactors() const { return factor_.inline_refactors(); }
 
  private:
-  // BackgroundRefresh: the deferred refresh's side for the factorising thread.
-  bool pending() const override { return refresh_.load(std::memory_order_acquire) == kRequested; }
-  bool in_flight() const override {
-    const int state = refresh_.load(std::memory_order_acquire);
-    return state == kRequested || state == kWorking;
-  }
-  /// Factorises the pending snapshot into the spare factor; false when none was pending. A
-  /// snapshot that is not positive definite is dropped (the old factor stays).
-  bool run_pending() override;
-  PreconditionerCounts counts() const override {
-    return {.refreshes = deferred_swaps_ + inline_refactors_,
-            .late_swaps = late_swaps_,
-            .waits = waited_swaps_};
-  }
-
+  /// The preconditioner for A: block inverses, the smoother, a due swap or a refactorisation.
   void prepare(const BlockSparseMatrix& A, SolveReport* report);
-  /// Symbolic analysis of the factors (the active one, and the refresh's with a lag) for A.
-  void analyze_factors(const BlockSparseMatrix& A);
+  /// A refactorisation of the factor, inline (the first one builds the two-level coarse space).
+  void refactor(const BlockSparseMatrix& A, SolveReport* report);
   void apply_preconditioner(const BlockSparseMatrix& A, const double* r, double* z);
   /// y = (A + term) x.
   void multiply(const BlockSparseMatrix& A, const double* x, double* y) const;
   /// What a factor is of: A, or with a term A + term assembled into `full` (returned).
   const BlockSparseMatrix& factor_matrix(const BlockSparseMatrix& A, BlockSparseMatrix* full) const;
-  /// kTwoLevel: where one thread forms Galerkin matrices (the solving thread and the
-  /// refresh thread each have one).
-  struct CoarseScratch {
-    BlockSparseMatrix matrix;
-    RigidBodyAggregation::Workspace work;
-  };
-  /// Factorises what the preconditioner keeps of `A` into factors_[target]: A itself, or
-  /// (kTwoLevel) its Galerkin matrix, formed in `scratch` (the calling thread's own).
-  bool factorize_into(int target, const BlockSparseMatrix& A, CoarseScratch& scratch);
+  /// DeferredFactor::Recipe: A itself, or (kTwoLevel) its Galerkin matrix, formed in the
+  /// calling thread's own scratch.
+  bool factorize(const BlockSparseMatrix& A, CholmodFactor& into, Thread thread) override;
   bool uses_factor() const { return kind_ != Preconditioner::kBlockJacobi; }
   /// Iterations past which a solve asks for a fresh factor: PcgOptions::refresh_iterations,
   /// and for kTwoLevel at least TwoLevelOptions::refresh_growth times those of the first solve
@@ -108,36 +80,21 @@ class PcgSolver final : public LinearSolver, private BackgroundRefresh {
 
   Preconditioner kind_;
   PcgOptions options_;
-  enum : int { kIdle, kRequested, kWorking, kReady };
-  void swap_in_refresh(SolveReport* report);
-  CholmodFactor& active() { return factors_[active_]; }
-  int spare() const;
-  int free_factor() const;  // neither pinned nor the target of a refresh in flight
-
-  // The active one and, with deferred refresh, a spare and a pinned one (pin_preconditioner).
-  CholmodFactor factors_[3];
-  int active_ = 0, pinned_ = -1;
-  int refresh_target_ = 0;  // the factor a requested refresh fills (set before kRequested)
-  bool stale_ = true;
-  bool spare_allocated_ = false;
-  std::unique_ptr<BlockSparseMatrix> snapshot_;
-  // The values the active factor is of (a matrix of the factors' pattern), for memory(); the
-  // swap exchanges it with the snapshot's, an inline refactorisation copies into it.
-  std::unique_ptr<BlockSparseMatrix> active_source_;
+  DeferredFactor factor_;
   // With a matrix-free term: it, the full pattern's matrix the solving thread factorises, and
   // where A's blocks sit in it.
   const MatrixFreeTerm* term_ = nullptr;
   BlockSparseMatrix full_;
   std::vector<int> in_full_;
-  std::atomic<int> refresh_{kIdle};
-  long solves_ = 0, swap_at_ = 0;
-  long deferred_swaps_ = 0, inline_refactors_ = 0, late_swaps_ = 0, waited_swaps_ = 0;
-  bool swap_late_ = false;        // the due swap was late: take the factor once it is ready
   int baseline_iterations_ = -1;  // kTwoLevel: the first solve's with this factor (-1: none)
-  bool discard_refresh_ = false;  // reset() during a refresh: drop its factor when it is done
   std::vector<Eigen::Matrix3d> block_inverse_;
   Eigen::Matrix3Xd positions_;  // kTwoLevel: the block rows' rest positions (m)
   TwoLevelCycle cycle_;
+  /// kTwoLevel: where one thread forms Galerkin matrices.
+  struct CoarseScratch {
+    BlockSparseMatrix matrix;
+    RigidBodyAggregation::Workspace work;
+  };
   CoarseScratch coarse_step_, coarse_refresh_;  // the solving thread's, the refresh thread's
   Eigen::VectorXd r_, z_, p_, ap_;
   ParallelTasks* tasks_ = &inline_tasks();

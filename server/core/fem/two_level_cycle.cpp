@@ -8,7 +8,7 @@ namespace myofem {
 
 void TwoLevelCycle::analyze(const BlockSparseMatrix& A, const Eigen::Matrix3Xd& positions) {
   if (positions.cols() != A.block_rows()) {
-    throw std::invalid_argument("pcg-amg: " + std::to_string(positions.cols()) +
+    throw std::invalid_argument("pcg-two-level: " + std::to_string(positions.cols()) +
                                 " node positions for " + std::to_string(A.block_rows()) +
                                 " block rows (set_node_positions before analyze)");
   }

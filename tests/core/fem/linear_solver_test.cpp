@@ -66,7 +66,7 @@ TEST(LinearSolver, AllSolversAgreeWithinTheirTolerances) {
     ASSERT_LT((dense * exact - sys.b).norm(), 1e-12 * sys.b.norm());
   }
   for (SolverKind kind : {SolverKind::kCholmod, SolverKind::kPcgFactor, SolverKind::kPcgJacobi,
-                          SolverKind::kPcgAmg}) {
+                          SolverKind::kPcgTwoLevel}) {
     Eigen::VectorXd x;
     const SolveReport r = solve_from_rest(sys, kind, /*tolerance=*/1e-10, &x);
     ASSERT_TRUE(r.ok) << to_string(kind);
@@ -108,8 +108,8 @@ TEST(LinearSolver, SinglePrecisionFactorSolveApproximatesTheDoubleSolve) {
 }
 
 TEST(LinearSolver, NamesRoundTripAndUnknownNamesAreRejected) {
-  for (SolverKind k :
-       {SolverKind::kCholmod, SolverKind::kPcgJacobi, SolverKind::kPcgFactor, SolverKind::kPcgAmg})
+  for (SolverKind k : {SolverKind::kCholmod, SolverKind::kPcgJacobi, SolverKind::kPcgFactor,
+                       SolverKind::kPcgTwoLevel})
     EXPECT_EQ(solver_kind_from_string(to_string(k)), k);
   try {
     solver_kind_from_string("lu");
@@ -119,11 +119,12 @@ TEST(LinearSolver, NamesRoundTripAndUnknownNamesAreRejected) {
               std::string::npos);
   }
   EXPECT_THROW(make_linear_solver(SolverKind::kPcgJacobi, {.tolerance = 0}), std::invalid_argument);
-  EXPECT_THROW(make_linear_solver(SolverKind::kPcgAmg, {.amg = {.hops = 0}}),
+  EXPECT_THROW(make_linear_solver(SolverKind::kPcgTwoLevel, {.two_level = {.hops = 0}}),
                std::invalid_argument);
-  EXPECT_THROW(make_linear_solver(SolverKind::kPcgAmg, {.amg = {.refresh_growth = 0.5}}),
+  EXPECT_THROW(make_linear_solver(SolverKind::kPcgTwoLevel, {.two_level = {.refresh_growth = 0.5}}),
                std::invalid_argument);
-  EXPECT_NO_THROW(make_linear_solver(SolverKind::kPcgAmg, {.amg = {.refresh_growth = 0}}));
+  EXPECT_NO_THROW(
+      make_linear_solver(SolverKind::kPcgTwoLevel, {.two_level = {.refresh_growth = 0}}));
 }
 
 TEST(LinearSolver, CholmodAndPcgGiveTheSameStep) {
@@ -131,7 +132,7 @@ TEST(LinearSolver, CholmodAndPcgGiveTheSameStep) {
   // default tolerance: the resulting states agree to the accuracy the tolerance implies.
   std::vector<Eigen::Matrix3Xd> results;
   for (SolverKind kind : {SolverKind::kCholmod, SolverKind::kPcgFactor, SolverKind::kPcgJacobi,
-                          SolverKind::kPcgAmg}) {
+                          SolverKind::kPcgTwoLevel}) {
     PaperMuscle p = make_paper_muscle();
     ImplicitEulerStepper stepper(*p.model, make_linear_solver(kind, {.max_iterations = 20000}));
     FemState s = FemState::at_rest(*p.model);
@@ -152,7 +153,7 @@ TEST(LinearSolver, CholmodAndPcgGiveTheSameStep) {
 
 TEST(LinearSolver, TwoLevelNeedsTheNodePositions) {
   PaperSystem sys;
-  auto solver = make_linear_solver(SolverKind::kPcgAmg);
+  auto solver = make_linear_solver(SolverKind::kPcgTwoLevel);
   try {
     solver->analyze(sys.a.matrix());
     FAIL();
@@ -164,11 +165,11 @@ TEST(LinearSolver, TwoLevelNeedsTheNodePositions) {
 TEST(LinearSolver, TwoLevelCutsJacobisIterationsTenfold) {
   // The paper muscle's 1 ms system from rest: the two-level cycle against block Jacobi, both
   // to 1e-8. With fibers at 10 ms steps, `bench/scaling --solver pcg-jacobi` and `--solver
-  // pcg-amg` took 1126 and 29.6 iterations per step.
+  // pcg-two-level` took 1126 and 29.6 iterations per step.
   PaperSystem sys;
   Eigen::VectorXd x;
   const SolveReport jacobi = solve_from_rest(sys, SolverKind::kPcgJacobi, 1e-8, &x);
-  const SolveReport two_level = solve_from_rest(sys, SolverKind::kPcgAmg, 1e-8, &x);
+  const SolveReport two_level = solve_from_rest(sys, SolverKind::kPcgTwoLevel, 1e-8, &x);
   ASSERT_TRUE(jacobi.ok && two_level.ok);
   EXPECT_LT(10 * two_level.iterations, jacobi.iterations)
       << jacobi.iterations << " vs " << two_level.iterations;

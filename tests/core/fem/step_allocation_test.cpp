@@ -50,7 +50,7 @@ TEST(StepAllocation, ThousandStepsWithFactorPreconditionedCgAllocateNothing) {
 
 TEST(StepAllocation, TwoLevelCgAllocatesNothing) {
   // Its refreshes (the Galerkin product and the coarse factor) run inline here.
-  EXPECT_EQ(allocations_over_steps(SolverKind::kPcgAmg, 300), 0);
+  EXPECT_EQ(allocations_over_steps(SolverKind::kPcgTwoLevel, 300), 0);
 }
 
 TEST(StepAllocation, RefactoringEveryStepAllocatesNothing) {
@@ -92,11 +92,11 @@ TEST(StepAllocation, AMovingMuscleStepAllocatesNothing) {
   EXPECT_EQ(counter.count(), 0);
 }
 
-// pcg-amg through the simulator: the deferred refresh's snapshot and its Galerkin product.
+// pcg-two-level through the simulator: the deferred refresh's snapshot and its Galerkin product.
 TEST(StepAllocation, MuscleSimulatorStepWithTheTwoLevelSolverAllocatesNothing) {
   SimulatorConfig config;
-  config.solver = SolverKind::kPcgAmg;
-  config.pcg.amg.refresh_growth = 1;  // refresh whenever a solve needs more than the first
+  config.solver = SolverKind::kPcgTwoLevel;
+  config.pcg.two_level.refresh_growth = 1;  // refresh whenever a solve needs more than the first
   MuscleSimulator sim(make_paper_definition(), config);
   for (int k = 0; k < 5; ++k) sim.step(0.5);
   const long refreshes = sim.background().counts().refreshes;

@@ -159,8 +159,8 @@ TEST(TwoThreadStep, NearlyIncompressibleMuscleStepsTheSameBitsOnOneThreadAndTwo)
 
 TEST(TwoThreadStep, TwoLevelSolverStepsTheSameBitsOnOneThreadAndTwo) {
   SimulatorConfig config;
-  config.solver = SolverKind::kPcgAmg;
-  config.pcg.amg.refresh_growth = 1;  // its coarse factor refreshed too
+  config.solver = SolverKind::kPcgTwoLevel;
+  config.pcg.two_level.refresh_growth = 1;  // its coarse factor refreshed too
   expect_same_bits_on_one_thread_and_two(config);
 }
 

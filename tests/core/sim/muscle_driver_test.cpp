@@ -137,8 +137,8 @@ TEST(MuscleDriver, ASavedRunResumesBitForBitWithARefreshInFlight) {
 // The two-level preconditioner's coarse factor is restored by its Galerkin product.
 TEST(MuscleDriver, ASavedTwoLevelRunResumesBitForBit) {
   SimulatorConfig config;
-  config.solver = SolverKind::kPcgAmg;
-  config.pcg.amg.refresh_growth = 1;  // refresh whenever a solve needs more than the first
+  config.solver = SolverKind::kPcgTwoLevel;
+  config.pcg.two_level.refresh_growth = 1;  // refresh whenever a solve needs more than the first
   expect_a_saved_run_resumes_bit_for_bit(config);
 }
 

@@ -143,8 +143,8 @@ TEST(MuscleSimulator, DeferredRefreshOnAnotherThreadGivesTheSameTrajectoryBitFor
 // refresh thread, in that thread's own workspace).
 TEST(MuscleSimulator, TwoLevelDeferredRefreshOnAnotherThreadGivesTheSameTrajectoryBitForBit) {
   SimulatorConfig config;
-  config.solver = SolverKind::kPcgAmg;
-  config.pcg.amg.refresh_growth = 1;  // refresh whenever a solve needs more than the first
+  config.solver = SolverKind::kPcgTwoLevel;
+  config.pcg.two_level.refresh_growth = 1;  // refresh whenever a solve needs more than the first
   expect_deferred_refresh_on_another_thread_gives_the_same_bits(config);
 }
 

@@ -30,7 +30,7 @@ fem:
   rayleigh_mass: 0.1        # alpha, 1/s
   rayleigh_stiffness: 0.1   # beta, s
   gravity: [0, 0, 0]        # m/s^2: off (the arm's posture is not modelled)
-  solver: pcg-factor        # pcg-factor | cholmod | pcg-jacobi | pcg-amg
+  solver: pcg-factor        # pcg-factor | cholmod | pcg-jacobi | pcg-two-level
   newton_iterations: 0
   refresh_iterations: 3     # refactor the CG preconditioner when a solve needs more
   refresh_lag_s: 0.15       # ... and swap the new factor in this much later (the daemon
