@@ -1,6 +1,7 @@
 find_package(benchmark REQUIRED)
 # The paper muscle as `myofemd simulate` runs it, for the benchmarks.
 add_library(myofem_bench_run STATIC muscle_run.cpp)
+target_include_directories(myofem_bench_run PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(myofem_bench_run PUBLIC myofem_core myofem_setup)
 target_compile_definitions(myofem_bench_run PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -15,6 +16,7 @@ target_link_libraries(kernel_benchmark PRIVATE myofem_core myofem_runtime benchm
 
 # The daemon from outside: end-to-end latency, CPU, memory and deadline misses.
 add_library(myofem_bench_daemon STATIC daemon_process.cpp)
+target_include_directories(myofem_bench_daemon PUBLIC ${PROJECT_SOURCE_DIR})
 add_executable(rt_latency rt_latency.cpp)
 target_link_libraries(rt_latency PRIVATE myofem_bench_daemon)
 target_link_libraries(rt_latency PRIVATE myofem_client myofem_formats)

@@ -25,8 +25,8 @@
 #include <string>
 #include <vector>
 
-#include "client_options.hpp"
-#include "daemon_process.hpp"
+#include "bench/daemon_process.hpp"
+#include "clients/common/client_options.hpp"
 #include "msgs/topics.hpp"
 
 namespace {

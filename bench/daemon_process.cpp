@@ -1,4 +1,4 @@
-#include "daemon_process.hpp"
+#include "bench/daemon_process.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

@@ -6,11 +6,11 @@
 
 #include <benchmark/benchmark.h>
 
-#include "fem/cholmod_factor.hpp"
-#include "fem/element_assembly.hpp"
-#include "fem/fem_state.hpp"
+#include "fem/assembly/element_assembly.hpp"
+#include "fem/model/fem_state.hpp"
+#include "fem/sparse/cholmod_factor.hpp"
+#include "runtime/step_threads.hpp"
 #include "sim/paper_muscle.hpp"
-#include "step_threads.hpp"
 
 namespace myofem {
 namespace {

@@ -1,4 +1,4 @@
-#include "muscle_run.hpp"
+#include "bench/muscle_run.hpp"
 
 #include <filesystem>
 #include <fstream>

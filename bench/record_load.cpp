@@ -17,9 +17,9 @@
 #include <thread>
 #include <vector>
 
-#include "client_options.hpp"
+#include "clients/common/client_options.hpp"
+#include "clients/common/sqlite_db.hpp"
 #include "msgs/topics.hpp"
-#include "sqlite_db.hpp"
 
 using namespace myofem;
 using clients::monotonic_ns;

@@ -27,8 +27,8 @@
 #include <thread>
 #include <vector>
 
-#include "client_options.hpp"
-#include "daemon_process.hpp"
+#include "bench/daemon_process.hpp"
+#include "clients/common/client_options.hpp"
 #include "formats/emg_recording.hpp"
 #include "msgs/topics.hpp"
 

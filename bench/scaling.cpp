@@ -16,8 +16,8 @@
 #include <cstdio>
 #include <vector>
 
-#include "muscle_run.hpp"
-#include "step_threads.hpp"
+#include "bench/muscle_run.hpp"
+#include "runtime/step_threads.hpp"
 
 int main(int argc, char** argv) {
   using namespace myofem;

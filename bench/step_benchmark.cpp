@@ -19,10 +19,10 @@
 #include <numbers>
 #include <string>
 
-#include "fem/implicit_euler.hpp"
-#include "muscle_run.hpp"
+#include "bench/muscle_run.hpp"
+#include "fem/integrate/implicit_euler.hpp"
+#include "runtime/step_threads.hpp"
 #include "sim/paper_muscle.hpp"
-#include "step_threads.hpp"
 
 namespace myofem {
 namespace {

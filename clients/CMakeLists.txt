@@ -1,6 +1,6 @@
 # Programs that talk to myofemd over DDS, through msgs/ only.
 add_library(myofem_client STATIC common/client_options.cpp)
-target_include_directories(myofem_client PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_include_directories(myofem_client PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(myofem_client PUBLIC myofem_msgs myofem_common CLI11::CLI11)
 target_compile_definitions(myofem_client PRIVATE
   MYOFEM_DEFAULT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/config/cyclonedds-loopback.xml")
@@ -14,7 +14,7 @@ target_link_libraries(myofem-command PRIVATE myofem_client)
 # Recordings: SQLite.
 find_package(SQLite3 REQUIRED)
 add_library(myofem_recording STATIC common/sqlite_db.cpp common/recording_schema.cpp)
-target_include_directories(myofem_recording PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_include_directories(myofem_recording PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(myofem_recording PUBLIC SQLite::SQLite3)
 
 add_executable(myofem-record record/record_main.cpp)
@@ -33,7 +33,7 @@ pkg_check_modules(LWS REQUIRED IMPORTED_TARGET libwebsockets)
 add_library(myofem_dashboard STATIC dashboard/hub.cpp dashboard/json_text.cpp
                                     dashboard/dds_feed.cpp dashboard/ws_server.cpp
                                     dashboard/admission.cpp)
-target_include_directories(myofem_dashboard PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dashboard)
+target_include_directories(myofem_dashboard PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(myofem_dashboard PUBLIC myofem_client PRIVATE PkgConfig::LWS)
 add_executable(myofem-dashboard dashboard/dashboard_main.cpp)
 target_link_libraries(myofem-dashboard PRIVATE myofem_dashboard)

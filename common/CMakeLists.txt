@@ -8,7 +8,7 @@ add_custom_target(myofem_git_revision
   COMMENT "git revision")
 add_library(myofem_common STATIC build_info.cpp installed_paths.cpp)
 add_dependencies(myofem_common myofem_git_revision)
-target_include_directories(myofem_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+target_include_directories(myofem_common PUBLIC ${PROJECT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${CHOLMOD_INCLUDE_DIR})
 target_compile_definitions(myofem_common PRIVATE MYOFEM_VERSION="${PROJECT_VERSION}"
   MYOFEM_INSTALLED_CONFIG_DIR="${MYOFEM_INSTALLED_CONFIG_DIR}"

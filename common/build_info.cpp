@@ -1,4 +1,4 @@
-#include "build_info.hpp"
+#include "common/build_info.hpp"
 
 #include <SuiteSparse_config.h>
 #include <cholmod.h>

@@ -1,4 +1,4 @@
-#include "installed_paths.hpp"
+#include "common/installed_paths.hpp"
 
 #include <filesystem>
 

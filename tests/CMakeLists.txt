@@ -74,6 +74,8 @@ add_dependencies(io_tests myofemd)
 # Lint: the core stays pure, and the tree is clang-formatted.
 add_test(NAME lint.core_is_pure
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/core_is_pure.sh ${PROJECT_SOURCE_DIR}/server/core)
+add_test(NAME lint.fem_parts_layered
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/fem_parts_layered.sh ${PROJECT_SOURCE_DIR}/server/core/fem)
 add_test(NAME lint.formats_know_meshes_only
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lint/formats_know_meshes_only.sh
     ${PROJECT_SOURCE_DIR}/server/formats)
@@ -109,7 +111,7 @@ target_compile_definitions(daemon_unit_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJEC
 add_executable(integration_tests integration/daemon_peer.cpp integration/daemon_test.cpp
   integration/clients_test.cpp)
 target_link_libraries(integration_tests PRIVATE myofem_msgs GTest::gtest GTest::gtest_main)
-target_include_directories(integration_tests PRIVATE integration)
+target_include_directories(integration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(integration_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MYOFEM_BIN_PATH="$<TARGET_FILE:myofemd>" MYOFEM_REPLAY_PATH="$<TARGET_FILE:myofem-replay>"
   MYOFEM_RECORD_PATH="$<TARGET_FILE:myofem-record>" MYOFEM_EXPORT_PATH="$<TARGET_FILE:myofem-export>"

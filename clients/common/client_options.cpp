@@ -1,4 +1,4 @@
-#include "client_options.hpp"
+#include "clients/common/client_options.hpp"
 
 #include <cerrno>
 #include <cstdlib>
@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "installed_paths.hpp"
+#include "common/installed_paths.hpp"
 
 namespace myofem::clients {
 

@@ -1,8 +1,8 @@
-#include "recording_schema.hpp"
+#include "clients/common/recording_schema.hpp"
 
 #include <stdexcept>
 
-#include "sqlite_db.hpp"
+#include "clients/common/sqlite_db.hpp"
 
 namespace myofem::clients {
 

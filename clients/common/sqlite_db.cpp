@@ -1,4 +1,4 @@
-#include "sqlite_db.hpp"
+#include "clients/common/sqlite_db.hpp"
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-#include "admission.hpp"
+#include "clients/dashboard/admission.hpp"
 
 #include <arpa/inet.h>
 #include <netinet/in.h>

@@ -13,12 +13,12 @@
 #include <fstream>
 #include <thread>
 
-#include "build_info.hpp"
-#include "client_options.hpp"
-#include "dds_feed.hpp"
-#include "hub.hpp"
-#include "installed_paths.hpp"
-#include "ws_server.hpp"
+#include "clients/common/client_options.hpp"
+#include "clients/dashboard/dds_feed.hpp"
+#include "clients/dashboard/hub.hpp"
+#include "clients/dashboard/ws_server.hpp"
+#include "common/build_info.hpp"
+#include "common/installed_paths.hpp"
 
 namespace myofem::dashboard {
 namespace {

@@ -1,10 +1,10 @@
-#include "dds_feed.hpp"
+#include "clients/dashboard/dds_feed.hpp"
 
 #include <cstdio>
 #include <cstring>
 
-#include "client_options.hpp"
-#include "json_text.hpp"
+#include "clients/common/client_options.hpp"
+#include "clients/dashboard/json_text.hpp"
 
 namespace myofem::dashboard {
 namespace {

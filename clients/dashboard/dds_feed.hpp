@@ -10,7 +10,7 @@
 #include <memory>
 #include <string>
 
-#include "hub.hpp"
+#include "clients/dashboard/hub.hpp"
 #include "msgs/topics.hpp"
 
 namespace myofem::dashboard {

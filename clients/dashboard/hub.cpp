@@ -1,9 +1,9 @@
-#include "hub.hpp"
+#include "clients/dashboard/hub.hpp"
 
 #include <chrono>
 #include <cstdio>
 
-#include "json_text.hpp"
+#include "clients/dashboard/json_text.hpp"
 
 namespace myofem::dashboard {
 namespace {

@@ -1,4 +1,4 @@
-#include "json_text.hpp"
+#include "clients/dashboard/json_text.hpp"
 
 #include <cmath>
 #include <cstdio>

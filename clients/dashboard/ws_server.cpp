@@ -1,4 +1,4 @@
-#include "ws_server.hpp"
+#include "clients/dashboard/ws_server.hpp"
 
 #include <libwebsockets.h>
 

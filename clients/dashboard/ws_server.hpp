@@ -12,8 +12,8 @@
 #include <memory>
 #include <string>
 
-#include "admission.hpp"
-#include "hub.hpp"
+#include "clients/dashboard/admission.hpp"
+#include "clients/dashboard/hub.hpp"
 
 struct lws;
 struct lws_context;

@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "build_info.hpp"
+#include "common/build_info.hpp"
 #include "formats/vtk_writer.hpp"
-#include "recording_schema.hpp"
-#include "sqlite_db.hpp"
+#include "clients/common/recording_schema.hpp"
+#include "clients/common/sqlite_db.hpp"
 
 namespace myofem::clients {
 namespace {

@@ -13,8 +13,8 @@
 #include <memory>
 #include <string>
 
-#include "build_info.hpp"
-#include "client_options.hpp"
+#include "clients/common/client_options.hpp"
+#include "common/build_info.hpp"
 #include "msgs/topics.hpp"
 
 namespace myofem::clients {

@@ -17,11 +17,11 @@
 #include <variant>
 #include <vector>
 
-#include "build_info.hpp"
-#include "client_options.hpp"
+#include "common/build_info.hpp"
+#include "clients/common/client_options.hpp"
 #include "msgs/topics.hpp"
-#include "recording_schema.hpp"
-#include "sqlite_db.hpp"
+#include "clients/common/recording_schema.hpp"
+#include "clients/common/sqlite_db.hpp"
 
 namespace myofem::clients {
 namespace {

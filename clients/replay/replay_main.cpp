@@ -18,13 +18,13 @@
 #include <cstring>
 #include <filesystem>
 
-#include "build_info.hpp"
-#include "client_options.hpp"
+#include "common/build_info.hpp"
+#include "clients/common/client_options.hpp"
 #include "formats/emg_recording.hpp"
 #include "formats/motion_recording.hpp"
 #include "msgs/topics.hpp"
-#include "recording_schema.hpp"
-#include "sqlite_db.hpp"
+#include "clients/common/recording_schema.hpp"
+#include "clients/common/sqlite_db.hpp"
 
 namespace myofem::clients {
 namespace {

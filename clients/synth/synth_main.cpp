@@ -9,8 +9,8 @@
 #include <map>
 #include <vector>
 
-#include "build_info.hpp"
-#include "client_options.hpp"
+#include "clients/common/client_options.hpp"
+#include "common/build_info.hpp"
 #include "formats/emg_recording.hpp"
 #include "formats/synthetic_emg.hpp"
 #include "msgs/topics.hpp"

@@ -13,31 +13,31 @@ target_include_directories(myofem_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(myofem_mesh PUBLIC Eigen3::Eigen)
 
 add_library(myofem_fem
-  fem/material.cpp
-  fem/element_rotation.cpp
-  fem/corotational_element.cpp
-  fem/block_sparse_matrix.cpp
-  fem/fem_model.cpp
-  fem/nodal_volume_term.cpp
-  fem/parallel_tasks.cpp
-  fem/element_partition.cpp
-  fem/batched_element_pass.cpp
-  fem/element_assembly.cpp
-  fem/two_way_ordering.cpp
-  fem/cholmod_factor.cpp
-  fem/recycling_allocator.cpp
-  fem/supernodal_solve.cpp
-  fem/rigid_body_aggregation.cpp
-  fem/two_level_cycle.cpp
-  fem/cholmod_solver.cpp
-  fem/deferred_factor.cpp
-  fem/pcg_solver.cpp
-  fem/linear_solver.cpp
-  fem/implicit_euler.cpp
-  fem/static_solver.cpp)
+  fem/element/material.cpp
+  fem/element/element_rotation.cpp
+  fem/element/corotational_element.cpp
+  fem/sparse/block_sparse_matrix.cpp
+  fem/model/fem_model.cpp
+  fem/model/nodal_volume_term.cpp
+  fem/parallel/parallel_tasks.cpp
+  fem/parallel/element_partition.cpp
+  fem/assembly/batched_element_pass.cpp
+  fem/assembly/element_assembly.cpp
+  fem/sparse/two_way_ordering.cpp
+  fem/sparse/cholmod_factor.cpp
+  fem/sparse/recycling_allocator.cpp
+  fem/sparse/supernodal_solve.cpp
+  fem/solve/rigid_body_aggregation.cpp
+  fem/solve/two_level_cycle.cpp
+  fem/solve/cholmod_solver.cpp
+  fem/solve/deferred_factor.cpp
+  fem/solve/pcg_solver.cpp
+  fem/solve/linear_solver.cpp
+  fem/integrate/implicit_euler.cpp
+  fem/integrate/static_solver.cpp)
 target_link_libraries(myofem_fem PUBLIC myofem_mesh PRIVATE SuiteSparse::CHOLMOD)
 # The float solve's reductions are vectorised through OpenMP simd pragmas (no OpenMP runtime).
-set_source_files_properties(fem/supernodal_solve.cpp PROPERTIES COMPILE_OPTIONS "-fopenmp-simd")
+set_source_files_properties(fem/sparse/supernodal_solve.cpp PROPERTIES COMPILE_OPTIONS "-fopenmp-simd")
 
 add_library(myofem_core INTERFACE)
 target_link_libraries(myofem_core INTERFACE myofem_mesh myofem_fem)

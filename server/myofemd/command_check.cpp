@@ -1,4 +1,4 @@
-#include "command_check.hpp"
+#include "myofemd/command_check.hpp"
 
 #include <cmath>
 

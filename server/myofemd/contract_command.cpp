@@ -10,10 +10,10 @@
 #include <fstream>
 #include <iostream>
 
-#include "commands.hpp"
-#include "fem/implicit_euler.hpp"
+#include "fem/integrate/implicit_euler.hpp"
 #include "formats/vtk_writer.hpp"
 #include "mesh/surface_extraction.hpp"
+#include "myofemd/commands.hpp"
 #include "sim/paper_muscle.hpp"
 
 namespace myofem::cli {

@@ -1,4 +1,4 @@
-#include "emg_frame_check.hpp"
+#include "myofemd/emg_frame_check.hpp"
 
 #include <cmath>
 

@@ -8,10 +8,10 @@
 #include <filesystem>
 #include <iostream>
 
-#include "commands.hpp"
+#include "common/installed_paths.hpp"
 #include "formats/fiber_file.hpp"
 #include "formats/fiber_vtk_writer.hpp"
-#include "installed_paths.hpp"
+#include "myofemd/commands.hpp"
 #include "setup/muscle_loader.hpp"
 
 namespace myofem::cli {

@@ -1,4 +1,4 @@
-#include "frame_intake.hpp"
+#include "myofemd/frame_intake.hpp"
 
 namespace myofem::daemon {
 

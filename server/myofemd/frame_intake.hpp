@@ -6,8 +6,8 @@
 
 #include <cstdint>
 
-#include "emg_frame_check.hpp"
-#include "host_channels.hpp"
+#include "myofemd/emg_frame_check.hpp"
+#include "myofemd/host_channels.hpp"
 
 namespace myofem::daemon {
 

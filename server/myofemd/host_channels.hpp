@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "doorbell.hpp"
-#include "emg_frame_check.hpp"
 #include "msgs/topics.hpp"
-#include "spsc_queue.hpp"
+#include "myofemd/emg_frame_check.hpp"
+#include "myofemd/spsc_queue.hpp"
+#include "runtime/doorbell.hpp"
 
 namespace myofem::daemon {
 

@@ -4,8 +4,8 @@
 #include <exception>
 #include <iostream>
 
-#include "build_info.hpp"
-#include "commands.hpp"
+#include "common/build_info.hpp"
+#include "myofemd/commands.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"myofemd: real-time volumetric muscle simulation (corotational FEM + Hill fibers)"};

@@ -3,11 +3,11 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "commands.hpp"
 #include "formats/gmsh_mesh.hpp"
 #include "formats/vtk_writer.hpp"
 #include "mesh/fusiform_muscle.hpp"
 #include "mesh/labelled_mesh.hpp"
+#include "myofemd/commands.hpp"
 
 namespace myofem::cli {
 

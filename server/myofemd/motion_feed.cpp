@@ -1,4 +1,4 @@
-#include "motion_feed.hpp"
+#include "myofemd/motion_feed.hpp"
 
 #include <algorithm>
 

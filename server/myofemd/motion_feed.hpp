@@ -20,7 +20,7 @@
 
 #include <cstdint>
 
-#include "host_channels.hpp"
+#include "myofemd/host_channels.hpp"
 #include "sim/motion_track.hpp"
 
 namespace myofem::daemon {

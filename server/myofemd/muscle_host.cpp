@@ -1,11 +1,11 @@
-#include "muscle_host.hpp"
+#include "myofemd/muscle_host.hpp"
 
 #include <spdlog/spdlog.h>
 
 #include <cmath>
 
 #include "mesh/surface_extraction.hpp"
-#include "realtime.hpp"
+#include "myofemd/realtime.hpp"
 
 namespace myofem::daemon {
 namespace {

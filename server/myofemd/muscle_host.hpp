@@ -17,14 +17,14 @@
 #include <thread>
 #include <vector>
 
-#include "host_channels.hpp"
 #include "mesh/tet_mesh.hpp"
-#include "reception.hpp"
+#include "myofemd/host_channels.hpp"
+#include "myofemd/reception.hpp"
+#include "myofemd/state_publisher.hpp"
+#include "myofemd/step_loop.hpp"
+#include "runtime/step_threads.hpp"
 #include "setup/daemon_config.hpp"
 #include "sim/muscle_driver.hpp"
-#include "state_publisher.hpp"
-#include "step_loop.hpp"
-#include "step_threads.hpp"
 
 namespace myofem::daemon {
 

@@ -9,12 +9,12 @@
 #include <fstream>
 #include <iostream>
 
-#include "commands.hpp"
+#include "common/installed_paths.hpp"
 #include "emg/emg_excitation.hpp"
 #include "fiber/hill_curves.hpp"
 #include "formats/emg_recording.hpp"
 #include "formats/vtk_writer.hpp"
-#include "installed_paths.hpp"
+#include "myofemd/commands.hpp"
 #include "setup/muscle_loader.hpp"
 #include "setup/simulation_config.hpp"
 #include "sim/force_velocity_ramps.hpp"

@@ -1,4 +1,4 @@
-#include "realtime.hpp"
+#include "myofemd/realtime.hpp"
 
 #include <pthread.h>
 #include <sched.h>

@@ -1,4 +1,4 @@
-#include "reception.hpp"
+#include "myofemd/reception.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -7,7 +7,7 @@
 
 #include "formats/emg_recording.hpp"
 #include "formats/motion_recording.hpp"
-#include "realtime.hpp"
+#include "myofemd/realtime.hpp"
 
 namespace myofem::daemon {
 namespace {

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "command_check.hpp"
-#include "frame_intake.hpp"
-#include "host_channels.hpp"
 #include "msgs/dds.hpp"
+#include "myofemd/command_check.hpp"
+#include "myofemd/frame_intake.hpp"
+#include "myofemd/host_channels.hpp"
 #include "setup/daemon_config.hpp"
 
 namespace myofem::daemon {

@@ -12,12 +12,12 @@
 #include <memory>
 #include <thread>
 
-#include "commands.hpp"
-#include "installed_paths.hpp"
+#include "common/installed_paths.hpp"
 #include "msgs/topics.hpp"
-#include "muscle_host.hpp"
-#include "realtime.hpp"
-#include "refresh_worker.hpp"
+#include "myofemd/commands.hpp"
+#include "myofemd/muscle_host.hpp"
+#include "myofemd/realtime.hpp"
+#include "runtime/refresh_worker.hpp"
 #include "setup/daemon_config.hpp"
 #include "setup/muscle_loader.hpp"
 

@@ -17,16 +17,16 @@
 #include <iostream>
 #include <memory>
 
-#include "commands.hpp"
+#include "common/installed_paths.hpp"
 #include "formats/emg_recording.hpp"
 #include "formats/motion_recording.hpp"
 #include "formats/vtk_writer.hpp"
-#include "installed_paths.hpp"
 #include "mesh/surface_extraction.hpp"
+#include "myofemd/commands.hpp"
+#include "runtime/step_threads.hpp"
 #include "setup/muscle_loader.hpp"
 #include "setup/simulation_config.hpp"
 #include "sim/muscle_driver.hpp"
-#include "step_threads.hpp"
 
 namespace myofem::cli {
 namespace {

@@ -1,11 +1,11 @@
-#include "state_publisher.hpp"
+#include "myofemd/state_publisher.hpp"
 
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "realtime.hpp"
+#include "myofemd/realtime.hpp"
 
 namespace myofem::daemon {
 namespace {

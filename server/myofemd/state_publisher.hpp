@@ -5,9 +5,9 @@
 
 #include <string>
 
-#include "host_channels.hpp"
 #include "mesh/tet_mesh.hpp"
 #include "msgs/dds.hpp"
+#include "myofemd/host_channels.hpp"
 
 namespace myofem::daemon {
 

@@ -1,9 +1,9 @@
-#include "step_loop.hpp"
+#include "myofemd/step_loop.hpp"
 
 #include <cstdio>
 #include <cstring>
 
-#include "realtime.hpp"
+#include "myofemd/realtime.hpp"
 
 namespace myofem::daemon {
 namespace {

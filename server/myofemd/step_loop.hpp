@@ -9,12 +9,12 @@
 #include <memory>
 #include <optional>
 
-#include "host_channels.hpp"
 #include "mesh/tet_mesh.hpp"
-#include "motion_feed.hpp"
+#include "myofemd/host_channels.hpp"
+#include "myofemd/motion_feed.hpp"
+#include "myofemd/step_timing.hpp"
 #include "outputs/surface_strain.hpp"
 #include "sim/muscle_driver.hpp"
-#include "step_timing.hpp"
 
 namespace myofem::daemon {
 

@@ -1,4 +1,4 @@
-#include "step_timing.hpp"
+#include "myofemd/step_timing.hpp"
 
 #include <algorithm>
 #include <cmath>

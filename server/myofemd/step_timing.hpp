@@ -16,7 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "host_channels.hpp"
+#include "myofemd/host_channels.hpp"
 
 namespace myofem::daemon {
 

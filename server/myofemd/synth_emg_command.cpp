@@ -3,9 +3,9 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-#include "commands.hpp"
 #include "formats/emg_recording.hpp"
 #include "formats/synthetic_emg.hpp"
+#include "myofemd/commands.hpp"
 
 namespace myofem::cli {
 

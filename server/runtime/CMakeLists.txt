@@ -3,5 +3,5 @@
 # (the daemon, the offline runner, benchmarks) link it; the core does not.
 find_package(Threads REQUIRED)
 add_library(myofem_runtime step_threads.cpp refresh_worker.cpp)
-target_include_directories(myofem_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(myofem_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(myofem_runtime PUBLIC myofem_fem Threads::Threads)

@@ -1,4 +1,4 @@
-#include "refresh_worker.hpp"
+#include "runtime/refresh_worker.hpp"
 
 #include <stdexcept>
 

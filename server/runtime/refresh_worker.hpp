@@ -11,8 +11,8 @@
 #include <thread>
 #include <vector>
 
-#include "doorbell.hpp"
-#include "fem/background_refresh.hpp"
+#include "fem/solve/background_refresh.hpp"
+#include "runtime/doorbell.hpp"
 
 namespace myofem {
 

@@ -1,4 +1,4 @@
-#include "step_threads.hpp"
+#include "runtime/step_threads.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -1,6 +1,6 @@
 #pragma once
-// The host's threads for a step's parallel parts (fem/parallel_tasks.hpp): the calling thread
-// and at most one worker. Tasks are claimed one at a time, so a worker that is slow to wake
+// The host's threads for a step's parallel parts (fem/parallel/parallel_tasks.hpp): the calling
+// thread and at most one worker. Tasks are claimed one at a time, so a worker that is slow to wake
 // costs nothing (the caller runs the tasks itself); which thread runs a task never changes what
 // it computes, so results do not depend on the threads' timing.
 
@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <thread>
 
-#include "fem/parallel_tasks.hpp"
+#include "fem/parallel/parallel_tasks.hpp"
 
 namespace myofem {
 

@@ -10,7 +10,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "fem/material.hpp"
+#include "fem/element/material.hpp"
 #include "mesh/node_selection.hpp"
 #include "mesh/tet_mesh.hpp"
 #include "sim/muscle_definition.hpp"

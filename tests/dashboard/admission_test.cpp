@@ -1,5 +1,5 @@
 // The dashboard's admission rule, case by case (ws_server.hpp's "Access").
-#include "admission.hpp"
+#include "clients/dashboard/admission.hpp"
 
 #include <gtest/gtest.h>
 

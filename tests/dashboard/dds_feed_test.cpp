@@ -2,7 +2,7 @@
 // inconsistent samples (a triangle past the vertices, a frame of the wrong size, a frame of an
 // unknown topology) are dropped and counted while the rest goes on.
 
-#include "dds_feed.hpp"
+#include "clients/dashboard/dds_feed.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,15 +1,15 @@
 // The bridge's hub: what each browser is sent, in which order, and that a slow one gets the
 // newest mesh frame and recent states instead of a backlog.
 
-#include "hub.hpp"
+#include "clients/dashboard/hub.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <limits>
 
-#include "json_text.hpp"
-#include "ws_server.hpp"
+#include "clients/dashboard/json_text.hpp"
+#include "clients/dashboard/ws_server.hpp"
 
 namespace myofem::dashboard {
 namespace {

@@ -4,7 +4,7 @@
 # (corpus/<target>) and every crash found so far (regressions/<target>, when there is one) -
 # under ASan+UBSan in CI.
 add_library(myofem_fuzz_support STATIC fuzz_input.cpp)
-target_include_directories(myofem_fuzz_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(myofem_fuzz_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
 function(myofem_fuzz_target name)
   add_executable(fuzz_${name} ${name}_fuzz.cpp)

@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "command_check.hpp"
-#include "fuzz_input.hpp"
+#include "fuzz/fuzz_input.hpp"
 #include "msgs/topics.hpp"
+#include "myofemd/command_check.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   myofem::fuzz::ByteReader in(data, size);

@@ -1,5 +1,5 @@
 // The daemon's config (myofemd run --config).
-#include "fuzz_input.hpp"
+#include "fuzz/fuzz_input.hpp"
 #include "setup/daemon_config.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

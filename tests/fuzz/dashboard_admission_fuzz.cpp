@@ -8,8 +8,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "admission.hpp"
-#include "fuzz_input.hpp"
+#include "clients/dashboard/admission.hpp"
+#include "fuzz/fuzz_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::string lines[4];

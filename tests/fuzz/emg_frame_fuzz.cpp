@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <vector>
 
-#include "frame_intake.hpp"
-#include "fuzz_input.hpp"
+#include "fuzz/fuzz_input.hpp"
+#include "myofemd/frame_intake.hpp"
 
 namespace {
 

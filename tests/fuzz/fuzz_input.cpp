@@ -1,4 +1,4 @@
-#include "fuzz_input.hpp"
+#include "fuzz/fuzz_input.hpp"
 
 #include <unistd.h>
 

@@ -1,6 +1,6 @@
 // Gmsh 2.2 and 4.1 ASCII meshes with their physical groups.
 #include "formats/gmsh_mesh.hpp"
-#include "fuzz_input.hpp"
+#include "fuzz/fuzz_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const myofem::fuzz::FuzzFile f(myofem::fuzz::as_text(data, size), "mesh", ".msh");

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "fuzz_input.hpp"
+#include "fuzz/fuzz_input.hpp"
 
 namespace {
 

@@ -1,5 +1,5 @@
 // The simulation config (myofemd simulate --config, and each hosted muscle's).
-#include "fuzz_input.hpp"
+#include "fuzz/fuzz_input.hpp"
 #include "setup/simulation_config.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -1,7 +1,7 @@
 // TetGen .node + .ele: the input is the .node text, a line "#ele", then the .ele text (a
 // comment line to TetGen, so a seed is two real files joined).
 #include "formats/tetgen_mesh.hpp"
-#include "fuzz_input.hpp"
+#include "fuzz/fuzz_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text = myofem::fuzz::as_text(data, size);

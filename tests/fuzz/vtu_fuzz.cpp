@@ -1,6 +1,6 @@
 // VTK XML unstructured grids (ASCII), with region labels.
 #include "formats/vtu_mesh.hpp"
-#include "fuzz_input.hpp"
+#include "fuzz/fuzz_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const myofem::fuzz::FuzzFile f(myofem::fuzz::as_text(data, size), "mesh", ".vtu");

@@ -1,4 +1,4 @@
-#include "daemon_peer.hpp"
+#include "integration/daemon_peer.hpp"
 
 #include <fcntl.h>
 #include <signal.h>

@@ -12,7 +12,7 @@
 #include <sstream>
 #include <thread>
 
-#include "daemon_peer.hpp"
+#include "integration/daemon_peer.hpp"
 
 namespace myofem::test {
 namespace {

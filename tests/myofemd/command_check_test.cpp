@@ -1,5 +1,5 @@
 // Every rule a command meets on arrival (docs/wire-contract.md, the paragraph "Commands").
-#include "command_check.hpp"
+#include "myofemd/command_check.hpp"
 
 #include <gtest/gtest.h>
 

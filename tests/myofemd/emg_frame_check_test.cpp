@@ -1,6 +1,6 @@
 // Every policy of the daemon's EMG boundary (docs/wire-contract.md: "Bad EMG frames").
 
-#include "emg_frame_check.hpp"
+#include "myofemd/emg_frame_check.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // The reception path of one EMG frame: check, de-interleave, queue, count.
-#include "frame_intake.hpp"
+#include "myofemd/frame_intake.hpp"
 
 #include <gtest/gtest.h>
 

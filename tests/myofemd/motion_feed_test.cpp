@@ -1,12 +1,12 @@
 // A driven muscle's motion in the step loop: the intake's motion frames through the queue to
 // the step's change, and when a step waits for its sample and when it holds.
-#include "motion_feed.hpp"
+#include "myofemd/motion_feed.hpp"
 
 #include <gtest/gtest.h>
 
 #include <vector>
 
-#include "frame_intake.hpp"
+#include "myofemd/frame_intake.hpp"
 
 namespace myofem::daemon {
 namespace {

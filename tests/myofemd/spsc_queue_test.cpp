@@ -1,10 +1,10 @@
-#include "spsc_queue.hpp"
+#include "myofemd/spsc_queue.hpp"
 
 #include <gtest/gtest.h>
 
 #include <thread>
 
-#include "doorbell.hpp"
+#include "runtime/doorbell.hpp"
 
 namespace myofem::daemon {
 namespace {

@@ -1,7 +1,7 @@
 // The step loop's timing rules, without threads, clocks or DDS. Which samples make a step due
 // is the driver's (SampleSchedule, as offline): here beside the timing, as the loop pairs them.
 
-#include "step_timing.hpp"
+#include "myofemd/step_timing.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The daemon's refresh worker: it runs a solver's pending work when rung (or on its poll), off
 // the ringing thread, and a muscle whose factors it refreshes steps as the inline run does, bit
 // for bit (the swap waits for a late factor: LateFactor::kWait).
-#include "refresh_worker.hpp"
+#include "runtime/refresh_worker.hpp"
 
 #include <gtest/gtest.h>
 

@@ -12,10 +12,10 @@
 #include "fiber/hill_curves.hpp"
 #include "fiber/hill_muscle_tendon.hpp"
 #include "mesh/tet_mesh.hpp"
-#include "paper_config.hpp"
 #include "sim/force_velocity_ramps.hpp"
 #include "sim/paper_experiments.hpp"
 #include "sim/paper_muscle.hpp"
+#include "validation/paper_config.hpp"
 
 namespace myofem {
 namespace {

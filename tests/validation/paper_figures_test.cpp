@@ -8,10 +8,10 @@
 
 #include "formats/emg_recording.hpp"
 #include "mesh/fusiform_muscle.hpp"
-#include "paper_config.hpp"
 #include "setup/simulation_config.hpp"
 #include "sim/paper_experiments.hpp"
 #include "sim/paper_muscle.hpp"
+#include "validation/paper_config.hpp"
 
 namespace myofem {
 namespace {

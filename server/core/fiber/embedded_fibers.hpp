@@ -13,8 +13,8 @@
 
 #include <Eigen/Core>
 
-#include "fem/fem_model.hpp"
-#include "fem/force_field.hpp"
+#include "fem/model/fem_model.hpp"
+#include "fem/model/force_field.hpp"
 #include "fiber/hill_curves.hpp"
 #include "mesh/tet_mesh.hpp"
 

@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "fem/material.hpp"
+#include "fem/element/material.hpp"
 #include "mesh/fiber_layout.hpp"
 #include "mesh/tet_mesh.hpp"
 

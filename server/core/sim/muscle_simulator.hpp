@@ -8,8 +8,8 @@
 
 #include "activation/first_order_activation.hpp"
 #include "activation/neural_activation.hpp"
-#include "fem/implicit_euler.hpp"
-#include "fem/linear_solver.hpp"
+#include "fem/integrate/implicit_euler.hpp"
+#include "fem/solve/linear_solver.hpp"
 #include "fiber/embedded_fibers.hpp"
 #include "sim/muscle_definition.hpp"
 

@@ -6,7 +6,7 @@
 #include <memory>
 #include <vector>
 
-#include "fem/fem_model.hpp"
+#include "fem/model/fem_model.hpp"
 #include "mesh/fusiform_muscle.hpp"
 #include "sim/muscle_definition.hpp"
 

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "fem/static_solver.hpp"
+#include "fem/integrate/static_solver.hpp"
 #include "support/box_mesh.hpp"
 
 namespace myofem {

@@ -1,4 +1,4 @@
-#include "fem/batched_element_pass.hpp"
+#include "fem/assembly/batched_element_pass.hpp"
 
 #include <gtest/gtest.h>
 

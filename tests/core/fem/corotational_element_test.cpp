@@ -1,11 +1,11 @@
-#include "fem/corotational_element.hpp"
+#include "fem/element/corotational_element.hpp"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
-#include "fem/element_assembly.hpp"
+#include "fem/assembly/element_assembly.hpp"
 #include "sim/paper_muscle.hpp"
 #include "support/box_mesh.hpp"
 

@@ -1,4 +1,4 @@
-#include "fem/element_rotation.hpp"
+#include "fem/element/element_rotation.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
-#include "fem/implicit_euler.hpp"
+#include "fem/integrate/implicit_euler.hpp"
 
 #include <gtest/gtest.h>
 
-#include "fem/static_solver.hpp"
+#include "fem/integrate/static_solver.hpp"
 #include "sim/paper_muscle.hpp"
 #include "support/box_mesh.hpp"
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "fem/static_solver.hpp"
+#include "fem/integrate/static_solver.hpp"
 #include "mesh/fusiform_muscle.hpp"
 #include "support/box_mesh.hpp"
 

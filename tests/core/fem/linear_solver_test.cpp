@@ -1,10 +1,10 @@
-#include "fem/linear_solver.hpp"
+#include "fem/solve/linear_solver.hpp"
 
 #include <gtest/gtest.h>
 
-#include "fem/cholmod_factor.hpp"
-#include "fem/element_assembly.hpp"
-#include "fem/implicit_euler.hpp"
+#include "fem/assembly/element_assembly.hpp"
+#include "fem/integrate/implicit_euler.hpp"
+#include "fem/sparse/cholmod_factor.hpp"
 #include "sim/paper_muscle.hpp"
 
 namespace myofem {

@@ -1,4 +1,4 @@
-#include "fem/material.hpp"
+#include "fem/element/material.hpp"
 
 #include <gtest/gtest.h>
 

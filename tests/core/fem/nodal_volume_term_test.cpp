@@ -7,9 +7,9 @@
 
 #include <Eigen/Geometry>
 
-#include "fem/element_assembly.hpp"
-#include "fem/implicit_euler.hpp"
-#include "fem/nodal_volume_term.hpp"
+#include "fem/assembly/element_assembly.hpp"
+#include "fem/integrate/implicit_euler.hpp"
+#include "fem/model/nodal_volume_term.hpp"
 #include "support/box_mesh.hpp"
 
 namespace myofem {

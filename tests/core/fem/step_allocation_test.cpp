@@ -5,10 +5,10 @@
 #include <cmath>
 #include <vector>
 
-#include "fem/implicit_euler.hpp"
+#include "fem/integrate/implicit_euler.hpp"
+#include "runtime/step_threads.hpp"
 #include "sim/muscle_simulator.hpp"
 #include "sim/paper_muscle.hpp"
-#include "step_threads.hpp"
 #include "support/malloc_counter.hpp"
 
 namespace myofem {

@@ -8,8 +8,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 
-#include "fem/element_assembly.hpp"
-#include "fem/two_level_cycle.hpp"
+#include "fem/assembly/element_assembly.hpp"
+#include "fem/solve/two_level_cycle.hpp"
 #include "sim/paper_muscle.hpp"
 
 namespace myofem {

@@ -5,14 +5,14 @@
 
 #include <set>
 
-#include "fem/cholmod_factor.hpp"
-#include "fem/element_assembly.hpp"
-#include "fem/element_partition.hpp"
-#include "fem/fem_state.hpp"
-#include "fem/two_way_ordering.hpp"
+#include "fem/assembly/element_assembly.hpp"
+#include "fem/model/fem_state.hpp"
+#include "fem/parallel/element_partition.hpp"
+#include "fem/sparse/cholmod_factor.hpp"
+#include "fem/sparse/two_way_ordering.hpp"
+#include "runtime/step_threads.hpp"
 #include "sim/muscle_simulator.hpp"
 #include "sim/paper_muscle.hpp"
-#include "step_threads.hpp"
 
 namespace myofem {
 namespace {

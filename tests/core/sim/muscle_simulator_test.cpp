@@ -7,7 +7,7 @@
 #include <cmath>
 #include <thread>
 
-#include "fem/pcg_solver.hpp"
+#include "fem/solve/pcg_solver.hpp"
 
 #include "sim/paper_experiments.hpp"
 
