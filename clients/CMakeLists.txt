@@ -13,12 +13,17 @@ target_link_libraries(myofem-command PRIVATE myofem_client)
 
 # Recordings: SQLite.
 find_package(SQLite3 REQUIRED)
-add_library(myofem_recording STATIC common/sqlite_db.cpp common/recording_schema.cpp)
+# One reader and one writer own the schema, its column order and the version check.
+add_library(myofem_recording STATIC common/sqlite_db.cpp common/recording_reader.cpp)
 target_include_directories(myofem_recording PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(myofem_recording PUBLIC SQLite::SQLite3)
 
+# The writer takes the wire's types; the readers (export, replay) need no DDS.
+add_library(myofem_recording_writer STATIC common/recording_writer.cpp)
+target_link_libraries(myofem_recording_writer PUBLIC myofem_recording myofem_msgs)
+
 add_executable(myofem-record record/record_main.cpp)
-target_link_libraries(myofem-record PRIVATE myofem_client myofem_recording)
+target_link_libraries(myofem-record PRIVATE myofem_client myofem_recording_writer)
 add_executable(myofem-export export/export_main.cpp)
 # The surfaces' .vtu/.pvd writer is server/formats' (the project's one VTK writer).
 target_link_libraries(myofem-export PRIVATE myofem_recording myofem_formats myofem_common CLI11::CLI11)

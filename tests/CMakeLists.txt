@@ -128,6 +128,11 @@ gtest_discover_tests(integration_tests DISCOVERY_TIMEOUT 60
 
 # The dashboard bridge's parts, and the page in a real browser (Debian's chromium through
 # playwright-core) against a daemon fed by replay.
+# The recording library (clients/common): its writer and its reader.
+add_executable(recording_tests clients/recording_test.cpp)
+target_link_libraries(recording_tests PRIVATE myofem_recording_writer myofem_test_support)
+gtest_discover_tests(recording_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(dashboard_tests dashboard/hub_test.cpp dashboard/dds_feed_test.cpp
   dashboard/admission_test.cpp)
 target_link_libraries(dashboard_tests PRIVATE myofem_dashboard GTest::gtest GTest::gtest_main)

@@ -1,19 +1,16 @@
 #pragma once
-// The schema of a myofem recording (a SQLite file written by myofem-record, read by
-// myofem-export and myofem-replay, and by sqlite3 or Python's sqlite3 without myofem).
+// The schema of a myofem recording (a SQLite file written by RecordingWriter for myofem-record,
+// read by RecordingReader for myofem-export and myofem-replay, and by sqlite3 or Python's
+// sqlite3 without myofem).
 // Scalars are typed columns; arrays are little-endian blobs (float32 or uint32). Times are ns.
 
-#include <string>
-
 namespace myofem::clients {
-
-class Database;
 
 /// 2 added the gap table and server_status.frames_lost, rejected_out_of_range; 3 the
 /// motion_frame table, muscle_state.mtu_length_m and mtu_velocity_m_s, and server_status's
 /// motion columns; 4 the rest of ServerStatus_ (preconditioner_refreshes, late_refreshes,
-/// refresh_waits, deterministic, motion_gaps_filled). Readers take 1 to 4
-/// (require_readable_recording says so, for every reader).
+/// refresh_waits, deterministic, motion_gaps_filled). Readers take 1 to 4 (RecordingReader
+/// refuses the others, for every reader).
 inline constexpr int kRecordingSchemaVersion = 4;
 inline constexpr int kOldestReadableSchemaVersion = 1;
 
@@ -86,10 +83,5 @@ CREATE INDEX IF NOT EXISTS muscle_state_time ON muscle_state(topic_id, sim_time_
 CREATE INDEX IF NOT EXISTS surface_frame_time ON surface_frame(topic_id, sim_time_ns);
 CREATE INDEX IF NOT EXISTS server_status_time ON server_status(topic_id, wall_time_ns);
 )SQL";
-
-/// The recording's schema version, once it is one this program reads.
-/// @throws std::runtime_error "PATH: not a myofem recording (no meta.schema_version)" or
-///   "PATH: schema version V, this program reads 1 to 4".
-int require_readable_recording(Database& db, const std::string& path);
 
 }  // namespace myofem::clients

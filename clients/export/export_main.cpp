@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
+#include "clients/common/recording_reader.hpp"
+#include "clients/common/sqlite_db.hpp"
 #include "common/build_info.hpp"
 #include "formats/vtk_writer.hpp"
-#include "clients/common/recording_schema.hpp"
-#include "clients/common/sqlite_db.hpp"
 
 namespace myofem::clients {
 namespace {
@@ -81,73 +81,43 @@ size_t export_scalars(Database& db, const std::string& table, const std::string&
 }
 
 // EMG frames as samples: time_s (source clock), then one column per channel (V).
-size_t export_emg(Database& db, int topic_id, const fs::path& out) {
-  std::string labels;
-  {
-    // The labels come from the stream's info topic, <emg topic>/info.
-    Statement q(db,
-                "SELECT i.channel_labels FROM emg_stream_info i JOIN topic t ON t.id = i.topic_id "
-                "WHERE t.name = (SELECT name FROM topic WHERE id = ?) || '/info' "
-                "ORDER BY i.receive_ns DESC LIMIT 1");
-    q.bind(1, int64_t{topic_id});
-    if (q.next()) labels = q.text(0);
-  }
-  Statement q(db,
-              "SELECT t0_ns, sample_rate_hz, channel_count, samples FROM emg_frame WHERE topic_id "
-              "= ? ORDER BY t0_ns, seq");
-  q.bind(1, int64_t{topic_id});
+size_t export_emg(RecordingReader& recording, int topic_id, const fs::path& out) {
+  const std::vector<std::string> names = recording.channel_labels(topic_id);
   std::ofstream f = open_out(out);
   bool header = false;
   size_t rows = 0;
-  while (q.next()) {
-    const int64_t t0 = q.integer(0);
-    const double fs_hz = q.real(1);
-    const int nc = static_cast<int>(q.integer(2));
-    std::vector<float> x(q.bytes(3) / sizeof(float));
-    std::memcpy(x.data(), q.blob(3), x.size() * sizeof(float));
+  recording.emg_frames(topic_id, [&](const recorded::EmgFrame& frame) {
+    const int nc = static_cast<int>(frame.channel_count);
     if (!header) {
       f << "time_s";
-      std::vector<std::string> names;
-      size_t start = 0;
-      while (!labels.empty() && start <= labels.size()) {
-        const size_t comma = labels.find(',', start);
-        names.push_back(
-            labels.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-        if (comma == std::string::npos) break;
-        start = comma + 1;
-      }
       for (int c = 0; c < nc; ++c)
         f << "," << (c < static_cast<int>(names.size()) ? names[c] : "ch" + std::to_string(c));
       f << "\n";
       header = true;
     }
-    const size_t n = x.size() / static_cast<size_t>(nc);
+    const size_t n = frame.samples.size() / static_cast<size_t>(nc);
     for (size_t i = 0; i < n; ++i) {
-      f << static_cast<double>(t0) * 1e-9 + static_cast<double>(i) / fs_hz;
-      for (int c = 0; c < nc; ++c) f << "," << x[i * nc + c];
+      f << static_cast<double>(frame.t0_ns) * 1e-9 + static_cast<double>(i) / frame.sample_rate_hz;
+      for (int c = 0; c < nc; ++c) f << "," << frame.samples[i * nc + c];
       f << "\n";
       ++rows;
     }
-  }
+    return true;
+  });
   return rows;
 }
 
 // Motion frames as samples: time_s (source clock), value (m or rad, as the motion's topic).
-size_t export_motion(Database& db, int topic_id, const fs::path& out) {
-  Statement q(db,
-              "SELECT t0_ns, sample_rate_hz, samples FROM motion_frame WHERE topic_id = ? ORDER BY "
-              "t0_ns, seq");
-  q.bind(1, int64_t{topic_id});
+size_t export_motion(RecordingReader& recording, int topic_id, const fs::path& out) {
   std::ofstream f = open_out(out);
   f << "time_s,value\n";
   size_t rows = 0;
-  while (q.next()) {
-    std::vector<float> x(q.bytes(2) / sizeof(float));
-    std::memcpy(x.data(), q.blob(2), x.size() * sizeof(float));
-    for (size_t i = 0; i < x.size(); ++i, ++rows)
-      f << static_cast<double>(q.integer(0)) * 1e-9 + static_cast<double>(i) / q.real(1) << ","
-        << x[i] << "\n";
-  }
+  recording.motion_frames(topic_id, [&](const recorded::MotionFrame& m) {
+    for (size_t i = 0; i < m.values.size(); ++i, ++rows)
+      f << static_cast<double>(m.t0_ns) * 1e-9 + static_cast<double>(i) / m.sample_rate_hz << ","
+        << m.values[i] << "\n";
+    return true;
+  });
   return rows;
 }
 
@@ -155,7 +125,7 @@ size_t export_motion(Database& db, int topic_id, const fs::path& out) {
 // its <muscle>_surface/surface_NNNNN.vtu, each the muscle's deformed surface (positions as
 // published, float32 m) with the triangles and regions of its topology of the same
 // mesh_version, and the contractile strain per vertex. Returns the frames written.
-size_t export_surfaces(Database& db, int topic_id, const std::string& muscle,
+size_t export_surfaces(RecordingReader& recording, int topic_id, const std::string& muscle,
                        const fs::path& out_dir) {
   // The topology of each mesh version, as last received.
   struct Topology {
@@ -163,67 +133,50 @@ size_t export_surfaces(Database& db, int topic_id, const std::string& muscle,
     size_t vertices = 0;
   };
   std::map<int64_t, Topology> topologies;
-  {
-    Statement q(db,
-                "SELECT s.mesh_version, s.rest_positions, s.triangles, s.triangle_region FROM "
-                "surface_topology s JOIN topic t ON t.id = s.topic_id WHERE t.name = ? ORDER BY "
-                "s.receive_ns");
-    q.bind(1, "rt/myofem/" + muscle + "/mesh_topology");
-    while (q.next()) {
-      Topology& t = topologies[q.integer(0)];
-      t = Topology{};
-      t.vertices = q.bytes(1) / (3 * sizeof(float));
-      std::vector<uint32_t> tri(q.bytes(2) / sizeof(uint32_t));
-      std::memcpy(tri.data(), q.blob(2), tri.size() * sizeof(uint32_t));
-      const auto* region = static_cast<const uint8_t*>(q.blob(3));
-      for (size_t k = 0; k + 2 < tri.size(); k += 3) {
-        for (int i = 0; i < 3; ++i)
-          if (tri[k + i] >= t.vertices)
-            throw std::runtime_error("rt/myofem/" + muscle + "/mesh_topology: triangle " +
-                                     std::to_string(k / 3) + " names vertex " +
-                                     std::to_string(tri[k + i]) + " of " +
-                                     std::to_string(t.vertices));
-        t.surface.triangles.push_back(
-            {static_cast<int>(tri[k]), static_cast<int>(tri[k + 1]), static_cast<int>(tri[k + 2])});
-        t.surface.region_of_triangle.push_back(
-            static_cast<Region>(k / 3 < q.bytes(3) ? region[k / 3] : 0));
-      }
-      t.surface.node_of_vertex.resize(t.vertices);
-      for (size_t v = 0; v < t.vertices; ++v) t.surface.node_of_vertex[v] = static_cast<int>(v);
+  const std::string topology_topic = "rt/myofem/" + muscle + "/mesh_topology";
+  for (const recorded::SurfaceTopology& r : recording.surface_topologies(topology_topic)) {
+    Topology& t = topologies[r.mesh_version];
+    t = Topology{};
+    t.vertices = r.rest_positions.size() / 3;
+    const std::vector<uint32_t>& tri = r.triangles;
+    for (size_t k = 0; k + 2 < tri.size(); k += 3) {
+      for (int i = 0; i < 3; ++i)
+        if (tri[k + i] >= t.vertices)
+          throw std::runtime_error(topology_topic + ": triangle " + std::to_string(k / 3) +
+                                   " names vertex " + std::to_string(tri[k + i]) + " of " +
+                                   std::to_string(t.vertices));
+      t.surface.triangles.push_back(
+          {static_cast<int>(tri[k]), static_cast<int>(tri[k + 1]), static_cast<int>(tri[k + 2])});
+      t.surface.region_of_triangle.push_back(
+          static_cast<Region>(k / 3 < r.triangle_region.size() ? r.triangle_region[k / 3] : 0));
     }
+    t.surface.node_of_vertex.resize(t.vertices);
+    for (size_t v = 0; v < t.vertices; ++v) t.surface.node_of_vertex[v] = static_cast<int>(v);
   }
-  Statement q(db,
-              "SELECT mesh_version, sim_time_ns, positions, strain FROM surface_frame WHERE "
-              "topic_id = ? ORDER BY sim_time_ns, seq");
-  q.bind(1, int64_t{topic_id});
   const std::string folder = muscle + "_surface";
   fs::create_directories(out_dir / folder);
   io::PvdSeries series((out_dir / (folder + ".pvd")).string());
   size_t frames = 0, without_topology = 0;
   Eigen::Matrix3Xd x;
-  std::vector<float> positions, strain_f;
   std::vector<double> strain;
-  while (q.next()) {
-    const auto t = topologies.find(q.integer(0));
-    if (t == topologies.end() || q.bytes(2) != t->second.vertices * 3 * sizeof(float)) {
+  recording.surface_frames(topic_id, [&](const recorded::SurfaceFrame& frame) {
+    const auto t = topologies.find(frame.mesh_version);
+    if (t == topologies.end() || frame.positions.size() != t->second.vertices * 3) {
       ++without_topology;  // recorded before its topology, or of another mesh version
-      continue;
+      return true;
     }
     const size_t nv = t->second.vertices;
-    positions.resize(3 * nv);
-    std::memcpy(positions.data(), q.blob(2), positions.size() * sizeof(float));
     x.resize(3, static_cast<Eigen::Index>(nv));
     for (size_t v = 0; v < nv; ++v)
-      for (int i = 0; i < 3; ++i) x(i, static_cast<Eigen::Index>(v)) = positions[3 * v + i];
-    strain_f.assign(q.bytes(3) / sizeof(float), 0.0f);
-    std::memcpy(strain_f.data(), q.blob(3), strain_f.size() * sizeof(float));
-    strain.assign(strain_f.begin(), strain_f.end());
+      for (int i = 0; i < 3; ++i) x(i, static_cast<Eigen::Index>(v)) = frame.positions[3 * v + i];
+    strain.assign(frame.strain.begin(), frame.strain.end());
     char name[40];
     std::snprintf(name, sizeof name, "surface_%05zu.vtu", frames++);
     io::write_vtu_surface((out_dir / folder / name).string(), t->second.surface, x, "strain",
                           strain);
-    series.add(static_cast<double>(q.integer(1)) * 1e-9, folder + "/" + name);
-  }
+    series.add(static_cast<double>(frame.sim_time_ns) * 1e-9, folder + "/" + name);
+    return true;
+  });
   if (without_topology > 0)
     std::fprintf(stderr,
                  "myofem-export: %zu surface frames of %s had no recorded topology of their mesh "
@@ -233,56 +186,39 @@ size_t export_surfaces(Database& db, int topic_id, const std::string& muscle,
 }
 
 // OpenSim storage (version 1): time, <muscle>_activation, <muscle>_force.
-size_t export_sto(Database& db, int topic_id, const std::string& muscle, const fs::path& out) {
-  Statement n(db, "SELECT COUNT(*) FROM muscle_state WHERE topic_id = ?");
-  n.bind(1, int64_t{topic_id});
-  n.next();
-  const int64_t rows = n.integer(0);
+size_t export_sto(RecordingReader& recording, int topic_id, const std::string& muscle,
+                  const fs::path& out) {
+  const std::vector<recorded::StateSample> states = recording.states(topic_id);
   std::ofstream f = open_out(out);
-  f << muscle << " activation and tendon force (myofem)\nversion=1\nnRows=" << rows
+  f << muscle << " activation and tendon force (myofem)\nversion=1\nnRows=" << states.size()
     << "\nnColumns=3\ninDegrees=no\nendheader\ntime\t" << muscle << "_activation\t" << muscle
     << "_force\n";
-  Statement q(db,
-              "SELECT sim_time_ns, activation, force_n FROM muscle_state WHERE topic_id = ? ORDER "
-              "BY sim_time_ns, seq");
-  q.bind(1, int64_t{topic_id});
-  size_t written = 0;
-  while (q.next()) {
-    f << static_cast<double>(q.integer(0)) * 1e-9 << "\t" << q.real(1) << "\t" << q.real(2) << "\n";
-    ++written;
-  }
-  return written;
+  for (const recorded::StateSample& s : states)
+    f << static_cast<double>(s.sim_time_ns) * 1e-9 << "\t" << s.activation << "\t" << s.force_n
+      << "\n";
+  return states.size();
 }
 
 int run(const std::string& recording, const std::string& out_dir, bool sto_only) {
-  if (!fs::exists(recording)) throw std::runtime_error(recording + ": no such file");
-  Database db(recording, false);
-  require_readable_recording(db, recording);
+  RecordingReader file(recording);
+  Database& db = file.database();
   fs::create_directories(out_dir);
-  Statement topics(db, "SELECT id, name, type FROM topic ORDER BY name");
-  struct T {
-    int id;
-    std::string name, type;
-  };
-  std::vector<T> list;
-  while (topics.next())
-    list.push_back({static_cast<int>(topics.integer(0)), topics.text(1), topics.text(2)});
-  for (const T& t : list) {
+  for (const recorded::Topic& t : file.topics()) {
     const fs::path csv = fs::path(out_dir) / (file_stem(t.name) + ".csv");
     size_t rows = 0;
     if (t.type == "MuscleState_") {
       const std::string muscle = t.name.substr(10, t.name.size() - 10 - 6);  // rt/myofem/<m>/state
       const fs::path sto = fs::path(out_dir) / (muscle + ".sto");
       std::printf("%-40s -> %s (%zu rows)\n", t.name.c_str(), sto.string().c_str(),
-                  export_sto(db, t.id, muscle, sto));
+                  export_sto(file, t.id, muscle, sto));
       if (sto_only) continue;
       rows = export_scalars(db, "muscle_state", "sim_time_ns, seq", t.id, csv);
     } else if (sto_only) {
       continue;
     } else if (t.type == "EmgFrame_") {
-      rows = export_emg(db, t.id, csv);
+      rows = export_emg(file, t.id, csv);
     } else if (t.type == "MotionFrame_") {
-      rows = export_motion(db, t.id, csv);
+      rows = export_motion(file, t.id, csv);
     } else if (t.type == "ServerStatus_") {
       rows = export_scalars(db, "server_status", "wall_time_ns, seq", t.id, csv);
     } else if (t.type == "SurfaceFrame_") {
@@ -290,7 +226,7 @@ int run(const std::string& recording, const std::string& out_dir, bool sto_only)
       const std::string muscle = t.name.substr(10, t.name.size() - 10 - 5);  // rt/myofem/<m>/mesh
       const fs::path pvd = fs::path(out_dir) / (muscle + "_surface.pvd");
       std::printf("%-40s -> %s (%zu frames)\n", t.name.c_str(), pvd.string().c_str(),
-                  export_surfaces(db, t.id, muscle, out_dir));
+                  export_surfaces(file, t.id, muscle, out_dir));
     } else if (t.type == "EmgStreamInfo_") {
       rows = export_scalars(db, "emg_stream_info", "receive_ns", t.id, csv);
     } else if (t.type == "MuscleInfo_") {

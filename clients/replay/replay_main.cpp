@@ -18,13 +18,12 @@
 #include <cstring>
 #include <filesystem>
 
-#include "common/build_info.hpp"
 #include "clients/common/client_options.hpp"
+#include "clients/common/recording_reader.hpp"
+#include "common/build_info.hpp"
 #include "formats/emg_recording.hpp"
 #include "formats/motion_recording.hpp"
 #include "msgs/topics.hpp"
-#include "clients/common/recording_schema.hpp"
-#include "clients/common/sqlite_db.hpp"
 
 namespace myofem::clients {
 namespace {
@@ -94,72 +93,43 @@ double percentile(std::vector<double> v, double p) {
   return v[std::min(v.size() - 1, static_cast<size_t>(p * static_cast<double>(v.size())))];
 }
 
-struct RecordedFrame {
-  uint64_t seq;
-  int64_t t0_ns;
-  double fs;
-  uint32_t channels;
-  std::vector<float> samples;
-};
-
 // The EMG frames of one stream of a myofem recording, in time order.
-std::vector<RecordedFrame> read_recorded_frames(const std::string& path, std::string* stream) {
-  Database db(path, false);
-  require_readable_recording(db, path);
-  std::vector<std::string> topics;
-  {
-    Statement q(db, "SELECT name FROM topic WHERE type = 'EmgFrame_' ORDER BY name");
-    while (q.next()) topics.push_back(q.text(0));
-  }
-  std::string want = stream->empty() ? "" : msgs::emg_topic(*stream);
+std::vector<recorded::EmgFrame> read_recorded_frames(RecordingReader& recording,
+                                                     std::string* stream) {
+  const std::vector<recorded::Topic> topics = recording.topics_of_type("EmgFrame_");
+  const std::string want = stream->empty() ? "" : msgs::emg_topic(*stream);
+  const recorded::Topic* topic = nullptr;
+  for (const recorded::Topic& t : topics)
+    if (t.name == want) topic = &t;
   if (want.empty()) {
     if (topics.size() != 1) {
       std::string list;
-      for (const auto& t : topics) list += " " + t;
-      throw std::invalid_argument(path + ": holds " + std::to_string(topics.size()) +
+      for (const auto& t : topics) list += " " + t.name;
+      throw std::invalid_argument(recording.path() + ": holds " + std::to_string(topics.size()) +
                                   " EMG streams (" + list + " ): choose one with --from");
     }
-    want = topics.front();
-    *stream = want.substr(std::string("rt/myofem/emg/").size());
+    topic = &topics.front();
+    *stream = topic->name.substr(std::string("rt/myofem/emg/").size());
   }
-  Statement q(
-      db,
-      "SELECT f.seq, f.t0_ns, f.sample_rate_hz, f.channel_count, f.samples FROM emg_frame f "
-      "JOIN topic t ON t.id = f.topic_id WHERE t.name = ? ORDER BY f.t0_ns, f.seq");
-  q.bind(1, want);
-  std::vector<RecordedFrame> frames;
-  while (q.next()) {
-    RecordedFrame f{static_cast<uint64_t>(q.integer(0)), q.integer(1), q.real(2),
-                    static_cast<uint32_t>(q.integer(3)), std::vector<float>(q.bytes(4) / 4)};
-    std::memcpy(f.samples.data(), q.blob(4), f.samples.size() * 4);
-    frames.push_back(std::move(f));
-  }
-  if (frames.empty()) throw std::invalid_argument(path + ": no frames of " + want);
+  std::vector<recorded::EmgFrame> frames;
+  if (topic != nullptr)
+    recording.emg_frames(topic->id, [&](const recorded::EmgFrame& f) {
+      frames.push_back(f);
+      return true;
+    });
+  if (frames.empty())
+    throw std::invalid_argument(recording.path() + ": no frames of " +
+                                (topic != nullptr ? topic->name : want));
   return frames;
 }
 
-// The motion frames of a myofem recording (schema 3), every muscle's, in time order.
-struct RecordedMotion {
-  std::string topic;
-  uint64_t seq;
-  int64_t t0_ns;
-  double fs;
-  std::vector<float> values;
-};
-std::vector<RecordedMotion> read_recorded_motion(const std::string& path) {
-  Database db(path, false);
-  std::vector<RecordedMotion> frames;
-  Statement has(db, "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'motion_frame'");
-  if (!has.next()) return frames;  // a recording before schema 3
-  Statement q(db,
-              "SELECT t.name, f.seq, f.t0_ns, f.sample_rate_hz, f.samples FROM motion_frame f "
-              "JOIN topic t ON t.id = f.topic_id ORDER BY f.t0_ns, f.seq");
-  while (q.next()) {
-    RecordedMotion m{q.text(0), static_cast<uint64_t>(q.integer(1)), q.integer(2), q.real(3),
-                     std::vector<float>(q.bytes(4) / 4)};
-    std::memcpy(m.values.data(), q.blob(4), m.values.size() * 4);
-    frames.push_back(std::move(m));
-  }
+// The motion frames of a myofem recording (schema 3 on), every muscle's, in time order.
+std::vector<recorded::MotionFrame> read_recorded_motion(RecordingReader& recording) {
+  std::vector<recorded::MotionFrame> frames;
+  recording.motion_frames(0, [&](const recorded::MotionFrame& m) {
+    frames.push_back(m);
+    return true;
+  });
   return frames;
 }
 
@@ -210,13 +180,14 @@ int run_recording(const ReplayOptions& o) {
         "--channels selects columns of a CSV or EDF file; a recording's "
         "frames are replayed whole");
   std::string from = o.from;
-  const std::vector<RecordedFrame> frames = read_recorded_frames(o.emg, &from);
-  const std::vector<RecordedMotion> motion = read_recorded_motion(o.emg);
+  RecordingReader recording(o.emg);
+  const std::vector<recorded::EmgFrame> frames = read_recorded_frames(recording, &from);
+  const std::vector<recorded::MotionFrame> motion = read_recorded_motion(recording);
   msgs::Participant participant(resolve_domain(o.domain));
   msgs::Writer<msgs::EmgFrame> writer(participant, msgs::emg_topic(o.stream),
                                       msgs::QosProfile::kEmg);
   std::map<std::string, msgs::Writer<msgs::MotionFrame>> motion_writers;
-  for (const RecordedMotion& m : motion)
+  for (const recorded::MotionFrame& m : motion)
     if (!motion_writers.count(m.topic))
       motion_writers.emplace(
           m.topic, msgs::Writer<msgs::MotionFrame>(participant, m.topic, msgs::QosProfile::kEmg));
@@ -233,19 +204,20 @@ int run_recording(const ReplayOptions& o) {
   Pacer pacer(o.speed);
   pacer.start();
   long sent = 0, failed = 0;
-  for (const RecordedFrame& r : frames) {
-    const double frame_s = static_cast<double>(r.samples.size() / r.channels) / r.fs;
+  for (const recorded::EmgFrame& r : frames) {
+    const double frame_s =
+        static_cast<double>(r.samples.size() / r.channel_count) / r.sample_rate_hz;
     const int64_t end_ns = r.t0_ns + std::llround(frame_s * 1e9);
     // The motion samples up to this frame's end, each when its last sample was taken.
     for (; next_motion < motion.size() && motion[next_motion].t0_ns <= end_ns; ++next_motion) {
-      const RecordedMotion& m = motion[next_motion];
+      const recorded::MotionFrame& m = motion[next_motion];
       if (m.t0_ns > t_first)
         pacer.wait(static_cast<double>(m.t0_ns - t_first) * 1e-9 +
-                   static_cast<double>(m.values.size() - 1) / m.fs);
+                   static_cast<double>(m.values.size() - 1) / m.sample_rate_hz);
       msgs::MotionFrame f{};
       f.seq = m.seq;
       f.t0_ns = m.t0_ns;
-      f.sample_rate_hz = m.fs;
+      f.sample_rate_hz = m.sample_rate_hz;
       msgs::borrow(f.values, const_cast<float*>(m.values.data()), m.values.size());
       if (!motion_writers.at(m.topic).write(f)) ++failed;
       ++motion_sent;
@@ -254,8 +226,8 @@ int run_recording(const ReplayOptions& o) {
     msgs::EmgFrame f{};
     f.seq = r.seq;
     f.t0_ns = r.t0_ns;
-    f.sample_rate_hz = r.fs;
-    f.channel_count = r.channels;
+    f.sample_rate_hz = r.sample_rate_hz;
+    f.channel_count = r.channel_count;
     msgs::borrow(f.samples, const_cast<float*>(r.samples.data()), r.samples.size());
     if (!writer.write(f)) ++failed;
     ++sent;
