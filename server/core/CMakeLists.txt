@@ -79,3 +79,8 @@ add_library(myofem_sim
   sim/force_velocity_ramps.cpp)
 target_link_libraries(myofem_sim PUBLIC myofem_fem myofem_fiber myofem_activation myofem_emg)
 target_link_libraries(myofem_core INTERFACE myofem_sim)
+
+# A limb: hinges between bodies, and the muscles' loads on them (torques, moment arms).
+add_library(myofem_limb limb/hinge.cpp limb/joint_load.cpp)
+target_link_libraries(myofem_limb PUBLIC myofem_mesh)
+target_link_libraries(myofem_core INTERFACE myofem_limb)

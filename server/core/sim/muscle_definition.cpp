@@ -13,6 +13,13 @@ std::vector<Material> MuscleDefinition::tet_materials() const {
   return out;
 }
 
+int MuscleDefinition::fixed_column(size_t k) const {
+  int column = 0;
+  for (size_t a = 0; a < k && a < attachments.size(); ++a)
+    column += static_cast<int>(attachments[a].nodes.size());
+  return column;
+}
+
 std::vector<int> MuscleDefinition::fixed_nodes() const {
   std::vector<int> out;
   for (const Attachment& a : attachments) out.insert(out.end(), a.nodes.begin(), a.nodes.end());

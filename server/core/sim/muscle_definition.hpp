@@ -60,6 +60,8 @@ struct MuscleDefinition {
   std::vector<Material> tet_materials() const;
   /// Every attachment's nodes, attachment by attachment (the FEM's fixed nodes).
   std::vector<int> fixed_nodes() const;
+  /// Where attachment `k`'s nodes start in fixed_nodes() (and in MuscleSimulator::reactions()).
+  int fixed_column(size_t k) const;
   /// Whether an attachment is driven (not kFixed).
   bool moves() const;
 };

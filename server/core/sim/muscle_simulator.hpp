@@ -136,6 +136,11 @@ class MuscleSimulator {
   void restore(const SimulatorState& state);
 
   const MuscleOutputs& outputs() const { return out_; }
+  /// The supports' forces on the muscle at its fixed nodes after the last step (N): column i at
+  /// node MuscleDefinition::fixed_nodes()[i], so attachment k's nodes are the columns from the
+  /// sizes of attachments 0..k-1 on (MuscleDefinition::fixed_column). What a limb sums into
+  /// its attachments' loads (limb/joint_load.hpp).
+  const Eigen::Matrix3Xd& reactions() const { return stepper_->reactions(); }
   const FemState& state() const { return state_; }
   FemState& mutable_state() { return state_; }
   const MuscleDefinition& muscle() const { return muscle_; }
