@@ -81,6 +81,7 @@ target_link_libraries(myofem_sim PUBLIC myofem_fem myofem_fiber myofem_activatio
 target_link_libraries(myofem_core INTERFACE myofem_sim)
 
 # A limb: hinges between bodies, and the muscles' loads on them (torques, moment arms).
-add_library(myofem_limb limb/hinge.cpp limb/joint_load.cpp)
-target_link_libraries(myofem_limb PUBLIC myofem_mesh)
+add_library(myofem_limb limb/hinge.cpp limb/joint_load.cpp limb/limb_definition.cpp
+  limb/limb_driver.cpp)
+target_link_libraries(myofem_limb PUBLIC myofem_sim)
 target_link_libraries(myofem_core INTERFACE myofem_limb)

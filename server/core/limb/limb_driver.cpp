@@ -1,0 +1,73 @@
+#include "limb/limb_driver.hpp"
+
+#include <stdexcept>
+
+namespace myofem {
+
+LimbDriver::LimbDriver(const LimbDefinition& limb, const EmgFilterParams& emg,
+                       double sample_rate_hz, int channels)
+    : limb_(limb), channels_(channels) {
+  validate_limb(limb_, channels);
+  for (size_t k = 0; k < limb_.muscles.size(); ++k) {
+    muscles_.push_back(std::make_unique<MuscleDriver>(
+        muscle_in_limb(limb_, k), limb_.muscles[k].config, emg, sample_rate_hz));
+    std::vector<size_t> child;
+    for (size_t a = 0; a < limb_.muscles[k].body_of_attachment.size(); ++a)
+      if (limb_.muscles[k].body_of_attachment[a] == limb_.hinge.child) child.push_back(a);
+    on_child_.push_back(std::move(child));
+  }
+  loads_.resize(muscles_.size());
+  torques_.resize(muscles_.size());
+}
+
+void LimbDriver::begin_timeline(int64_t anchor_ns) {
+  for (auto& m : muscles_) m->begin_timeline(anchor_ns);
+}
+
+void LimbDriver::feed(std::span<const float> sample) {
+  for (size_t k = 0; k < muscles_.size(); ++k)
+    muscles_[k]->feed(sample[static_cast<size_t>(limb_.muscles[k].emg_channel)]);
+}
+
+void LimbDriver::begin_angle(int64_t anchor_ns, double rate_hz) {
+  for (auto& m : muscles_) m->motion().begin(anchor_ns, rate_hz);
+}
+
+void LimbDriver::push_angle(double angle) {
+  for (auto& m : muscles_) m->motion().push(angle);
+}
+
+const JointOutputs& LimbDriver::step() {
+  const double angle_before = muscles_.front()->simulator().motion();
+  out_.ok = true;
+  out_.net_torque = 0;
+  for (size_t k = 0; k < muscles_.size(); ++k) {
+    MuscleDriver& driver = *muscles_[k];
+    const MuscleOutputs& o = driver.step();
+    out_.ok = out_.ok && o.report.ok;
+    out_.time = o.time;
+    const MuscleSimulator& sim = driver.simulator();
+    const MuscleDefinition& d = sim.muscle();
+    AttachmentLoad& load = loads_[k];
+    load = AttachmentLoad{};
+    for (size_t a : on_child_[k]) {
+      const std::vector<int>& nodes = d.attachments[a].nodes;
+      const AttachmentLoad part = attachment_load(
+          sim.state().x,
+          sim.reactions().middleCols(d.fixed_column(a), static_cast<Eigen::Index>(nodes.size())),
+          nodes, limb_.hinge);
+      load.force += part.force;
+      load.torque += part.torque;
+    }
+    const double magnitude = load.force.norm();
+    load.moment_arm = magnitude > 0 ? load.torque / magnitude : 0.0;
+    torques_[k] = load.torque;
+    out_.net_torque += load.torque;
+  }
+  out_.angle = muscles_.front()->simulator().motion();
+  out_.angular_velocity = (out_.angle - angle_before) / limb_.muscles.front().config.step;
+  out_.co_contraction = co_contraction_index(torques_);
+  return out_;
+}
+
+}  // namespace myofem

@@ -1,0 +1,69 @@
+#pragma once
+// Steps a limb: one MuscleDriver per muscle, each fed its channel of the limb's EMG stream and
+// every one the same joint angle, all stepped together, and after each step the muscles' loads
+// on the hinge's child and the joint's torque. A live host and an offline run drive a limb
+// through this, as they drive a muscle through MuscleDriver, so the two agree by construction.
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "limb/joint_load.hpp"
+#include "limb/limb_definition.hpp"
+#include "sim/muscle_driver.hpp"
+
+namespace myofem {
+
+/// What one step of a limb produced (SI units).
+struct JointOutputs {
+  double time = 0;              ///< s, the step's end
+  double angle = 0;             ///< rad: the joint angle from the rest pose at the step's end
+  double angular_velocity = 0;  ///< rad/s, over the step
+  double net_torque = 0;        ///< N m: the muscles' torques on the child about the axis
+  double co_contraction = 0;    ///< co_contraction_index of the muscles' torques
+  bool ok = true;               ///< every muscle's step converged
+};
+
+class LimbDriver {
+ public:
+  /// The limb at rest, for an EMG stream of `channels` channels at `sample_rate_hz` (Hz).
+  /// @throws std::invalid_argument as validate_limb, MuscleDriver do.
+  LimbDriver(const LimbDefinition& limb, const EmgFilterParams& emg, double sample_rate_hz,
+             int channels);
+
+  /// A new EMG timeline for every muscle (MuscleDriver::begin_timeline).
+  void begin_timeline(int64_t anchor_ns);
+  /// One sample of the stream (V, `channels` values): each muscle takes its channel. Does not
+  /// allocate.
+  void feed(std::span<const float> sample);
+  /// The due step has all its samples (every muscle's schedule is the same).
+  bool step_due() const { return muscles_.front()->step_due(); }
+  int64_t due_end_ns() const { return muscles_.front()->due_end_ns(); }
+  /// Every muscle's due step, then the joint's outputs. Does not allocate.
+  const JointOutputs& step();
+
+  /// The joint angle's samples (rad from the rest pose), on the EMG's clock, pushed to every
+  /// muscle (MotionTrack's rules). Without any the joint holds its rest pose: isometric.
+  void begin_angle(int64_t anchor_ns, double rate_hz);
+  void push_angle(double angle);
+
+  size_t muscle_count() const { return muscles_.size(); }
+  MuscleDriver& muscle(size_t k) { return *muscles_[k]; }
+  const MuscleDriver& muscle(size_t k) const { return *muscles_[k]; }
+  /// Muscle k's load on the hinge's child after the last step: its attachments there, summed.
+  const AttachmentLoad& load(size_t k) const { return loads_[k]; }
+  const JointOutputs& outputs() const { return out_; }
+  const LimbDefinition& limb() const { return limb_; }
+
+ private:
+  LimbDefinition limb_;
+  std::vector<std::unique_ptr<MuscleDriver>> muscles_;
+  std::vector<std::vector<size_t>> on_child_;  // per muscle, its attachments on the child
+  std::vector<AttachmentLoad> loads_;
+  std::vector<double> torques_;
+  int channels_;
+  JointOutputs out_;
+};
+
+}  // namespace myofem

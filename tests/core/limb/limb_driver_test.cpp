@@ -1,0 +1,169 @@
+// LimbDriver: two muscles on one hinge, an agonist and its antagonist, each on its EMG channel;
+// the joint's torque is its muscles', and a driven joint held at its rest angle is the
+// isometric one, bit for bit. The limb's refusals name what is wrong.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <stdexcept>
+#include <vector>
+
+#include "limb/limb_driver.hpp"
+#include "sim/paper_muscle.hpp"
+#include "validation/paper_config.hpp"
+
+namespace myofem {
+namespace {
+
+constexpr double kRateHz = 1000;  // the EMG stream's (Hz)
+
+Eigen::Vector3d centroid(const Eigen::Matrix3Xd& x, const std::vector<int>& nodes) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (int n : nodes) c += x.col(n);
+  return c / static_cast<double>(nodes.size());
+}
+
+// The paper muscle with its insertion pinned (the diameter of its disc parallel to x, as in
+// JointLoad's moment-arm test), moved by `offset` (m).
+LimbMuscle paper_muscle_at(const std::string& name, const Eigen::Vector3d& offset, int channel) {
+  LimbMuscle m;
+  m.muscle = make_paper_definition();
+  m.muscle.name = name;
+  std::vector<int> pin;
+  for (int n : m.muscle.insertion().nodes)
+    if (std::abs(m.muscle.mesh.rest(1, n)) < 1e-9) pin.push_back(n);
+  m.muscle.attachments[1].nodes = pin;
+  m.muscle.mesh.rest.colwise() += offset;
+  for (auto& line : m.muscle.fibers.lines)
+    for (Eigen::Vector3d& p : line) p += offset;
+  m.config = test::paper_config_without_gravity(0.001);
+  m.body_of_attachment = {"upper", "lower"};
+  m.emg_channel = channel;
+  return m;
+}
+
+// An elbow of two paper muscles 60 mm apart, the hinge midway: the first flexes (its torque
+// about +x is positive, by the sign of its moment arm), the second extends.
+LimbDefinition two_muscle_limb() {
+  LimbDefinition limb;
+  limb.name = "elbow";
+  limb.bodies = {"upper", "lower"};
+  limb.muscles.push_back(paper_muscle_at("flexor", Eigen::Vector3d::Zero(), 0));
+  limb.muscles.push_back(paper_muscle_at("extensor", Eigen::Vector3d(0, 0.06, 0), 1));
+  const MuscleDefinition& m = limb.muscles.front().muscle;
+  limb.hinge.name = "elbow";
+  limb.hinge.parent = "upper";
+  limb.hinge.child = "lower";
+  limb.hinge.axis = Eigen::Vector3d::UnitX();
+  limb.hinge.centre = centroid(m.mesh.rest, m.insertion().nodes) + Eigen::Vector3d(0, 0.03, -0.02);
+  return limb;
+}
+
+// Runs `seconds` of a two-channel stream, each muscle fully active or relaxed; with `angle`,
+// the joint angle (rad) of each EMG sample pushed with it, as a punctual stream brings them
+// (MotionTrack takes no sample ahead of the step that needs it). Returns the last outputs.
+JointOutputs run(LimbDriver& limb, double seconds, bool flexor_on, bool extensor_on,
+                 const std::function<double(long)>& angle = nullptr) {
+  limb.muscle(0).set_activation_override(flexor_on ? 1.0 : 0.0);
+  limb.muscle(1).set_activation_override(extensor_on ? 1.0 : 0.0);
+  limb.begin_timeline(0);
+  if (angle) limb.begin_angle(0, kRateHz);
+  JointOutputs out;
+  const float sample[2] = {0.0f, 0.0f};
+  for (long n = 0; n < std::lround(seconds * kRateHz); ++n) {
+    if (angle) limb.push_angle(angle(n));
+    limb.feed(sample);
+    while (limb.step_due()) {
+      out = limb.step();
+      EXPECT_TRUE(out.ok);
+    }
+  }
+  return out;
+}
+
+TEST(LimbDriver, TheNetTorqueIsItsMusclesAndOpposedMusclesCoContract) {
+  LimbDriver limb(two_muscle_limb(), EmgFilterParams{}, kRateHz, 2);
+  const JointOutputs flexing = run(limb, 0.2, true, false);
+  const double flexor = limb.load(0).torque, extensor = limb.load(1).torque;
+  EXPECT_GT(flexor, 20.0);             // N m: ~900 N at 30 mm
+  EXPECT_LT(std::abs(extensor), 0.5);  // relaxed
+  EXPECT_EQ(flexing.net_torque, flexor + extensor);
+  EXPECT_NEAR(flexing.co_contraction, 2 * std::abs(extensor) / (flexor + std::abs(extensor)),
+              1e-15);
+
+  LimbDriver both(two_muscle_limb(), EmgFilterParams{}, kRateHz, 2);
+  const JointOutputs cocontracting = run(both, 0.2, true, true);
+  std::printf("flexor alone %.3f N m (co-contraction %.3f); both %.3f + %.3f = %.4f N m, %.4f\n",
+              flexor, flexing.co_contraction, both.load(0).torque, both.load(1).torque,
+              cocontracting.net_torque, cocontracting.co_contraction);
+  EXPECT_LT(both.load(1).torque, -20.0);
+  EXPECT_EQ(cocontracting.net_torque, both.load(0).torque + both.load(1).torque);
+  // The same muscle 30 mm either side of the axis: their torques cancel but for the mesh's own
+  // slight sideways pull, the same in both (0.2 N of 900 N, 20 mm below the insertions: the
+  // net -0.007 N m measured).
+  EXPECT_LT(std::abs(cocontracting.net_torque), 0.01 * both.load(0).torque);
+  EXPECT_GT(cocontracting.co_contraction, 0.99);
+}
+
+TEST(LimbDriver, ADrivenJointHeldAtItsRestAngleIsTheIsometricRunBitForBit) {
+  LimbDriver isometric(two_muscle_limb(), EmgFilterParams{}, kRateHz, 2);
+  const JointOutputs held = run(isometric, 0.1, true, true);
+  LimbDriver driven(two_muscle_limb(), EmgFilterParams{}, kRateHz, 2);
+  // 0.25 rad throughout: the angle is relative to the first sample, so the joint holds.
+  const JointOutputs angled = run(driven, 0.1, true, true, [](long) { return 0.25; });
+  EXPECT_EQ(angled.net_torque, held.net_torque);
+  EXPECT_EQ(angled.angle, 0.0);
+  for (size_t k = 0; k < 2; ++k)
+    EXPECT_EQ(driven.muscle(k).simulator().state().x, isometric.muscle(k).simulator().state().x);
+}
+
+TEST(LimbDriver, ADrivenJointTurnsEveryMusclesInsertionTogether) {
+  LimbDriver limb(two_muscle_limb(), EmgFilterParams{}, kRateHz, 2);
+  // 0.3 rad over 0.2 s, 1.5 rad/s.
+  const JointOutputs out = run(limb, 0.2, false, false, [](long n) { return 0.3 * n / 200.0; });
+  // The step ending at t takes the sample at t - dt (MotionTrack): that of sample 199.
+  EXPECT_NEAR(out.angle, 0.3 * 199 / 200.0, 1e-12);
+  EXPECT_NEAR(out.angular_velocity, 1.5, 1e-9);  // rad/s
+  const LimbDefinition& d = limb.limb();
+  for (size_t k = 0; k < 2; ++k) {
+    const MuscleDefinition& m = limb.muscle(k).simulator().muscle();
+    const Eigen::Vector3d rest = centroid(m.mesh.rest, m.insertion().nodes);
+    const Eigen::Vector3d now = centroid(limb.muscle(k).simulator().state().x, m.insertion().nodes);
+    EXPECT_NEAR((now - hinge_point(d.hinge, out.angle, rest)).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((centroid(limb.muscle(k).simulator().state().x, m.origin().nodes) -
+                 centroid(m.mesh.rest, m.origin().nodes))
+                    .norm(),
+                0.0, 1e-15);  // the origins hold
+  }
+}
+
+TEST(LimbDriver, RefusesALimbThatDoesNotHoldTogetherNamingWhat) {
+  const auto refused = [](LimbDefinition limb, int channels, const char* what) {
+    try {
+      validate_limb(limb, channels);
+      ADD_FAILURE() << "accepted: " << what;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  const LimbDefinition good = two_muscle_limb();
+  EXPECT_NO_THROW(validate_limb(good, 2));
+  LimbDefinition unknown_body = good;
+  unknown_body.muscles[1].body_of_attachment[0] = "scapula";
+  refused(unknown_body, 2, "attachment 'origin': body 'scapula' is not one of the limb's bodies");
+  LimbDefinition two_clocks = good;
+  two_clocks.muscles[1].config.step = 0.002;
+  refused(two_clocks, 2, "a limb's muscles step on one clock");
+  LimbDefinition zero_axis = good;
+  zero_axis.hinge.axis.setZero();
+  refused(zero_axis, 2, "'axis' must be a unit vector");
+  LimbDefinition no_crossing = good;
+  no_crossing.muscles[0].body_of_attachment = {"lower", "lower"};
+  refused(no_crossing, 2, "it must cross the joint");
+  refused(good, 1, "EMG channel 1: the stream has channels 0 to 0");
+}
+
+}  // namespace
+}  // namespace myofem
