@@ -82,6 +82,6 @@ target_link_libraries(myofem_core INTERFACE myofem_sim)
 
 # A limb: hinges between bodies, and the muscles' loads on them (torques, moment arms).
 add_library(myofem_limb limb/hinge.cpp limb/joint_load.cpp limb/limb_definition.cpp
-  limb/limb_driver.cpp)
+  limb/limb_driver.cpp limb/joint_dynamics.cpp)
 target_link_libraries(myofem_limb PUBLIC myofem_sim)
 target_link_libraries(myofem_core INTERFACE myofem_limb)

@@ -37,13 +37,21 @@ void LimbDriver::push_angle(double angle) {
   for (auto& m : muscles_) m->motion().push(angle);
 }
 
+void LimbDriver::set_free(const BodyInertia& child, const Eigen::Vector3d& gravity) {
+  joint_.emplace(limb_.hinge, child, gravity);
+  joint_->set_state({muscles_.front()->simulator().motion(), 0.0});
+}
+
 const JointOutputs& LimbDriver::step() {
+  const double h = limb_.muscles.front().config.step;
   const double angle_before = muscles_.front()->simulator().motion();
+  // Free: the joint first, under the muscles' torque of the last step (staggered).
+  if (joint_) joint_->step(h, out_.net_torque + external_torque_);
   out_.ok = true;
   out_.net_torque = 0;
   for (size_t k = 0; k < muscles_.size(); ++k) {
     MuscleDriver& driver = *muscles_[k];
-    const MuscleOutputs& o = driver.step();
+    const MuscleOutputs& o = joint_ ? driver.step_at(joint_->state().angle) : driver.step();
     out_.ok = out_.ok && o.report.ok;
     out_.time = o.time;
     const MuscleSimulator& sim = driver.simulator();
@@ -65,7 +73,7 @@ const JointOutputs& LimbDriver::step() {
     out_.net_torque += load.torque;
   }
   out_.angle = muscles_.front()->simulator().motion();
-  out_.angular_velocity = (out_.angle - angle_before) / limb_.muscles.front().config.step;
+  out_.angular_velocity = joint_ ? joint_->state().velocity : (out_.angle - angle_before) / h;
   out_.co_contraction = co_contraction_index(torques_);
   return out_;
 }

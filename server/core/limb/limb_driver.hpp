@@ -6,9 +6,11 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
+#include "limb/joint_dynamics.hpp"
 #include "limb/joint_load.hpp"
 #include "limb/limb_definition.hpp"
 #include "sim/muscle_driver.hpp"
@@ -48,6 +50,17 @@ class LimbDriver {
   void begin_angle(int64_t anchor_ns, double rate_hz);
   void push_angle(double angle);
 
+  /// The free mode: from the next step the joint turns under its muscles' torque, the external
+  /// torque and gravity (JointDynamics: staggered, each step the joint first under the last
+  /// step's muscle torque, then the muscles to its new angle); any angle stream is ignored.
+  /// Starts from the joint's present angle at rest. @throws std::invalid_argument as
+  /// JointDynamics does.
+  void set_free(const BodyInertia& child, const Eigen::Vector3d& gravity);
+  /// N m about the hinge axis on the child besides the muscles' (a measured load, a hand-held
+  /// weight's not in the body's mass), from the next step on. Free mode only.
+  void set_external_torque(double torque) { external_torque_ = torque; }
+  bool free_joint() const { return joint_.has_value(); }
+
   size_t muscle_count() const { return muscles_.size(); }
   MuscleDriver& muscle(size_t k) { return *muscles_[k]; }
   const MuscleDriver& muscle(size_t k) const { return *muscles_[k]; }
@@ -63,6 +76,8 @@ class LimbDriver {
   std::vector<AttachmentLoad> loads_;
   std::vector<double> torques_;
   int channels_;
+  std::optional<JointDynamics> joint_;
+  double external_torque_ = 0;
   JointOutputs out_;
 };
 

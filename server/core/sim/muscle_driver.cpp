@@ -28,6 +28,12 @@ const MuscleOutputs& MuscleDriver::step() {
   return sim_.step(excitation_);
 }
 
+const MuscleOutputs& MuscleDriver::step_at(double motion) {
+  sim_.set_motion(motion);
+  schedule_.step_taken();
+  return sim_.step(excitation_);
+}
+
 void MuscleDriver::skip_step() {
   if (driven_) sim_.set_motion(motion_.change_at(schedule_.due_end_ns()));
   schedule_.step_taken();

@@ -59,6 +59,10 @@ class MuscleDriver {
   /// Takes the due step: a driven muscle's attachments at the motion track's change for its
   /// end, the excitation of the samples fed. Does not allocate.
   const MuscleOutputs& step();
+  /// Takes the due step with the driven attachments at `motion` (m or rad, as set_motion) in
+  /// place of the track's: for a host that computes the motion itself (a limb's free joint,
+  /// from its own dynamics). Does not allocate.
+  const MuscleOutputs& step_at(double motion);
   /// Skips the due step (a real-time host catching up): its clock and motion advance, nothing
   /// is simulated. Does not allocate.
   void skip_step();

@@ -27,7 +27,8 @@ Eigen::Vector3d centroid(const Eigen::Matrix3Xd& x, const std::vector<int>& node
 
 // The paper muscle with its insertion pinned (the diameter of its disc parallel to x, as in
 // JointLoad's moment-arm test), moved by `offset` (m).
-LimbMuscle paper_muscle_at(const std::string& name, const Eigen::Vector3d& offset, int channel) {
+LimbMuscle paper_muscle_at(const std::string& name, const Eigen::Vector3d& offset, int channel,
+                           double step_s) {
   LimbMuscle m;
   m.muscle = make_paper_definition();
   m.muscle.name = name;
@@ -38,7 +39,7 @@ LimbMuscle paper_muscle_at(const std::string& name, const Eigen::Vector3d& offse
   m.muscle.mesh.rest.colwise() += offset;
   for (auto& line : m.muscle.fibers.lines)
     for (Eigen::Vector3d& p : line) p += offset;
-  m.config = test::paper_config_without_gravity(0.001);
+  m.config = test::paper_config_without_gravity(step_s);
   m.body_of_attachment = {"upper", "lower"};
   m.emg_channel = channel;
   return m;
@@ -46,12 +47,12 @@ LimbMuscle paper_muscle_at(const std::string& name, const Eigen::Vector3d& offse
 
 // An elbow of two paper muscles 60 mm apart, the hinge midway: the first flexes (its torque
 // about +x is positive, by the sign of its moment arm), the second extends.
-LimbDefinition two_muscle_limb() {
+LimbDefinition two_muscle_limb(double step_s = 0.001) {
   LimbDefinition limb;
   limb.name = "elbow";
   limb.bodies = {"upper", "lower"};
-  limb.muscles.push_back(paper_muscle_at("flexor", Eigen::Vector3d::Zero(), 0));
-  limb.muscles.push_back(paper_muscle_at("extensor", Eigen::Vector3d(0, 0.06, 0), 1));
+  limb.muscles.push_back(paper_muscle_at("flexor", Eigen::Vector3d::Zero(), 0, step_s));
+  limb.muscles.push_back(paper_muscle_at("extensor", Eigen::Vector3d(0, 0.06, 0), 1, step_s));
   const MuscleDefinition& m = limb.muscles.front().muscle;
   limb.hinge.name = "elbow";
   limb.hinge.parent = "upper";
@@ -137,6 +138,35 @@ TEST(LimbDriver, ADrivenJointTurnsEveryMusclesInsertionTogether) {
                     .norm(),
                 0.0, 1e-15);  // the origins hold
   }
+}
+
+// Free: the forearm hanging (with a hand-held weight: 15 kg, its centre 0.3 m beyond the hinge,
+// down being +z here, along the arm) released at the rest pose with the flexor fully active.
+// The joint and the muscles are coupled staggered; at 1 ms and at 5 ms the swing settles where
+// the flexor's torque holds the weight up (m g L sin(theta) = its ~27 N m at about 0.6 rad), and
+// the two steps agree on where.
+TEST(LimbDriver, AFreeForearmSettlesWhereItsFlexorHoldsTheWeight) {
+  std::vector<double> settled;
+  for (double h : {0.001, 0.005}) {
+    const LimbDefinition d = two_muscle_limb(h);
+    LimbDriver limb(d, EmgFilterParams{}, kRateHz, 2);
+    BodyInertia forearm;
+    forearm.mass = 15;
+    forearm.centre_of_mass = d.hinge.centre + Eigen::Vector3d(0, 0, 0.3);
+    forearm.inertia_about_axis = 0.01 + 15 * 0.3 * 0.3;
+    const Eigen::Vector3d gravity(0, 0, 9.81);
+    limb.set_free(forearm, gravity);
+    const JointOutputs out = run(limb, 4.0, true, false);
+    const JointDynamics weight(d.hinge, forearm, gravity);
+    const double held = weight.gravity_torque(out.angle);
+    std::printf("h %.0f ms: settled at %.4f rad, %.2e rad/s; muscles %.3f N m, gravity %.3f N m\n",
+                h * 1e3, out.angle, out.angular_velocity, out.net_torque, held);
+    EXPECT_LT(std::abs(out.angular_velocity), 0.01);            // rad/s: at rest
+    EXPECT_NEAR(out.net_torque, -held, 0.01 * std::abs(held));  // the torques balance
+    EXPECT_LT(held, -15.0);                                     // and the weight pulls
+    settled.push_back(out.angle);
+  }
+  EXPECT_NEAR(settled[0], settled[1], 0.01 * std::abs(settled[0]));
 }
 
 TEST(LimbDriver, RefusesALimbThatDoesNotHoldTogetherNamingWhat) {
