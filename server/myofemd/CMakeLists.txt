@@ -18,6 +18,8 @@ add_executable(myofemd
   mesh_command.cpp
   contract_command.cpp
   simulate_command.cpp
+  limb_simulate.cpp
+  emg_mvc.cpp
   fibers_command.cpp
   synth_emg_command.cpp
   paper_command.cpp

@@ -23,7 +23,10 @@
 #include "formats/vtk_writer.hpp"
 #include "mesh/surface_extraction.hpp"
 #include "myofemd/commands.hpp"
+#include "myofemd/emg_mvc.hpp"
+#include "myofemd/limb_simulate.hpp"
 #include "runtime/step_threads.hpp"
+#include "setup/limb_config.hpp"
 #include "setup/muscle_loader.hpp"
 #include "setup/simulation_config.hpp"
 #include "sim/muscle_driver.hpp"
@@ -102,6 +105,17 @@ std::unique_ptr<FileMotion> load_motion(const SimulateOptions& o, const MuscleDe
 
 void run_simulate(const SimulateOptions& o) {
   namespace fs = std::filesystem;
+  if (io::is_limb_config(o.config)) {
+    if (!o.channel.empty())
+      throw std::invalid_argument("--channel: a limb's muscles name their channels in " + o.config);
+    return run_limb_simulate({.config = o.config,
+                              .emg = o.emg,
+                              .out = o.out,
+                              .angle = o.motion,
+                              .angle_column = o.motion_column,
+                              .volts_per_unit = o.volts_per_unit,
+                              .step_s = o.step_s});
+  }
   io::RunConfig cfg = io::load_run_config(o.config);
   if (o.step_s != 0) {
     // As the daemon's muscles[].step_s does: the live step, for an offline run equal to it.
@@ -130,20 +144,7 @@ void run_simulate(const SimulateOptions& o) {
   } catch (const std::invalid_argument& e) {
     cfg.fail(e);
   }
-  if (cfg.calibrate_mvc) {
-    // The window in recording time, clipped to the recording.
-    const auto index = [&](double t) {
-      const double i = std::max(0.0, (t - rec.start_time_s) * fs_emg);
-      return static_cast<size_t>(std::min<double>(i, static_cast<double>(emg.size())));
-    };
-    const size_t begin = index(cfg.mvc_window_start_s), end = index(cfg.mvc_window_end_s);
-    if (begin >= end)
-      throw std::runtime_error(cfg.path + ": emg.mvc_window_s lies outside the recording " + o.emg);
-    cfg.emg.mvc = calibrate_mvc(cfg.emg, fs_emg, emg, begin, end);
-  }
-  if (!(cfg.emg.mvc > 0))
-    throw std::runtime_error(o.emg + ": channel '" + channel_name +
-                             "' is flat: no MVC can be calibrated from it");
+  cfg.emg.mvc = run_mvc(cfg, rec, emg, channel_name);
 
   fs::create_directories(o.out);
   const io::LoadedMuscle muscle = io::load_muscle(cfg);

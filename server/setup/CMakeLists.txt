@@ -6,7 +6,8 @@ add_library(myofem_setup
   simulation_config.cpp
   muscle_spec.cpp
   muscle_loader.cpp
-  daemon_config.cpp)
+  daemon_config.cpp
+  limb_config.cpp)
 target_include_directories(myofem_setup PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # msgs/names.hpp: the topic-name rule, header-only (no DDS link).
 target_include_directories(myofem_setup PRIVATE ${PROJECT_SOURCE_DIR})

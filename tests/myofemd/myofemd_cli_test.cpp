@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "formats/gmsh_mesh.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -467,3 +468,127 @@ TEST(MyofemdCli, ThePaperMuscleFromItsMeshFileWithLaplaceFibersPullsLikeItsBuilt
 }
 
 }  // namespace
+
+// A two-channel recording, as config/limb-paper.yaml's muscles take them: emg1 (the flexor's)
+// active for its first `flexor_s`, emg2 (the extensor's) quiet (V).
+fs::path pair_emg(const fs::path& dir, double seconds, double flexor_s) {
+  const fs::path p = dir / "pair.csv";
+  std::ofstream f(p);
+  f << "time_s,emg1,emg2\n";
+  f.precision(9);
+  for (int n = 0; n < static_cast<int>(seconds * 1000); ++n) {
+    const double t = n / 1000.0;
+    // A deterministic stand-in for surface EMG: two incommensurate tones.
+    const double wave = std::sin(2 * M_PI * 87 * t) + 0.5 * std::sin(2 * M_PI * 143 * t);
+    f << t << "," << (t < flexor_s ? 1e-3 : 5e-5) * wave << "," << 5e-5 * wave << "\n";
+  }
+  return p;
+}
+
+std::vector<std::string> csv_header(const std::string& csv) {
+  std::vector<std::string> names;
+  std::stringstream line(csv.substr(0, csv.find('\n')));
+  std::string cell;
+  while (std::getline(line, cell, ',')) names.push_back(cell);
+  return names;
+}
+
+int column_of(const std::vector<std::string>& header, const std::string& name) {
+  const auto it = std::find(header.begin(), header.end(), name);
+  EXPECT_NE(it, header.end()) << "no column " << name;
+  return static_cast<int>(it - header.begin());
+}
+
+TEST(MyofemdCli, SimulateRunsALimbAndWritesItsJointTorqueAndAnOpenSimMoment) {
+  const fs::path dir = myofem::test::test_temp_dir("myofemd_cli");
+  const std::string cfg = std::string(MYOFEM_SOURCE_DIR) + "/config/limb-paper.yaml";
+  // The MVC is calibrated over each channel's whole recording: 0.3 s, the flexor's burst in it.
+  const fs::path emg = pair_emg(dir, 0.3, 0.2);
+  std::string text;
+  ASSERT_EQ(run("simulate --config " + cfg + " --emg " + emg.string() + " --out " +
+                    (dir / "out").string(),
+                &text),
+            0)
+      << text;
+  const std::string csv = slurp(dir / "out" / "joint.csv");
+  const std::vector<std::string> header = csv_header(csv);
+  const std::vector<double> net = column(csv, column_of(header, "net_torque_N_m"));
+  const std::vector<double> flexor = column(csv, column_of(header, "flexor_torque_N_m"));
+  const std::vector<double> extensor = column(csv, column_of(header, "extensor_torque_N_m"));
+  const std::vector<double> arm = column(csv, column_of(header, "flexor_moment_arm_m"));
+  const std::vector<double> angle = column(csv, column_of(header, "angle_rad"));
+  ASSERT_EQ(net.size(), 300u);  // one row per 1 ms step
+  double peak = 0;
+  size_t at = 0;
+  for (size_t i = 0; i < net.size(); ++i) {
+    EXPECT_EQ(net[i], flexor[i] + extensor[i]) << "row " << i;  // 17 digits: exact
+    EXPECT_EQ(angle[i], 0.0);                                   // isometric
+    if (flexor[i] > peak) peak = flexor[i], at = i;
+  }
+  EXPECT_GT(peak, 10.0);               // N m: the flexor's burst, about 30 mm times hundreds of N
+  EXPECT_NEAR(arm[at], 0.030, 0.003);  // m: its insertion 30 mm from the axis, at rest
+  // OpenSim's inverse-dynamics layout, the same moments.
+  const std::string sto = slurp(dir / "out" / "joint.sto");
+  EXPECT_NE(sto.find("nRows=300\nnColumns=2\ninDegrees=no\nendheader\ntime\thinge_moment\n"),
+            std::string::npos)
+      << sto.substr(0, 200);
+  std::stringstream rows(sto.substr(sto.find("hinge_moment\n") + 13));
+  double t = 0, moment = 0;
+  size_t i = 0;
+  while (rows >> t >> moment) EXPECT_EQ(moment, net[i++]);
+  EXPECT_EQ(i, net.size());
+}
+
+TEST(MyofemdCli, ALimbsMistakesAreRefusedNamingTheFileLineAndKey) {
+  const fs::path dir = myofem::test::test_temp_dir("myofemd_cli");
+  const fs::path emg = pair_emg(dir, 0.05, 0.05);
+  const std::string good = slurp(std::string(MYOFEM_SOURCE_DIR) + "/config/limb-paper.yaml");
+  const auto refused = [&](const std::string& from, const std::string& to,
+                           const std::string& expected, const std::string& extra = "") {
+    std::string text = good;
+    const auto pos = text.find(from);
+    ASSERT_NE(pos, std::string::npos) << from;
+    text.replace(pos, from.size(), to);
+    const fs::path cfg = dir / "limb.yaml";
+    std::ofstream(cfg) << text;
+    fs::copy_file(std::string(MYOFEM_SOURCE_DIR) + "/config/paper.yaml", dir / "paper.yaml",
+                  fs::copy_options::overwrite_existing);
+    std::string out;
+    EXPECT_NE(run("simulate --config " + cfg.string() + " --emg " + emg.string() + " --out " +
+                      (dir / "out").string() + extra,
+                  &out),
+              0);
+    EXPECT_NE(out.find(expected), std::string::npos) << out;
+    EXPECT_FALSE(fs::exists(dir / "out" / "joint.csv"));
+  };
+  refused("attachments: {origin: upper, insertion: lower}\n  - name: extensor",
+          "attachments: {origin: scapula, insertion: lower}\n  - name: extensor",
+          "limb.yaml:28: 'muscles[0].attachments.origin' = 'scapula': not a body of the limb "
+          "(upper, lower)");
+  refused("axis: [1, 0, 0]", "axis: [0, 0, 0]", "limb.yaml:13: 'limb.hinge.axis' must not be zero");
+  refused("channel: emg2", "channel: triceps",
+          "limb.yaml:31: 'muscles[1].channel' = 'triceps': the EMG recording has no such channel "
+          "(it has emg1, emg2)");
+  refused("mode: isometric",
+          "mode: free\n  free: {mass_kg: 2, centre_of_mass: [0, 0, 0.5], "
+          "gravity: [0, 0, 9.81]}",
+          "'limb.free.inertia_kg_m2' must be > 0 (about the hinge axis): a body with no inertia "
+          "cannot turn freely");
+  // Two clocks: the extensor's own config at 2 ms steps.
+  std::string slow = slurp(std::string(MYOFEM_SOURCE_DIR) + "/config/paper.yaml");
+  slow.replace(slow.find("step_s: 0.001"), 13, "step_s: 0.002");
+  std::ofstream(dir / "slow.yaml") << slow;
+  refused("simulation: paper.yaml\n    channel: emg2", "simulation: slow.yaml\n    channel: emg2",
+          "muscle 'extensor': step 0.002000 s, muscle 'flexor' 0.001000 s: a limb's muscles step "
+          "on one clock");
+  // An angle outside the range: 70 degrees on line 3 of the motion file.
+  {
+    std::ofstream angle(dir / "angle.csv");
+    angle << "time_s,hinge_deg\n";
+    for (int n = 0; n <= 100; ++n) angle << n / 1000.0 << "," << (n == 1 ? 70 : 0) << "\n";
+  }
+  refused("mode: isometric", "mode: driven",
+          "angle.csv: line 3: column 'hinge_deg' turns the joint 70 deg from its first sample, "
+          "outside hinge 'hinge''s range [-30, 60] deg",
+          " --motion " + (dir / "angle.csv").string());
+}

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "emg/emg_excitation.hpp"
 #include "limb/hinge.hpp"
 #include "sim/muscle_definition.hpp"
 #include "sim/muscle_simulator.hpp"
@@ -20,6 +21,7 @@ struct LimbMuscle {
   SimulatorConfig config;
   std::vector<std::string> body_of_attachment;  ///< one per muscle.attachments
   int emg_channel = 0;                          ///< of the limb's EMG stream
+  EmgFilterParams emg{};                        ///< its EMG chain, its own MVC
 };
 
 struct LimbDefinition {

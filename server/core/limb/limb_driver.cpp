@@ -4,13 +4,12 @@
 
 namespace myofem {
 
-LimbDriver::LimbDriver(const LimbDefinition& limb, const EmgFilterParams& emg,
-                       double sample_rate_hz, int channels)
+LimbDriver::LimbDriver(const LimbDefinition& limb, double sample_rate_hz, int channels)
     : limb_(limb), channels_(channels) {
   validate_limb(limb_, channels);
   for (size_t k = 0; k < limb_.muscles.size(); ++k) {
     muscles_.push_back(std::make_unique<MuscleDriver>(
-        muscle_in_limb(limb_, k), limb_.muscles[k].config, emg, sample_rate_hz));
+        muscle_in_limb(limb_, k), limb_.muscles[k].config, limb_.muscles[k].emg, sample_rate_hz));
     std::vector<size_t> child;
     for (size_t a = 0; a < limb_.muscles[k].body_of_attachment.size(); ++a)
       if (limb_.muscles[k].body_of_attachment[a] == limb_.hinge.child) child.push_back(a);

@@ -29,10 +29,10 @@ struct JointOutputs {
 
 class LimbDriver {
  public:
-  /// The limb at rest, for an EMG stream of `channels` channels at `sample_rate_hz` (Hz).
+  /// The limb at rest, for an EMG stream of `channels` channels at `sample_rate_hz` (Hz), each
+  /// muscle through its own EMG chain (LimbMuscle::emg).
   /// @throws std::invalid_argument as validate_limb, MuscleDriver do.
-  LimbDriver(const LimbDefinition& limb, const EmgFilterParams& emg, double sample_rate_hz,
-             int channels);
+  LimbDriver(const LimbDefinition& limb, double sample_rate_hz, int channels);
 
   /// A new EMG timeline for every muscle (MuscleDriver::begin_timeline).
   void begin_timeline(int64_t anchor_ns);

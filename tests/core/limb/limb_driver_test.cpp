@@ -85,7 +85,7 @@ JointOutputs run(LimbDriver& limb, double seconds, bool flexor_on, bool extensor
 }
 
 TEST(LimbDriver, TheNetTorqueIsItsMusclesAndOpposedMusclesCoContract) {
-  LimbDriver limb(two_muscle_limb(), EmgFilterParams{}, kRateHz, 2);
+  LimbDriver limb(two_muscle_limb(), kRateHz, 2);
   const JointOutputs flexing = run(limb, 0.2, true, false);
   const double flexor = limb.load(0).torque, extensor = limb.load(1).torque;
   EXPECT_GT(flexor, 20.0);             // N m: ~900 N at 30 mm
@@ -94,7 +94,7 @@ TEST(LimbDriver, TheNetTorqueIsItsMusclesAndOpposedMusclesCoContract) {
   EXPECT_NEAR(flexing.co_contraction, 2 * std::abs(extensor) / (flexor + std::abs(extensor)),
               1e-15);
 
-  LimbDriver both(two_muscle_limb(), EmgFilterParams{}, kRateHz, 2);
+  LimbDriver both(two_muscle_limb(), kRateHz, 2);
   const JointOutputs cocontracting = run(both, 0.2, true, true);
   std::printf("flexor alone %.3f N m (co-contraction %.3f); both %.3f + %.3f = %.4f N m, %.4f\n",
               flexor, flexing.co_contraction, both.load(0).torque, both.load(1).torque,
@@ -109,9 +109,9 @@ TEST(LimbDriver, TheNetTorqueIsItsMusclesAndOpposedMusclesCoContract) {
 }
 
 TEST(LimbDriver, ADrivenJointHeldAtItsRestAngleIsTheIsometricRunBitForBit) {
-  LimbDriver isometric(two_muscle_limb(), EmgFilterParams{}, kRateHz, 2);
+  LimbDriver isometric(two_muscle_limb(), kRateHz, 2);
   const JointOutputs held = run(isometric, 0.1, true, true);
-  LimbDriver driven(two_muscle_limb(), EmgFilterParams{}, kRateHz, 2);
+  LimbDriver driven(two_muscle_limb(), kRateHz, 2);
   // 0.25 rad throughout: the angle is relative to the first sample, so the joint holds.
   const JointOutputs angled = run(driven, 0.1, true, true, [](long) { return 0.25; });
   EXPECT_EQ(angled.net_torque, held.net_torque);
@@ -121,7 +121,7 @@ TEST(LimbDriver, ADrivenJointHeldAtItsRestAngleIsTheIsometricRunBitForBit) {
 }
 
 TEST(LimbDriver, ADrivenJointTurnsEveryMusclesInsertionTogether) {
-  LimbDriver limb(two_muscle_limb(), EmgFilterParams{}, kRateHz, 2);
+  LimbDriver limb(two_muscle_limb(), kRateHz, 2);
   // 0.3 rad over 0.2 s, 1.5 rad/s.
   const JointOutputs out = run(limb, 0.2, false, false, [](long n) { return 0.3 * n / 200.0; });
   // The step ending at t takes the sample at t - dt (MotionTrack): that of sample 199.
@@ -149,7 +149,7 @@ TEST(LimbDriver, AFreeForearmSettlesWhereItsFlexorHoldsTheWeight) {
   std::vector<double> settled;
   for (double h : {0.001, 0.005}) {
     const LimbDefinition d = two_muscle_limb(h);
-    LimbDriver limb(d, EmgFilterParams{}, kRateHz, 2);
+    LimbDriver limb(d, kRateHz, 2);
     BodyInertia forearm;
     forearm.mass = 15;
     forearm.centre_of_mass = d.hinge.centre + Eigen::Vector3d(0, 0, 0.3);
