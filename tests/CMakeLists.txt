@@ -95,6 +95,7 @@ myofem_test(validation_tests validation/paper_figures_test.cpp validation/moving
 myofem_test(limb_tests core/limb/joint_load_test.cpp core/limb/limb_driver_test.cpp
   core/limb/joint_dynamics_test.cpp)
 target_compile_definitions(limb_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(limb_tests PRIVATE myofem_runtime)
 target_compile_definitions(validation_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The daemon's parts, driven directly.
@@ -156,7 +157,8 @@ else()
 endif()
 
 # The threaded tests alone, for the ThreadSanitizer build (.ci/run): the worker pool, the
-# refresh worker, the two-thread step, the queues and the frame intake, without the rest of their suites' heavy
+# refresh worker, the two-thread step, the queues, the frame intake and a limb's muscles on two
+# threads (.ci/run picks that test of its file), without the rest of their suites' heavy
 # translation units. The daemon's own threads run under TSan in tests/tsan/daemon_smoke.sh.
 if(MYOFEM_SANITIZE MATCHES "thread")
   myofem_test(threaded_tests
@@ -164,8 +166,10 @@ if(MYOFEM_SANITIZE MATCHES "thread")
     runtime/refresh_worker_test.cpp
     core/fem/two_thread_step_test.cpp
     myofemd/spsc_queue_test.cpp
-    myofemd/frame_intake_test.cpp)
+    myofemd/frame_intake_test.cpp
+    core/limb/limb_driver_test.cpp)
   target_link_libraries(threaded_tests PRIVATE myofem_runtime myofemd_service)
+  target_compile_definitions(threaded_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 # DDS Security with a PKI made by scripts/make-lab-pki and real processes (openssl, Release

@@ -14,6 +14,7 @@
 #include "formats/motion_recording.hpp"
 #include "limb/limb_driver.hpp"
 #include "myofemd/emg_mvc.hpp"
+#include "runtime/step_threads.hpp"
 #include "setup/limb_config.hpp"
 
 namespace myofem::cli {
@@ -100,6 +101,10 @@ void run_limb_simulate(const LimbSimulateOptions& o) {
   if (cfg.mode == io::JointMode::kDriven) angle = load_angle(o, limb.hinge, rec, h);
 
   LimbDriver driver(limb, fs, static_cast<int>(rec.channels.size()));
+  // One muscle per core: each muscle's step is a task (the same bits on one thread or two).
+  const int wanted = cfg.muscles.front().run.threads;
+  StepThreads threads(wanted > 0 ? wanted : StepThreads::machine_default());
+  driver.set_tasks(threads);
   if (cfg.mode == io::JointMode::kFree) {
     driver.set_free(cfg.child, cfg.gravity);
     driver.set_external_torque(cfg.external_torque);

@@ -17,6 +17,7 @@ LimbDriver::LimbDriver(const LimbDefinition& limb, double sample_rate_hz, int ch
   }
   loads_.resize(muscles_.size());
   torques_.resize(muscles_.size());
+  stepped_ok_.resize(muscles_.size());
 }
 
 void LimbDriver::begin_timeline(int64_t anchor_ns) {
@@ -41,36 +42,43 @@ void LimbDriver::set_free(const BodyInertia& child, const Eigen::Vector3d& gravi
   joint_->set_state({muscles_.front()->simulator().motion(), 0.0});
 }
 
+void LimbDriver::step_muscle(size_t k) {
+  MuscleDriver& driver = *muscles_[k];
+  const MuscleOutputs& o = joint_ ? driver.step_at(joint_->state().angle) : driver.step();
+  stepped_ok_[k] = o.report.ok ? 1 : 0;
+  const MuscleSimulator& sim = driver.simulator();
+  const MuscleDefinition& d = sim.muscle();
+  AttachmentLoad& load = loads_[k];
+  load = AttachmentLoad{};
+  for (size_t a : on_child_[k]) {
+    const std::vector<int>& nodes = d.attachments[a].nodes;
+    const AttachmentLoad part = attachment_load(
+        sim.state().x,
+        sim.reactions().middleCols(d.fixed_column(a), static_cast<Eigen::Index>(nodes.size())),
+        nodes, limb_.hinge);
+    load.force += part.force;
+    load.torque += part.torque;
+  }
+  const double magnitude = load.force.norm();
+  load.moment_arm = magnitude > 0 ? load.torque / magnitude : 0.0;
+  torques_[k] = load.torque;
+}
+
 const JointOutputs& LimbDriver::step() {
   const double h = limb_.muscles.front().config.step;
   const double angle_before = muscles_.front()->simulator().motion();
   // Free: the joint first, under the muscles' torque of the last step (staggered).
   if (joint_) joint_->step(h, out_.net_torque + external_torque_);
+  tasks_->run(static_cast<int>(muscles_.size()),
+              [this](int k) { step_muscle(static_cast<size_t>(k)); });
+  // Reduced in muscle order, whatever the threads.
   out_.ok = true;
   out_.net_torque = 0;
   for (size_t k = 0; k < muscles_.size(); ++k) {
-    MuscleDriver& driver = *muscles_[k];
-    const MuscleOutputs& o = joint_ ? driver.step_at(joint_->state().angle) : driver.step();
-    out_.ok = out_.ok && o.report.ok;
-    out_.time = o.time;
-    const MuscleSimulator& sim = driver.simulator();
-    const MuscleDefinition& d = sim.muscle();
-    AttachmentLoad& load = loads_[k];
-    load = AttachmentLoad{};
-    for (size_t a : on_child_[k]) {
-      const std::vector<int>& nodes = d.attachments[a].nodes;
-      const AttachmentLoad part = attachment_load(
-          sim.state().x,
-          sim.reactions().middleCols(d.fixed_column(a), static_cast<Eigen::Index>(nodes.size())),
-          nodes, limb_.hinge);
-      load.force += part.force;
-      load.torque += part.torque;
-    }
-    const double magnitude = load.force.norm();
-    load.moment_arm = magnitude > 0 ? load.torque / magnitude : 0.0;
-    torques_[k] = load.torque;
-    out_.net_torque += load.torque;
+    out_.ok = out_.ok && stepped_ok_[k] != 0;
+    out_.net_torque += torques_[k];
   }
+  out_.time = muscles_.front()->simulator().outputs().time;
   out_.angle = muscles_.front()->simulator().motion();
   out_.angular_velocity = joint_ ? joint_->state().velocity : (out_.angle - angle_before) / h;
   out_.co_contraction = co_contraction_index(torques_);

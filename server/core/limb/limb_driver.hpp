@@ -61,6 +61,10 @@ class LimbDriver {
   void set_external_torque(double torque) { external_torque_ = torque; }
   bool free_joint() const { return joint_.has_value(); }
 
+  /// Threads across the muscles: each muscle's step is one task of `tasks`, its own element
+  /// pass inline. The same bits with one thread or two. @pre `tasks` outlives this.
+  void set_tasks(ParallelTasks& tasks) { tasks_ = &tasks; }
+
   size_t muscle_count() const { return muscles_.size(); }
   MuscleDriver& muscle(size_t k) { return *muscles_[k]; }
   const MuscleDriver& muscle(size_t k) const { return *muscles_[k]; }
@@ -70,11 +74,16 @@ class LimbDriver {
   const LimbDefinition& limb() const { return limb_; }
 
  private:
+  /// Muscle k's step and its load on the child (a task: touches muscle k's data alone).
+  void step_muscle(size_t k);
+
   LimbDefinition limb_;
   std::vector<std::unique_ptr<MuscleDriver>> muscles_;
   std::vector<std::vector<size_t>> on_child_;  // per muscle, its attachments on the child
   std::vector<AttachmentLoad> loads_;
   std::vector<double> torques_;
+  std::vector<char> stepped_ok_;  // per muscle, its last step converged (one writer each)
+  ParallelTasks* tasks_ = &inline_tasks();
   int channels_;
   std::optional<JointDynamics> joint_;
   double external_torque_ = 0;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "limb/limb_driver.hpp"
+#include "runtime/step_threads.hpp"
 #include "sim/paper_muscle.hpp"
 #include "validation/paper_config.hpp"
 
@@ -118,6 +119,19 @@ TEST(LimbDriver, ADrivenJointHeldAtItsRestAngleIsTheIsometricRunBitForBit) {
   EXPECT_EQ(angled.angle, 0.0);
   for (size_t k = 0; k < 2; ++k)
     EXPECT_EQ(driven.muscle(k).simulator().state().x, isometric.muscle(k).simulator().state().x);
+}
+
+TEST(LimbDriver, MusclesSteppedOnTwoThreadsGiveTheBitsOfOne) {
+  LimbDriver one(two_muscle_limb(), kRateHz, 2);
+  const JointOutputs a = run(one, 0.1, true, true, [](long n) { return 0.2 * n / 100.0; });
+  LimbDriver two(two_muscle_limb(), kRateHz, 2);
+  StepThreads threads(2);
+  two.set_tasks(threads);
+  const JointOutputs b = run(two, 0.1, true, true, [](long n) { return 0.2 * n / 100.0; });
+  EXPECT_EQ(a.net_torque, b.net_torque);
+  EXPECT_EQ(a.co_contraction, b.co_contraction);
+  for (size_t k = 0; k < 2; ++k)
+    EXPECT_EQ(one.muscle(k).simulator().state().x, two.muscle(k).simulator().state().x);
 }
 
 TEST(LimbDriver, ADrivenJointTurnsEveryMusclesInsertionTogether) {
