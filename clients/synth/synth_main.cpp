@@ -82,7 +82,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", myofem::version_text("myofem-synth"));
   app.add_option("--out", out, "Write a recording: .csv or .edf");
   app.add_option("--publish", stream, "Publish live at real time on rt/myofem/emg/<stream>");
-  app.add_option("--profile", profile, "bursts | ramp | sine | plateau")->capture_default_str();
+  app.add_option("--profile", profile,
+                 "bursts | ramp | sine | plateau | agonist-antagonist (2+ channels: a joint's "
+                 "two sides, alternating)")
+      ->capture_default_str();
   app.add_option("--level", p.level, "ramp/sine/plateau peak, fraction of MVC")
       ->capture_default_str();
   app.add_option("--sine-hz", p.sine_hz, "sine profile frequency (Hz)")->capture_default_str();
@@ -107,13 +110,15 @@ int main(int argc, char** argv) {
   clients::add_domain_options(app, &domain);
   try {
     app.parse(argc, argv);
-    const std::map<std::string, io::EmgProfile> profiles = {{"bursts", io::EmgProfile::kBursts},
-                                                            {"ramp", io::EmgProfile::kRamp},
-                                                            {"sine", io::EmgProfile::kSine},
-                                                            {"plateau", io::EmgProfile::kPlateau}};
+    const std::map<std::string, io::EmgProfile> profiles = {
+        {"bursts", io::EmgProfile::kBursts},
+        {"ramp", io::EmgProfile::kRamp},
+        {"sine", io::EmgProfile::kSine},
+        {"plateau", io::EmgProfile::kPlateau},
+        {"agonist-antagonist", io::EmgProfile::kAgonistAntagonist}};
     if (!profiles.count(profile))
       throw std::invalid_argument("--profile '" + profile +
-                                  "': accepted bursts, ramp, sine, plateau");
+                                  "': accepted bursts, ramp, sine, plateau, agonist-antagonist");
     p.profile = profiles.at(profile);
     if (out.empty() == stream.empty())
       throw std::invalid_argument("give one of --out FILE or --publish STREAM");

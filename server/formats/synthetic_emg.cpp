@@ -10,9 +10,9 @@
 
 namespace myofem::io {
 
-double burst_profile(const SyntheticEmgParams& p, double t) {
+double burst_profile(const SyntheticEmgParams& p, const std::vector<EmgBurst>& bursts, double t) {
   double a = 0;
-  for (const EmgBurst& b : p.bursts) {
+  for (const EmgBurst& b : bursts) {
     double w = 0;
     if (t >= b.start_s && t <= b.end_s) {
       const double rise = (t - b.start_s) / p.edge_s, fall = (b.end_s - t) / p.edge_s;
@@ -24,11 +24,17 @@ double burst_profile(const SyntheticEmgParams& p, double t) {
   return a;
 }
 
-double activation_profile(const SyntheticEmgParams& p, double t) {
+double activation_profile(const SyntheticEmgParams& p, double t, int channel) {
   const double pi = std::numbers::pi;
   switch (p.profile) {
     case EmgProfile::kBursts:
-      return burst_profile(p, t);
+      return burst_profile(p, p.bursts, t);
+    case EmgProfile::kAgonistAntagonist: {
+      const double agonist = burst_profile(p, p.bursts, t);
+      const double antagonist = burst_profile(p, p.antagonist_bursts, t);
+      return channel % 2 == 0 ? std::max(agonist, p.co_activation * antagonist)
+                              : std::max(antagonist, p.co_activation * agonist);
+    }
     case EmgProfile::kRamp: {
       const double half = 0.5 * p.duration_s;
       return p.level * std::clamp(t < half ? t / half : (p.duration_s - t) / half, 0.0, 1.0);
@@ -51,6 +57,10 @@ EmgRecording synthesize_emg(const SyntheticEmgParams& p) {
     throw std::invalid_argument("synthetic emg: level must be in [0, 1] (fraction of MVC)");
   if (p.channels < 1 || p.channels > 64)
     throw std::invalid_argument("synthetic emg: channels must be 1..64");
+  if (p.profile == EmgProfile::kAgonistAntagonist && p.channels < 2)
+    throw std::invalid_argument(
+        "synthetic emg: the agonist-antagonist profile needs 2 channels or more (agonist, "
+        "antagonist)");
   if (!(p.artifacts_per_min >= 0))
     throw std::invalid_argument("synthetic emg: artifacts per minute must be >= 0");
   // std::mt19937_64's output sequence is fixed by the standard; the normal deviates are made
@@ -109,14 +119,16 @@ EmgRecording synthesize_emg(const SyntheticEmgParams& p) {
   }
   for (size_t i = 0; i < n; ++i) {
     const double t = i / p.sample_rate_hz;
-    const double a = activation_profile(p, t);
+    const double a = activation_profile(p, t, 0);
     const double hum = p.powerline_v * std::sin(2 * std::numbers::pi * p.powerline_hz * t);
     const double band = gain * lp.step(hp.step(gauss()));
     rec.data[0][i] = a * p.mvc_rms_v * band + p.noise_floor_v * gauss() + hum + artifact[i];
     for (int c = 1; c < nc; ++c) {
       std::mt19937_64& g = extra[c - 1];
       const double b = gain * lps[c - 1].step(hps[c - 1].step(gauss_of(g)));
-      rec.data[c][i] = a * p.mvc_rms_v * b + p.noise_floor_v * gauss_of(g) + hum + artifact[i];
+      const double ac =
+          p.profile == EmgProfile::kAgonistAntagonist ? activation_profile(p, t, c) : a;
+      rec.data[c][i] = ac * p.mvc_rms_v * b + p.noise_floor_v * gauss_of(g) + hum + artifact[i];
     }
   }
   return rec;

@@ -22,6 +22,10 @@ enum class EmgProfile {
   kRamp,     ///< 0 -> `level` linearly over the first half, back to 0 over the second
   kSine,     ///< `level` * (0.5 - 0.5 cos(2 pi sine_hz t))
   kPlateau,  ///< `level` throughout, after a raised-cosine rise of `edge_s` (a held MVC at 1)
+  /// A joint's agonist and antagonist (two channels or more): the odd channels (emg1, emg3, ...)
+  /// follow `bursts`, the even ones `antagonist_bursts`, each also co-activated at
+  /// `co_activation` of the other's level (what keeps a joint stiff).
+  kAgonistAntagonist,
 };
 
 struct SyntheticEmgParams {
@@ -45,16 +49,22 @@ struct SyntheticEmgParams {
   /// falling strength, one a held plateau near MVC.
   std::vector<EmgBurst> bursts = {
       {1.0, 3.0, 0.5}, {4.0, 6.5, 0.8}, {7.5, 10.5, 1.0}, {11.5, 13.5, 0.35}};
+  /// kAgonistAntagonist: the antagonist's contractions, between and overlapping the agonist's.
+  std::vector<EmgBurst> antagonist_bursts = {
+      {2.5, 4.5, 0.6}, {6.0, 8.0, 0.9}, {10.0, 12.0, 0.4}, {13.0, 14.5, 0.7}};
+  double co_activation = 0.15;  ///< kAgonistAntagonist: unitless
 };
 
-/// The activation profile (unitless) at time t (s).
-double burst_profile(const SyntheticEmgParams& p, double t);
-double activation_profile(const SyntheticEmgParams& p, double t);
+/// The activation profile (unitless) at time t (s): of `bursts`, and of channel `channel`
+/// (0-based; every channel the same but for kAgonistAntagonist).
+double burst_profile(const SyntheticEmgParams& p, const std::vector<EmgBurst>& bursts, double t);
+double activation_profile(const SyntheticEmgParams& p, double t, int channel = 0);
 
 /// Generates `channels` channels ("emg", or "emg1".."emgN" when more than one). One channel with
 /// the default parameters is the bundled sample recording, sample for sample.
 /// @throws std::invalid_argument for a non-positive duration or rate, a rate below 1 kHz (the
-/// band needs 450 Hz < Nyquist), a level outside [0, 1], channels outside 1..64.
+/// band needs 450 Hz < Nyquist), a level outside [0, 1], channels outside 1..64, one channel
+/// for kAgonistAntagonist.
 EmgRecording synthesize_emg(const SyntheticEmgParams& p);
 
 }  // namespace myofem::io

@@ -63,6 +63,30 @@ TEST(SyntheticEmg, ProfilesShapeTheAmplitude) {
   EXPECT_GT(rms(sine.data[0], 2.9 * fs, 3.1 * fs), 5 * rms(sine.data[0], 3.9 * fs, 4.1 * fs));
 }
 
+TEST(SyntheticEmg, AgonistAndAntagonistAlternateAndCoActivate) {
+  SyntheticEmgParams p;
+  p.profile = EmgProfile::kAgonistAntagonist;
+  p.channels = 2;
+  p.powerline_v = 0;
+  const EmgRecording r = synthesize_emg(p);
+  const double fs = p.sample_rate_hz;
+  const auto window = [&](int c, double t) { return rms(r.data[c], t * fs, (t + 0.4) * fs); };
+  // 8.6-9.0 s: the agonist at full strength (its 7.5-10.5 s burst), the antagonist co-active at
+  // 0.15 of it; 13.4-13.8 s: the antagonist's 0.7 burst, the agonist co-active at 0.15 of it.
+  EXPECT_NEAR(window(0, 8.6), 1e-3, 0.1e-3);
+  EXPECT_NEAR(window(1, 8.6), 0.15e-3, 0.03e-3);
+  EXPECT_NEAR(window(1, 13.4), 0.7e-3, 0.07e-3);
+  EXPECT_NEAR(window(0, 13.4), 0.15 * 0.7e-3, 0.03e-3);
+  // Channel 0 is the one-channel generator's draw, its profile the agonist's.
+  SyntheticEmgParams one = p;
+  one.channels = 1;
+  one.profile = EmgProfile::kBursts;
+  const EmgRecording alone = synthesize_emg(one);
+  EXPECT_EQ(r.data[0][static_cast<size_t>(5.0 * fs)], alone.data[0][static_cast<size_t>(5.0 * fs)]);
+  p.channels = 1;
+  EXPECT_THROW(synthesize_emg(p), std::invalid_argument);
+}
+
 TEST(SyntheticEmg, ChannelsAreIndependentAndArtefactsAreSeeded) {
   SyntheticEmgParams p;
   p.duration_s = 4;
