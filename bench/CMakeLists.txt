@@ -37,3 +37,9 @@ target_link_libraries(daemon_load PRIVATE myofem_client myofem_bench_daemon)
 target_compile_definitions(daemon_load PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MYOFEMD_PATH="$<TARGET_FILE:myofemd>")
 add_dependencies(daemon_load myofemd)
+
+# A limb's step: two paper muscles on one hinge, on one thread or one muscle per core.
+add_executable(limb_benchmark limb_benchmark.cpp)
+target_link_libraries(limb_benchmark PRIVATE myofem_setup myofem_synthetic_emg myofem_runtime
+  benchmark::benchmark)
+target_compile_definitions(limb_benchmark PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
