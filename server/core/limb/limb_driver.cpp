@@ -85,4 +85,30 @@ const JointOutputs& LimbDriver::step() {
   return out_;
 }
 
+LimbState LimbDriver::save() const {
+  LimbState state;
+  for (const auto& m : muscles_) state.muscles.push_back(m->save());
+  state.free = joint_.has_value();
+  if (joint_) state.joint = joint_->state();
+  state.external_torque = external_torque_;
+  state.outputs = out_;
+  return state;
+}
+
+void LimbDriver::restore(const LimbState& state) {
+  if (state.muscles.size() != muscles_.size())
+    throw std::invalid_argument("LimbDriver::restore: a state of " +
+                                std::to_string(state.muscles.size()) + " muscles, the limb has " +
+                                std::to_string(muscles_.size()));
+  if (state.free != joint_.has_value())
+    throw std::invalid_argument(std::string("LimbDriver::restore: a state of a ") +
+                                (state.free ? "free" : "held or driven") +
+                                " joint, the limb's is " + (joint_ ? "free" : "not") +
+                                " (set_free first)");
+  for (size_t k = 0; k < muscles_.size(); ++k) muscles_[k]->restore(state.muscles[k]);
+  if (joint_) joint_->set_state(state.joint);
+  external_torque_ = state.external_torque;
+  out_ = state.outputs;
+}
+
 }  // namespace myofem

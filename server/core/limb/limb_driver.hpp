@@ -27,6 +27,17 @@ struct JointOutputs {
   bool ok = true;               ///< every muscle's step converged
 };
 
+/// Everything a LimbDriver's next steps depend on besides its limb: every muscle's driver state,
+/// the free joint's state, the last outputs (the free mode's next step takes their torque) and
+/// the external torque. A copyable value (LimbDriver::save / restore).
+struct LimbState {
+  std::vector<DriverState> muscles;
+  bool free = false;
+  JointState joint;
+  double external_torque = 0;
+  JointOutputs outputs;
+};
+
 class LimbDriver {
  public:
   /// The limb at rest, for an EMG stream of `channels` channels at `sample_rate_hz` (Hz), each
@@ -64,6 +75,13 @@ class LimbDriver {
   /// Threads across the muscles: each muscle's step is one task of `tasks`, its own element
   /// pass inline. The same bits with one thread or two. @pre `tasks` outlives this.
   void set_tasks(ParallelTasks& tasks) { tasks_ = &tasks; }
+
+  /// The limb as it is (allocates; not for a real-time step), and back to it: the steps after
+  /// restore() repeat those after save() bit for bit. The loads read the last step's until the
+  /// next. @throws std::invalid_argument for a state of another limb (muscle count, or free
+  /// against not: set_free first).
+  LimbState save() const;
+  void restore(const LimbState& state);
 
   size_t muscle_count() const { return muscles_.size(); }
   MuscleDriver& muscle(size_t k) { return *muscles_[k]; }

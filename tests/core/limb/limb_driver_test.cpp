@@ -183,6 +183,42 @@ TEST(LimbDriver, AFreeForearmSettlesWhereItsFlexorHoldsTheWeight) {
   EXPECT_NEAR(settled[0], settled[1], 0.01 * std::abs(settled[0]));
 }
 
+TEST(LimbDriver, ASavedFreeLimbResumesBitForBit) {
+  const LimbDefinition d = two_muscle_limb();
+  BodyInertia forearm;
+  forearm.mass = 15;
+  forearm.centre_of_mass = d.hinge.centre + Eigen::Vector3d(0, 0, 0.3);
+  forearm.inertia_about_axis = 0.01 + 15 * 0.3 * 0.3;
+  const Eigen::Vector3d gravity(0, 0, 9.81);
+  LimbDriver first(d, kRateHz, 2);
+  first.set_free(forearm, gravity);
+  first.set_external_torque(1.5);
+  first.muscle(0).set_activation_override(1.0);
+  first.muscle(1).set_activation_override(0.2);
+  first.begin_timeline(0);
+  const float sample[2] = {0.0f, 0.0f};
+  const auto steps = [&](LimbDriver& limb, int count) {
+    for (int n = 0; n < count; ++n) {
+      limb.feed(sample);
+      while (limb.step_due()) ASSERT_TRUE(limb.step().ok);
+    }
+  };
+  steps(first, 150);  // swinging: the joint moves and the muscles' torque changes
+  const LimbState saved = first.save();
+  EXPECT_GT(std::abs(saved.joint.velocity), 0.1);
+  steps(first, 100);
+  LimbDriver second(d, kRateHz, 2);
+  second.set_free(forearm, gravity);
+  second.restore(saved);
+  steps(second, 100);
+  EXPECT_EQ(second.outputs().angle, first.outputs().angle);
+  EXPECT_EQ(second.outputs().net_torque, first.outputs().net_torque);
+  for (size_t k = 0; k < 2; ++k)
+    EXPECT_EQ(second.muscle(k).simulator().state().x, first.muscle(k).simulator().state().x);
+  LimbDriver held(d, kRateHz, 2);
+  EXPECT_THROW(held.restore(saved), std::invalid_argument);  // not free
+}
+
 TEST(LimbDriver, RefusesALimbThatDoesNotHoldTogetherNamingWhat) {
   const auto refused = [](LimbDefinition limb, int channels, const char* what) {
     try {
