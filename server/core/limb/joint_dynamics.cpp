@@ -1,5 +1,6 @@
 #include "limb/joint_dynamics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -35,6 +36,14 @@ void JointDynamics::step(double h, double applied) {
   const double half = state_.velocity + 0.5 * h * acceleration(state_.angle, applied);
   state_.angle += h * half;
   state_.velocity = half + 0.5 * h * acceleration(state_.angle, applied);
+  at_limit_ = false;
+  if (state_.angle > hinge_.max_angle) {
+    state_ = {hinge_.max_angle, std::min(state_.velocity, 0.0)};
+    at_limit_ = true;
+  } else if (state_.angle < hinge_.min_angle) {
+    state_ = {hinge_.min_angle, std::max(state_.velocity, 0.0)};
+    at_limit_ = true;
+  }
 }
 
 double JointDynamics::energy() const {

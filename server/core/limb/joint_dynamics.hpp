@@ -39,12 +39,16 @@ class JointDynamics {
   /// Gravity's torque about the axis at `angle` (N m).
   double gravity_torque(double angle) const;
   /// Advances the joint by `h` (s) under `applied` (N m: the muscles' and the external torque,
-  /// held over the step) and gravity. Does not allocate.
+  /// held over the step) and gravity. The hinge's range is a hard stop: a step that would leave
+  /// it ends at the limit with the velocity into it taken away (an inelastic stop: the bone's
+  /// contact absorbs it). Does not allocate.
   void step(double h, double applied);
   /// Kinetic plus gravitational potential energy (J), the potential zero in the rest pose.
   double energy() const;
 
   const JointState& state() const { return state_; }
+  /// Whether the last step ended at a limit of the range.
+  bool at_limit() const { return at_limit_; }
   void set_state(const JointState& state) { state_ = state; }
 
  private:
@@ -54,6 +58,7 @@ class JointDynamics {
   BodyInertia body_;
   Eigen::Vector3d gravity_;
   JointState state_;
+  bool at_limit_ = false;
 };
 
 }  // namespace myofem

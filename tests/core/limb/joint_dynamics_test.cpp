@@ -109,7 +109,7 @@ TEST(JointDynamics, APassiveSwingKeepsItsEnergy) {
 
 TEST(JointDynamics, AConstantTorqueWithoutGravityTurnsTheJointUniformlyFaster) {
   JointDynamics joint(x_hinge(), forearm(), Eigen::Vector3d::Zero());
-  const double torque = 2.0, inertia = forearm().inertia_about_axis;  // N m, kg m^2
+  const double torque = 0.5, inertia = forearm().inertia_about_axis;  // N m, kg m^2: 0.9 rad
   for (int k = 0; k < 500; ++k) joint.step(0.001, torque);
   // Verlet is exact under a constant acceleration.
   EXPECT_NEAR(joint.state().angle, 0.5 * torque / inertia * 0.25, 1e-12);
@@ -122,6 +122,32 @@ TEST(JointDynamics, GravityPullsTheBodyDownTowardsItsRestPose) {
   // Turned +pi/2 about x the centre of mass is at +z of the axis: gravity turns it back.
   EXPECT_NEAR(joint.gravity_torque(M_PI / 2), -1.5 * kG * 0.2, 1e-12);
   EXPECT_NEAR(joint.gravity_torque(-M_PI / 2), 1.5 * kG * 0.2, 1e-12);
+}
+
+TEST(JointDynamics, TheRangeIsAHardStop) {
+  Hinge h = x_hinge();
+  h.min_angle = -0.5;
+  h.max_angle = 0.5;
+  JointDynamics joint(h, forearm(), Eigen::Vector3d::Zero());
+  // 2 N m pushes it to the limit in about 0.19 s (theta = tau t^2 / 2 I), and keeps it there.
+  for (int k = 0; k < 500; ++k) joint.step(0.001, 2.0);
+  EXPECT_EQ(joint.state().angle, 0.5);
+  EXPECT_EQ(joint.state().velocity, 0.0);
+  EXPECT_TRUE(joint.at_limit());
+  // Pushed back the other way, it leaves the limit at once.
+  joint.step(0.001, -2.0);
+  EXPECT_LT(joint.state().angle, 0.5);
+  EXPECT_LT(joint.state().velocity, 0.0);
+  EXPECT_FALSE(joint.at_limit());
+  // A pendulum whose swing stays inside the range never touches it.
+  JointDynamics swing(h, forearm(), Eigen::Vector3d(0, -kG, 0));
+  swing.set_state({0.4, 0.0});
+  bool touched = false;
+  for (int k = 0; k < 3000; ++k) {
+    swing.step(0.001, 0.0);
+    touched = touched || swing.at_limit();
+  }
+  EXPECT_FALSE(touched);
 }
 
 TEST(JointDynamics, ABodyWithoutInertiaIsRefused) {
