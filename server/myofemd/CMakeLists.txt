@@ -19,6 +19,7 @@ add_executable(myofemd
   contract_command.cpp
   simulate_command.cpp
   limb_simulate.cpp
+  motion_file.cpp
   emg_mvc.cpp
   fibers_command.cpp
   synth_emg_command.cpp

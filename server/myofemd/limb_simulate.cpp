@@ -14,6 +14,7 @@
 #include "formats/motion_recording.hpp"
 #include "limb/limb_driver.hpp"
 #include "myofemd/emg_mvc.hpp"
+#include "myofemd/motion_file.hpp"
 #include "runtime/step_threads.hpp"
 #include "setup/limb_config.hpp"
 
@@ -22,24 +23,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The driven mode's angle file: its samples (rad) inside the joint's range and covering the
-// EMG's time, pushed to the limb as a punctual stream brings them, as float32 (the wire's).
-struct AngleFile {
-  io::MotionRecording file;
-  size_t next = 0;
-
-  void cover(int64_t t_ns, LimbDriver* limb) {
-    MotionTrack& track = limb->muscle(0).motion();
-    if (!track.begun())
-      limb->begin_angle(std::llround(file.time_s.front() * 1e9), file.sample_rate_hz());
-    while (!track.covers(t_ns) && next < file.value.size())
-      limb->push_angle(file.wire_value(next++));
-  }
-};
-
-AngleFile load_angle(const LimbSimulateOptions& o, const Hinge& hinge, const io::EmgRecording& rec,
-                     double step_s) {
-  AngleFile a{io::read_motion(o.angle, o.angle_column, io::MotionKind::kAngle)};
+// The driven mode's angle file (rad): inside the joint's range and covering the EMG's time.
+FileMotion load_angle(const LimbSimulateOptions& o, const Hinge& hinge, const io::EmgRecording& rec,
+                      double step_s) {
+  FileMotion a{io::read_motion(o.angle, o.angle_column, io::MotionKind::kAngle)};
   const io::MotionRecording& m = a.file;
   // The joint turns by the change from the first sample (the rest pose), in rad as the wire
   // carries it: that change must stay in the range.
@@ -55,13 +42,7 @@ AngleFile load_angle(const LimbSimulateOptions& o, const Hinge& hinge, const io:
       throw std::runtime_error(o.angle + what);
     }
   }
-  const double first_end = rec.start_time_s + step_s;
-  const double last_end =
-      rec.start_time_s + static_cast<double>(rec.sample_count()) / rec.sample_rate_hz;
-  constexpr double kClockSlack = 1e-9;  // s
-  if (m.time_s.front() > first_end + kClockSlack ||
-      m.time_s.back() + m.sample_interval_s() < last_end - kClockSlack)
-    throw std::runtime_error(o.angle + ": the angle must cover the EMG's time, on its clock");
+  require_motion_covers_emg(m, rec, step_s);
   return a;
 }
 
@@ -97,7 +78,7 @@ void run_limb_simulate(const LimbSimulateOptions& o) {
     limb.muscles[k].emg = run.emg;
   }
   const double h = limb.muscles.front().config.step;
-  std::optional<AngleFile> angle;
+  std::optional<FileMotion> angle;
   if (cfg.mode == io::JointMode::kDriven) angle = load_angle(o, limb.hinge, rec, h);
 
   LimbDriver driver(limb, fs, static_cast<int>(rec.channels.size()));
@@ -131,7 +112,7 @@ void run_limb_simulate(const LimbSimulateOptions& o) {
       sample[c] = static_cast<float>(rec.data[c][static_cast<size_t>(n)]);
     driver.feed(sample);
     while (driver.step_due()) {
-      if (angle) angle->cover(driver.due_end_ns(), &driver);
+      if (angle) angle->cover(driver.due_end_ns(), &driver.angle());
       const JointOutputs& j = driver.step();
       ++steps;
       failures += j.ok ? 0 : 1;

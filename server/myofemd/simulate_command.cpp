@@ -25,6 +25,7 @@
 #include "myofemd/commands.hpp"
 #include "myofemd/emg_mvc.hpp"
 #include "myofemd/limb_simulate.hpp"
+#include "myofemd/motion_file.hpp"
 #include "runtime/step_threads.hpp"
 #include "setup/limb_config.hpp"
 #include "setup/muscle_loader.hpp"
@@ -45,21 +46,6 @@ struct SimulateOptions {
   std::string motion, motion_column;
   double volts_per_unit = 0;  // of a file in counts or of unstated unit; 0: as the file is
   double step_s = 0;          // overrides the config's fem.step_s (0: keep it)
-};
-
-// The driven attachments' motion from a file, pushed to the driver's track as a punctual live
-// stream would bring it: each step gets the samples up to its end, as float32 values (the
-// wire's).
-struct FileMotion {
-  io::MotionRecording file;
-  size_t next = 0;
-
-  /// Pushes the samples the step ending at `t_ns` (source clock) takes onto `track`.
-  void cover(int64_t t_ns, MotionTrack* track) {
-    if (!track->begun())
-      track->begin(std::llround(file.time_s.front() * 1e9), file.sample_rate_hz());
-    while (!track->covers(t_ns) && next < file.value.size()) track->push(file.wire_value(next++));
-  }
 };
 
 // The motion of `o.motion`, on the recording's clock: it must cover the steps' times. Lengths
@@ -85,21 +71,7 @@ std::unique_ptr<FileMotion> load_motion(const SimulateOptions& o, const MuscleDe
   if (slides && m.in_degrees)
     throw std::runtime_error(o.motion + ": column '" + m.column +
                              "' is in degrees, but the insertion is driven by a length (m)");
-  const double first_end = rec.start_time_s + step_s;
-  const double last_end =
-      rec.start_time_s + static_cast<double>(rec.sample_count()) / rec.sample_rate_hz;
-  // The step ending at t takes the motion at t - one interval (held at the first sample before
-  // it): the motion must start by the first step's end and reach the last's less an interval.
-  constexpr double kClockSlack = 1e-9;  // s: rounding of the times, far below any step
-  if (m.time_s.front() > first_end + kClockSlack ||
-      m.time_s.back() + m.sample_interval_s() < last_end - kClockSlack) {
-    char what[256];
-    std::snprintf(what, sizeof what,
-                  ": the motion runs from %.6g to %.6g s and the EMG from %.6g to %.6g s: the "
-                  "motion must cover the EMG's time, on its clock",
-                  m.time_s.front(), m.time_s.back(), rec.start_time_s, last_end);
-    throw std::runtime_error(o.motion + what);
-  }
+  require_motion_covers_emg(m, rec, step_s);
   return feed;
 }
 

@@ -29,14 +29,6 @@ void LimbDriver::feed(std::span<const float> sample) {
     muscles_[k]->feed(sample[static_cast<size_t>(limb_.muscles[k].emg_channel)]);
 }
 
-void LimbDriver::begin_angle(int64_t anchor_ns, double rate_hz) {
-  for (auto& m : muscles_) m->motion().begin(anchor_ns, rate_hz);
-}
-
-void LimbDriver::push_angle(double angle) {
-  for (auto& m : muscles_) m->motion().push(angle);
-}
-
 void LimbDriver::set_free(const BodyInertia& child, const Eigen::Vector3d& gravity) {
   joint_.emplace(limb_.hinge, child, gravity);
   joint_->set_state({muscles_.front()->simulator().motion(), 0.0});
@@ -44,7 +36,7 @@ void LimbDriver::set_free(const BodyInertia& child, const Eigen::Vector3d& gravi
 
 void LimbDriver::step_muscle(size_t k) {
   MuscleDriver& driver = *muscles_[k];
-  const MuscleOutputs& o = joint_ ? driver.step_at(joint_->state().angle) : driver.step();
+  const MuscleOutputs& o = driver.step_at(angle_now_);
   stepped_ok_[k] = o.report.ok ? 1 : 0;
   const MuscleSimulator& sim = driver.simulator();
   const MuscleDefinition& d = sim.muscle();
@@ -67,8 +59,14 @@ void LimbDriver::step_muscle(size_t k) {
 const JointOutputs& LimbDriver::step() {
   const double h = limb_.muscles.front().config.step;
   const double angle_before = muscles_.front()->simulator().motion();
-  // Free: the joint first, under the muscles' torque of the last step (staggered).
-  if (joint_) joint_->step(h, out_.net_torque + external_torque_);
+  // Free: the joint first, under the muscles' torque of the last step (staggered); else the
+  // angle track's for the step's end, as a driven muscle's own track would give it.
+  if (joint_) {
+    joint_->step(h, out_.net_torque + external_torque_);
+    angle_now_ = joint_->state().angle;
+  } else {
+    angle_now_ = angle_.change_at(due_end_ns());
+  }
   tasks_->run(static_cast<int>(muscles_.size()),
               [this](int k) { step_muscle(static_cast<size_t>(k)); });
   // Reduced in muscle order, whatever the threads.
@@ -79,7 +77,7 @@ const JointOutputs& LimbDriver::step() {
     out_.net_torque += torques_[k];
   }
   out_.time = muscles_.front()->simulator().outputs().time;
-  out_.angle = muscles_.front()->simulator().motion();
+  out_.angle = angle_now_;
   out_.angular_velocity = joint_ ? joint_->state().velocity : (out_.angle - angle_before) / h;
   out_.co_contraction = co_contraction_index(torques_);
   return out_;
@@ -88,6 +86,7 @@ const JointOutputs& LimbDriver::step() {
 LimbState LimbDriver::save() const {
   LimbState state;
   for (const auto& m : muscles_) state.muscles.push_back(m->save());
+  state.angle = angle_;
   state.free = joint_.has_value();
   if (joint_) state.joint = joint_->state();
   state.external_torque = external_torque_;
@@ -106,6 +105,7 @@ void LimbDriver::restore(const LimbState& state) {
                                 " joint, the limb's is " + (joint_ ? "free" : "not") +
                                 " (set_free first)");
   for (size_t k = 0; k < muscles_.size(); ++k) muscles_[k]->restore(state.muscles[k]);
+  angle_ = state.angle;
   if (joint_) joint_->set_state(state.joint);
   external_torque_ = state.external_torque;
   out_ = state.outputs;

@@ -32,6 +32,7 @@ struct JointOutputs {
 /// the external torque. A copyable value (LimbDriver::save / restore).
 struct LimbState {
   std::vector<DriverState> muscles;
+  MotionTrack angle;  ///< the joint angle's samples so far
   bool free = false;
   JointState joint;
   double external_torque = 0;
@@ -56,10 +57,12 @@ class LimbDriver {
   /// Every muscle's due step, then the joint's outputs. Does not allocate.
   const JointOutputs& step();
 
-  /// The joint angle's samples (rad from the rest pose), on the EMG's clock, pushed to every
-  /// muscle (MotionTrack's rules). Without any the joint holds its rest pose: isometric.
-  void begin_angle(int64_t anchor_ns, double rate_hz);
-  void push_angle(double angle);
+  /// The joint angle's samples (rad from the rest pose), on the EMG's clock: a host pushes them
+  /// here as a driven muscle's motion (MotionTrack's rules), and every muscle's step takes the
+  /// one angle this track gives for its end. Without any the joint holds its rest pose:
+  /// isometric.
+  MotionTrack& angle() { return angle_; }
+  const MotionTrack& angle() const { return angle_; }
 
   /// The free mode: from the next step the joint turns under its muscles' torque, the external
   /// torque and gravity (JointDynamics: staggered, each step the joint first under the last
@@ -103,6 +106,8 @@ class LimbDriver {
   std::vector<char> stepped_ok_;  // per muscle, its last step converged (one writer each)
   ParallelTasks* tasks_ = &inline_tasks();
   int channels_;
+  MotionTrack angle_;
+  double angle_now_ = 0;  // rad: the due step's angle, which every muscle's task takes
   std::optional<JointDynamics> joint_;
   double external_torque_ = 0;
   JointOutputs out_;

@@ -60,8 +60,8 @@ class MuscleDriver {
   /// end, the excitation of the samples fed. Does not allocate.
   const MuscleOutputs& step();
   /// Takes the due step with the driven attachments at `motion` (m or rad, as set_motion) in
-  /// place of the track's: for a host that computes the motion itself (a limb's free joint,
-  /// from its own dynamics). Does not allocate.
+  /// place of the track's: for a host that gives several muscles one motion (a limb: its one
+  /// angle track, or its free joint's dynamics). Does not allocate.
   const MuscleOutputs& step_at(double motion);
   /// Skips the due step (a real-time host catching up): its clock and motion advance, nothing
   /// is simulated. Does not allocate.

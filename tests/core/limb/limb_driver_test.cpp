@@ -71,11 +71,11 @@ JointOutputs run(LimbDriver& limb, double seconds, bool flexor_on, bool extensor
   limb.muscle(0).set_activation_override(flexor_on ? 1.0 : 0.0);
   limb.muscle(1).set_activation_override(extensor_on ? 1.0 : 0.0);
   limb.begin_timeline(0);
-  if (angle) limb.begin_angle(0, kRateHz);
+  if (angle) limb.angle().begin(0, kRateHz);
   JointOutputs out;
   const float sample[2] = {0.0f, 0.0f};
   for (long n = 0; n < std::lround(seconds * kRateHz); ++n) {
-    if (angle) limb.push_angle(angle(n));
+    if (angle) limb.angle().push(angle(n));
     limb.feed(sample);
     while (limb.step_due()) {
       out = limb.step();
