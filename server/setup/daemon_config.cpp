@@ -14,13 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string resolve(const std::string& base_file, const std::string& name) {
-  if (name.empty()) return name;
-  const fs::path p(name);
-  return p.is_absolute() ? name
-                         : (fs::path(base_file).parent_path() / p).lexically_normal().string();
-}
-
 // Peak envelope of `channel` over the config's MVC window of a recorded MVC trial.
 double calibrate_from(const MuscleHostConfig& m, const std::string& file) {
   EmgRecording rec = read_emg(file);
@@ -83,7 +76,7 @@ DaemonConfig load_daemon_config(const std::string& path, KeyLog* log) {
   int domain = 0;
   r.integer(dds, "domain_id", "dds", &domain);
   r.get(dds, "config", "dds", &cfg.dds_config, "a file name");
-  cfg.dds_config = resolve(path, cfg.dds_config);
+  cfg.dds_config = resolve_beside(path, cfg.dds_config);
 
   const YAML::Node ms = root["muscles"];
   if (!ms || !ms.IsSequence() || ms.size() == 0)
@@ -130,7 +123,7 @@ DaemonConfig load_daemon_config(const std::string& path, KeyLog* log) {
         r.fail(m[key] ? m[key] : ms[i], "'" + p + "." + key + "' = '" + value + "': " + e.what());
       }
     };
-    in_named_file("simulation", sim, [&] { h.run = load_run_config(resolve(path, sim)); });
+    in_named_file("simulation", sim, [&] { h.run = load_run_config(resolve_beside(path, sim)); });
     if (m["step_s"]) {
       r.number(m, "step_s", p, &h.run.sim.step);
       if (!(h.run.sim.step > 0 && h.run.sim.step <= 0.05))
@@ -143,7 +136,7 @@ DaemonConfig load_daemon_config(const std::string& path, KeyLog* log) {
         r.fail(m["threads"],
                "'" + p + ".threads' = " + std::to_string(h.run.threads) + ": accepted 1 or 2");
     }
-    h.mvc_calibration = resolve(path, h.mvc_calibration);
+    h.mvc_calibration = resolve_beside(path, h.mvc_calibration);
     try {
       if (h.channel_count < 1 || h.channel_count > 256)
         throw std::invalid_argument(p + ".channel_count = " + std::to_string(h.channel_count) +

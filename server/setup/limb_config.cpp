@@ -11,14 +11,6 @@
 namespace myofem::io {
 namespace {
 
-namespace fs = std::filesystem;
-
-std::string resolve(const std::string& base_file, const std::string& name) {
-  const fs::path p(name);
-  return p.is_absolute() ? name
-                         : (fs::path(base_file).parent_path() / p).lexically_normal().string();
-}
-
 Eigen::Vector3d read_vector(YamlReader& r, const YAML::Node& sec, const std::string& key,
                             const std::string& path, const char* unit) {
   const YAML::Node n = sec[key];
@@ -165,7 +157,7 @@ LimbConfig load_limb_config(const std::string& path) {
     if (!m["simulation"]) r.fail(m, "'" + p + ".simulation' is required (a muscle's config)");
     r.get(m, "simulation", p, &sim, "a file name");
     try {
-      mc.run = load_run_config(resolve(path, sim));
+      mc.run = load_run_config(resolve_beside(path, sim));
     } catch (const std::runtime_error& e) {
       r.fail(m["simulation"], "'" + p + ".simulation' = '" + sim + "': " + e.what());
     }

@@ -119,10 +119,7 @@ AttachmentSpec read_attachment(YamlReader& r, const YAML::Node& atts, const std:
 
 void read_muscle_spec(YamlReader& r, const YAML::Node& root, const std::string& dir,
                       MuscleSpec* spec) {
-  namespace fs = std::filesystem;
-  const auto resolve = [&](const std::string& f) {
-    return fs::path(f).is_absolute() ? f : (fs::path(dir) / f).lexically_normal().string();
-  };
+  const auto resolve = [&](const std::string& f) { return resolve_in(dir, f); };
   const YAML::Node mesh = r.section(root, "mesh", "mesh", {"generate", "refine", "file", "scale"});
   if (mesh && mesh["generate"] && mesh["file"])
     r.fail(mesh, "'mesh' takes either generate or file, not both");

@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
+#include <filesystem>
 #include <iomanip>
 #include <map>
 #include <set>
@@ -175,6 +176,18 @@ inline YAML::Node load_yaml_map(const std::string& path) {
   long values = 0;
   refuse_duplicate_keys(path, root, "", &values);
   return root;
+}
+
+/// A file a config names, relative to the folder `dir` (an absolute name as it is).
+inline std::string resolve_in(const std::string& dir, const std::string& name) {
+  const std::filesystem::path p(name);
+  return p.is_absolute() ? name : (std::filesystem::path(dir) / p).lexically_normal().string();
+}
+
+/// The same, relative to the folder of the config file `config_path`; "" (none given) stays "".
+inline std::string resolve_beside(const std::string& config_path, const std::string& name) {
+  if (name.empty()) return name;
+  return resolve_in(std::filesystem::path(config_path).parent_path().string(), name);
 }
 
 /// Rethrows a validator's message as "FILE:LINE: message", the line that of the longest key
