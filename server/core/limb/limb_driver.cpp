@@ -31,7 +31,7 @@ void LimbDriver::feed(std::span<const float> sample) {
 
 void LimbDriver::set_free(const BodyInertia& child, const Eigen::Vector3d& gravity) {
   joint_.emplace(limb_.hinge, child, gravity);
-  joint_->set_state({muscles_.front()->simulator().motion(), 0.0});
+  joint_->set_state({angle_now_, 0.0});
 }
 
 void LimbDriver::step_muscle(size_t k) {
@@ -58,7 +58,7 @@ void LimbDriver::step_muscle(size_t k) {
 
 const JointOutputs& LimbDriver::step() {
   const double h = limb_.muscles.front().config.step;
-  const double angle_before = muscles_.front()->simulator().motion();
+  const double angle_before = angle_now_;
   // Free: the joint first, under the muscles' torque of the last step (staggered); else the
   // angle track's for the step's end, as a driven muscle's own track would give it.
   if (joint_) {
@@ -109,6 +109,7 @@ void LimbDriver::restore(const LimbState& state) {
   if (joint_) joint_->set_state(state.joint);
   external_torque_ = state.external_torque;
   out_ = state.outputs;
+  angle_now_ = out_.angle;
 }
 
 }  // namespace myofem

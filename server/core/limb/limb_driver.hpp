@@ -73,7 +73,6 @@ class LimbDriver {
   /// N m about the hinge axis on the child besides the muscles' (a measured load, a hand-held
   /// weight's not in the body's mass), from the next step on. Free mode only.
   void set_external_torque(double torque) { external_torque_ = torque; }
-  bool free_joint() const { return joint_.has_value(); }
 
   /// Threads across the muscles: each muscle's step is one task of `tasks`, its own element
   /// pass inline. The same bits with one thread or two. @pre `tasks` outlives this.
