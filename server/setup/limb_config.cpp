@@ -188,11 +188,9 @@ LimbDefinition load_limb(const LimbConfig& cfg, const std::vector<std::string>& 
   for (size_t i = 0; i < cfg.muscles.size(); ++i) {
     const LimbMuscleConfig& mc = cfg.muscles[i];
     const std::string p = "muscles[" + std::to_string(i) + "]";
-    const auto fail = [&](const std::string& key, const std::string& what) {
-      const auto line = cfg.lines.find(key);
-      throw std::runtime_error(cfg.path + ":" +
-                               std::to_string(line != cfg.lines.end() ? line->second : 1) + ": " +
-                               what);
+    // Each message names its key: fail_at_key gives the line.
+    const auto fail = [&](const std::string& what) {
+      fail_at_key(cfg.path, cfg.lines, std::runtime_error(what));
     };
     LimbMuscle m;
     m.muscle = load_muscle(mc.run, mc.name).definition;
@@ -203,16 +201,16 @@ LimbDefinition load_limb(const LimbConfig& cfg, const std::vector<std::string>& 
     for (const Attachment& at : m.muscle.attachments) {
       const auto b = mc.body_of.find(at.name);
       if (b == mc.body_of.end())
-        fail(p + ".attachments", "'" + p + ".attachments' gives no body for attachment '" +
-                                     at.name + "' of " + mc.run.path);
+        fail("'" + p + ".attachments' gives no body for attachment '" + at.name + "' of " +
+             mc.run.path);
       m.body_of_attachment.push_back(b->second);
     }
     for (const auto& [name, b] : mc.body_of) {
       bool found = false;
       for (const Attachment& at : m.muscle.attachments) found = found || at.name == name;
       if (!found)
-        fail(p + ".attachments." + name, "'" + p + ".attachments." + name + "': " + mc.run.path +
-                                             " has no attachment '" + name + "'");
+        fail("'" + p + ".attachments." + name + "': " + mc.run.path + " has no attachment '" +
+             name + "'");
     }
     m.emg_channel = -1;
     for (size_t c = 0; c < channels.size(); ++c)
@@ -220,8 +218,8 @@ LimbDefinition load_limb(const LimbConfig& cfg, const std::vector<std::string>& 
     if (m.emg_channel < 0) {
       std::string list;
       for (const auto& c : channels) list += (list.empty() ? "" : ", ") + c;
-      fail(p + ".channel", "'" + p + ".channel' = '" + mc.channel +
-                               "': the EMG recording has no such channel (it has " + list + ")");
+      fail("'" + p + ".channel' = '" + mc.channel +
+           "': the EMG recording has no such channel (it has " + list + ")");
     }
     limb.muscles.push_back(std::move(m));
   }
