@@ -4,7 +4,7 @@
 # elbow of a real arm is the next one. Each muscle is config/paper.yaml, on its EMG channel.
 
 limb:
-  name: paper-pair
+  name: paper_pair
   bodies: [upper, lower]
   hinge:
     name: hinge

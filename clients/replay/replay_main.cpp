@@ -312,7 +312,7 @@ int run(const ReplayOptions& o) {
   if (!o.motion.empty() && !msgs::valid_name(o.muscle))
     throw std::invalid_argument(
         "--motion needs --muscle, the <muscle> of rt/myofem/<muscle>/motion (accepted 1..64 of "
-        "A-Z a-z 0-9 _ -)");
+        "A-Z a-z 0-9 _)");
   if (std::filesystem::path(o.emg).extension() == ".db") {
     if (!o.motion.empty())
       throw std::invalid_argument(
@@ -322,7 +322,8 @@ int run(const ReplayOptions& o) {
   io::EmgRecording rec = io::read_emg(o.emg);
   make_volts(&rec, o.volts_per_unit);
   if (!msgs::valid_name(o.stream))
-    throw std::invalid_argument("--stream '" + o.stream + "': accepted 1..64 of A-Z a-z 0-9 _ -");
+    throw std::invalid_argument("--stream '" + o.stream + "': accepted " +
+                                std::string(msgs::kNameRule));
   if (o.frame_samples < 1 || o.frame_samples > 4096)
     throw std::invalid_argument("--frame-samples " + std::to_string(o.frame_samples) +
                                 ": accepted 1..4096");

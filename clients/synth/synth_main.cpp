@@ -123,7 +123,8 @@ int main(int argc, char** argv) {
     if (out.empty() == stream.empty())
       throw std::invalid_argument("give one of --out FILE or --publish STREAM");
     if (!stream.empty() && !msgs::valid_name(stream))
-      throw std::invalid_argument("--publish '" + stream + "': accepted 1..64 of A-Z a-z 0-9 _ -");
+      throw std::invalid_argument("--publish '" + stream + "': accepted " +
+                                  std::string(msgs::kNameRule));
     if (frame_samples < 1 || frame_samples > 4096)
       throw std::invalid_argument("--frame-samples: accepted 1..4096");
     const io::EmgRecording rec = io::synthesize_emg(p);
