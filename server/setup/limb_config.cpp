@@ -29,19 +29,6 @@ Eigen::Vector3d read_vector(YamlReader& r, const YAML::Node& sec, const std::str
   return v;
 }
 
-std::vector<std::string> read_names(YamlReader& r, const YAML::Node& sec, const std::string& key,
-                                    const std::string& path) {
-  const YAML::Node n = sec[key];
-  if (!n || !n.IsSequence() || n.size() == 0)
-    r.fail(n ? n : sec, "'" + path + "." + key + "' must be a list of names");
-  std::vector<std::string> out;
-  for (const auto& v : n) {
-    if (!v.IsScalar() || v.Scalar().empty()) r.fail(v, "'" + path + "." + key + "' holds names");
-    out.push_back(v.Scalar());
-  }
-  return out;
-}
-
 }  // namespace
 
 bool is_limb_config(const std::string& path) {
@@ -62,7 +49,7 @@ LimbConfig load_limb_config(const std::string& path) {
       r.section(root, "limb", "limb", {"name", "bodies", "hinge", "mode", "free"});
   if (!limb) throw std::runtime_error(path + ":1: a limb's config needs its 'limb' section");
   r.get(limb, "name", "limb", &cfg.name, "a string");
-  cfg.bodies = read_names(r, limb, "bodies", "limb");
+  cfg.bodies = r.names(limb, "bodies", "limb");
   const std::set<std::string> bodies(cfg.bodies.begin(), cfg.bodies.end());
   if (bodies.size() != cfg.bodies.size())
     r.fail(limb["bodies"], "'limb.bodies' names a body twice");
@@ -198,6 +185,7 @@ LimbDefinition load_limb(const LimbConfig& cfg, const std::vector<std::string>& 
     for (auto& line : m.muscle.fibers.lines)
       for (Eigen::Vector3d& q : line) q += mc.offset;
     m.config = mc.run.sim;
+    m.emg = mc.run.emg;  // its filters; the MVC as the config has it (a caller calibrating sets it)
     for (const Attachment& at : m.muscle.attachments) {
       const auto b = mc.body_of.find(at.name);
       if (b == mc.body_of.end())

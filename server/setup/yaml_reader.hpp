@@ -15,6 +15,7 @@
 #include <string>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "formats/file_limits.hpp"
 #include "setup/key_log.hpp"
@@ -75,6 +76,19 @@ class YamlReader {
   }
   void boolean(const YAML::Node& s, const std::string& k, const std::string& p, bool* out) {
     get(s, k, p, out, "true or false");
+  }
+  /// A required list of one or more non-empty names.
+  std::vector<std::string> names(const YAML::Node& sec, const std::string& key,
+                                 const std::string& path) {
+    const YAML::Node n = sec[key];
+    if (!n || !n.IsSequence() || n.size() == 0)
+      fail(n ? n : sec, "'" + path + "." + key + "' must be a list of names");
+    std::vector<std::string> out;
+    for (const auto& v : n) {
+      if (!v.IsScalar() || v.Scalar().empty()) fail(v, "'" + path + "." + key + "' holds names");
+      out.push_back(v.Scalar());
+    }
+    return out;
   }
   std::string choice(const YAML::Node& s, const std::string& k, const std::string& p,
                      const std::string& def, const std::set<std::string>& allowed) {

@@ -34,9 +34,10 @@ void LimbDriver::set_free(const BodyInertia& child, const Eigen::Vector3d& gravi
   joint_->set_state({angle_now_, 0.0});
 }
 
-void LimbDriver::step_muscle(size_t k) {
+void LimbDriver::step_muscle(size_t k, bool on_stream) {
   MuscleDriver& driver = *muscles_[k];
-  const MuscleOutputs& o = driver.step_at(angle_now_);
+  if (!on_stream) driver.simulator().set_motion(angle_now_);
+  const MuscleOutputs& o = on_stream ? driver.step_at(angle_now_) : driver.step_without_stream();
   stepped_ok_[k] = o.report.ok ? 1 : 0;
   const MuscleSimulator& sim = driver.simulator();
   const MuscleDefinition& d = sim.muscle();
@@ -56,19 +57,46 @@ void LimbDriver::step_muscle(size_t k) {
   torques_[k] = load.torque;
 }
 
-const JointOutputs& LimbDriver::step() {
+const JointOutputs& LimbDriver::step() { return step_all(/*on_stream=*/true); }
+
+const JointOutputs& LimbDriver::step_without_stream() { return step_all(/*on_stream=*/false); }
+
+void LimbDriver::skip_step() {
+  if (!joint_) angle_now_ = angle_.change_at(due_end_ns());
+  for (auto& m : muscles_) {
+    m->skip_step();  // its own (empty) track's motion: the limb's angle replaces it
+    m->simulator().set_motion(angle_now_);
+  }
+  out_.angle = angle_now_;
+}
+
+void LimbDriver::skip_without_stream(long steps) {
+  for (auto& m : muscles_) m->skip_without_stream(steps);
+}
+
+void LimbDriver::reset() {
+  for (auto& m : muscles_) m->reset();
+  angle_now_ = 0;
+  if (joint_) joint_->set_state({0.0, 0.0});
+  out_ = JointOutputs{};
+  for (AttachmentLoad& l : loads_) l = AttachmentLoad{};
+  for (double& t : torques_) t = 0;
+}
+
+const JointOutputs& LimbDriver::step_all(bool on_stream) {
   const double h = limb_.muscles.front().config.step;
   const double angle_before = angle_now_;
   // Free: the joint first, under the muscles' torque of the last step (staggered); else the
-  // angle track's for the step's end, as a driven muscle's own track would give it.
+  // angle track's for the step's end, as a driven muscle's own track would give it (outside
+  // the stream's timeline there is no step end on its clock: the angle holds).
   if (joint_) {
     joint_->step(h, out_.net_torque + external_torque_);
     angle_now_ = joint_->state().angle;
-  } else {
+  } else if (on_stream) {
     angle_now_ = angle_.change_at(due_end_ns());
   }
   tasks_->run(static_cast<int>(muscles_.size()),
-              [this](int k) { step_muscle(static_cast<size_t>(k)); });
+              [this, on_stream](int k) { step_muscle(static_cast<size_t>(k), on_stream); });
   // Reduced in muscle order, whatever the threads.
   out_.ok = true;
   out_.net_torque = 0;

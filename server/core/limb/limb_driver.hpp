@@ -56,6 +56,24 @@ class LimbDriver {
   int64_t due_end_ns() const { return muscles_.front()->due_end_ns(); }
   /// Every muscle's due step, then the joint's outputs. Does not allocate.
   const JointOutputs& step();
+  /// Skips the due step (a real-time host catching up): every muscle's clock advances and the
+  /// angle goes to the track's for its end (a free joint holds); nothing is simulated. Does not
+  /// allocate.
+  void skip_step();
+  /// A step outside the timeline with zero excitation (a host whose stream fell silent steps on
+  /// the wall clock): a driven joint holds its angle, a free one turns on. Does not allocate.
+  const JointOutputs& step_without_stream();
+  /// Advances every muscle's clock by `steps` steps outside the timeline, simulating nothing.
+  void skip_without_stream(long steps);
+  /// Every muscle and its EMG chain back to rest, and the joint to its rest pose (a free one at
+  /// rest, unmoving); the angle track keeps its samples and reference.
+  void reset();
+  /// Muscle k's MVC (MuscleDriver::set_mvc). @throws std::invalid_argument unless mvc > 0.
+  void set_mvc(size_t k, double mvc) { muscles_[k]->set_mvc(mvc); }
+  /// Every muscle's activation overridden (MuscleSimulator::set_activation_override).
+  void set_activation_override(double a) {
+    for (auto& m : muscles_) m->set_activation_override(a);
+  }
 
   /// The joint angle's samples (rad from the rest pose), on the EMG's clock: a host pushes them
   /// here as a driven muscle's motion (MotionTrack's rules), and every muscle's step takes the
@@ -94,8 +112,11 @@ class LimbDriver {
   const LimbDefinition& limb() const { return limb_; }
 
  private:
-  /// Muscle k's step and its load on the child (a task: touches muscle k's data alone).
-  void step_muscle(size_t k);
+  /// Muscle k's step (its stream's due step, or one at zero excitation outside it) and its
+  /// load on the child (a task: touches muscle k's data alone).
+  void step_muscle(size_t k, bool on_stream);
+  /// The joint to the step's angle, every muscle's step, then the joint's outputs.
+  const JointOutputs& step_all(bool on_stream);
 
   LimbDefinition limb_;
   std::vector<std::unique_ptr<MuscleDriver>> muscles_;
