@@ -6,7 +6,7 @@ idlc_generate(TARGET myofem_msg_types
   FILES
     idl/EmgFrame.idl idl/EmgStreamInfo.idl idl/MuscleInfo.idl idl/MuscleState.idl
     idl/SurfaceTopology.idl idl/SurfaceFrame.idl idl/ServerStatus.idl idl/Command.idl
-    idl/MotionFrame.idl
+    idl/MotionFrame.idl idl/JointState.idl
   WARNINGS no-implicit-extensibility)
 
 include(GNUInstallDirs)

@@ -16,6 +16,7 @@ std::string reply_topic(std::string_view m) {
 }
 
 std::string motion_topic(std::string_view m) { return "rt/myofem/" + std::string(m) + "/motion"; }
+std::string joint_topic(std::string_view l) { return "rt/myofem/" + std::string(l) + "/joint"; }
 
 uint64_t rejected_total(const RejectCounts& r) {
   return r.non_finite + r.channel_count + r.sample_rate + r.too_large + r.empty +

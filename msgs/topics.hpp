@@ -8,6 +8,7 @@
 #include "Command.h"
 #include "EmgFrame.h"
 #include "EmgStreamInfo.h"
+#include "JointState.h"
 #include "MotionFrame.h"
 #include "MuscleInfo.h"
 #include "MuscleState.h"
@@ -25,6 +26,8 @@ using EmgStreamInfo = myofem_msg_dds__EmgStreamInfo_;
 using HostedMuscle = myofem_msg_dds__HostedMuscle_;
 using MuscleInfo = myofem_msg_dds__MuscleInfo_;
 using MuscleState = myofem_msg_dds__MuscleState_;
+using JointState = myofem_msg_dds__JointState_;
+using JointMuscle = myofem_msg_dds__JointMuscle_;
 using SurfaceTopology = myofem_msg_dds__SurfaceTopology_;
 using SurfaceFrame = myofem_msg_dds__SurfaceFrame_;
 using ServerStatus = myofem_msg_dds__ServerStatus_;
@@ -42,6 +45,7 @@ MYOFEM_TOPIC_TRAITS(MotionFrame_)
 MYOFEM_TOPIC_TRAITS(EmgStreamInfo_)
 MYOFEM_TOPIC_TRAITS(MuscleInfo_)
 MYOFEM_TOPIC_TRAITS(MuscleState_)
+MYOFEM_TOPIC_TRAITS(JointState_)
 MYOFEM_TOPIC_TRAITS(SurfaceTopology_)
 MYOFEM_TOPIC_TRAITS(SurfaceFrame_)
 MYOFEM_TOPIC_TRAITS(ServerStatus_)
@@ -59,6 +63,7 @@ std::string status_topic(std::string_view muscle);    ///< rt/myofem/<muscle>/st
 std::string command_topic(std::string_view muscle);   ///< rt/myofem/<muscle>/command
 std::string reply_topic(std::string_view muscle);     ///< rt/myofem/<muscle>/command_reply
 std::string motion_topic(std::string_view muscle);    ///< rt/myofem/<muscle>/motion
+std::string joint_topic(std::string_view limb);       ///< rt/myofem/<limb>/joint
 
 /// Frames rejected for any reason.
 uint64_t rejected_total(const RejectCounts& r);

@@ -114,6 +114,7 @@ target_compile_definitions(daemon_unit_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJEC
 # myofemd as a process and its peers over loopback DDS. Serial: each runs the paper muscle
 # in real time, and two at once would not fit two cores.
 add_executable(integration_tests integration/daemon_peer.cpp integration/daemon_test.cpp
+  integration/limb_daemon_test.cpp
   integration/clients_test.cpp)
 target_link_libraries(integration_tests PRIVATE myofem_msgs GTest::gtest GTest::gtest_main)
 target_include_directories(integration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -9,7 +9,8 @@ add_library(myofemd_service STATIC
   reception.cpp
   step_loop.cpp
   state_publisher.cpp
-  muscle_host.cpp)
+  step_target.cpp
+  host.cpp)
 target_include_directories(myofemd_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(myofemd_service PUBLIC myofem_core myofem_runtime myofem_setup myofem_synthetic_emg myofem_msgs spdlog::spdlog)
 

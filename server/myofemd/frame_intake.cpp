@@ -15,7 +15,8 @@ bool FrameIntake::offer(const FrameView& f, int64_t arrival_ns, SpscQueue<Sample
   // the slots are sized by; a slot smaller than the frame is refused, never overrun.
   const size_t per_channel = f.sample_count / f.channel_count;
   SampleFrame* s = emg.begin_push();
-  if (s == nullptr || per_channel > s->samples.size()) {
+  const size_t width = channels_.size();
+  if (s == nullptr || per_channel * width > s->samples.size() || s->width != width) {
     const RejectReason why = s == nullptr ? RejectReason::kQueueFull : RejectReason::kTooLarge;
     rejected[static_cast<int>(why)].fetch_add(1, std::memory_order_relaxed);
     return false;  // not committed: the next frame is repaired as a gap
@@ -27,7 +28,9 @@ bool FrameIntake::offer(const FrameView& f, int64_t arrival_ns, SpscQueue<Sample
   s->arrival_ns = arrival_ns;
   s->count = per_channel;
   for (size_t i = 0; i < per_channel; ++i)
-    s->samples[i] = f.samples[i * f.channel_count + static_cast<size_t>(channel_)];
+    for (size_t j = 0; j < width; ++j)
+      s->samples[i * width + j] =
+          f.samples[i * f.channel_count + static_cast<size_t>(channels_[j])];
   emg.end_push();
   check_.commit(f, arrival_ns);
   counters.frames_accepted.fetch_add(1, std::memory_order_relaxed);

@@ -5,6 +5,7 @@
 // that the path every frame off the network takes can be driven (and fuzzed) byte by byte.
 
 #include <cstdint>
+#include <vector>
 
 #include "myofemd/emg_frame_check.hpp"
 #include "myofemd/host_channels.hpp"
@@ -14,9 +15,14 @@ namespace myofem::daemon {
 class FrameIntake {
  public:
   /// `channel`: the muscle's channel in each frame's interleaved samples, < limits.channel_count.
-  FrameIntake(const FrameCheckLimits& limits, int channel) : check_(limits), channel_(channel) {}
+  FrameIntake(const FrameCheckLimits& limits, int channel)
+      : FrameIntake(limits, std::vector<int>{channel}) {}
+  /// `channels`: those the host takes of each frame, each < limits.channel_count, queued in this
+  /// order (a limb: every channel of the stream).
+  FrameIntake(const FrameCheckLimits& limits, std::vector<int> channels)
+      : check_(limits), channels_(std::move(channels)) {}
 
-  /// Checks `f` (arrived at `arrival_ns`, monotonic) and queues its channel's samples on `emg`,
+  /// Checks `f` (arrived at `arrival_ns`, monotonic) and queues its channels' samples on `emg`,
   /// or counts why not in `counters.rejected` (a full queue as kQueueFull, the timeline not
   /// advanced, so the next frame repairs the gap). Accepted frames, samples, gaps and restarts
   /// are counted too, and frames never received (seq numbers the stream skipped, in
@@ -32,7 +38,7 @@ class FrameIntake {
   void count_lost(uint64_t seq, bool new_timeline, StreamCounters& counters);
 
   EmgFrameCheck check_;
-  int channel_;
+  std::vector<int> channels_;
   bool seen_any_ = false;
   uint64_t highest_seq_ = 0;  ///< the highest seq received on the current timeline
 };

@@ -24,8 +24,8 @@ namespace myofem::daemon {
 
 enum class RunMode : int { kWaiting, kStream, kStale, kPaused };
 
-/// A frame's samples of the muscle's channel (or of its motion stream), as queued for the step
-/// loop.
+/// A frame's samples of the host's channels (a muscle's one, a limb's every channel; or of its
+/// motion stream), as queued for the step loop: `count` stream samples of `width` values each.
 struct SampleFrame {
   bool restart = false;
   long fill = 0;      // samples missing before these (EMG: zeros; motion: the last held)
@@ -33,13 +33,15 @@ struct SampleFrame {
   double sample_rate_hz = 0;
   int64_t arrival_ns = 0;  // monotonic
   size_t count = 0;
-  std::vector<float> samples;  // sized at start-up
+  size_t width = 1;            // values per stream sample
+  std::vector<float> samples;  // count * width, sized at start-up
 };
 
 struct CommandSlot {
   uint64_t id = 0;
   myofem_msg_dds__CommandKind_ kind = myofem_msg_dds__RESET;
   double value = 0;
+  size_t muscle = 0;  // SET_MVC: the host's muscle the command's channel names
   char client[64] = {};
 };
 
@@ -50,15 +52,21 @@ struct ReplySlot {
   char message[192] = {};
 };
 
+/// One step's states: each of the host's muscles' and, for a limb, the joint's.
 struct StateSlot {
-  msgs::MuscleState msg{};
+  std::vector<msgs::MuscleState> muscles;  // one per muscle, sized at start-up
+  bool has_joint = false;
+  msgs::JointState joint{};  // its `muscles` borrow joint_muscles
+  std::vector<msgs::JointMuscle> joint_muscles;
   int64_t arrival_ns = 0;  // of the EMG that completed the step (0: none, a wall-clock step)
 };
 
 struct MeshSlot {
+  size_t muscle = 0;    // the host's muscle whose surface this is
+  size_t vertices = 0;  // its surface's
   uint64_t seq = 0;
   int64_t sim_time_ns = 0;
-  std::vector<float> positions, strain;
+  std::vector<float> positions, strain;  // sized for the largest surface of the host
 };
 
 /// What the reception thread counts of one input stream (EMG or motion), its only writer.
@@ -106,10 +114,13 @@ class LastError {
 /// Sizes of the queues (slots, preallocated).
 struct ChannelSizes {
   size_t emg_frames = 64;
-  size_t samples_per_frame = 64;  // of the muscle's channel
+  size_t samples_per_frame = 64;  // per channel the step loop takes
+  size_t sample_width = 1;        // channels it takes (a limb: the stream's every one)
   size_t motion_frames = 1;       // 1 (unused) for a muscle with nothing driven
   size_t motion_samples_per_frame = 1;
-  size_t surface_vertices = 0;
+  size_t surface_vertices = 0;  // the largest of the host's surfaces
+  size_t muscles = 1;           // the host's (a limb's several)
+  bool joint = false;           // a limb: each state carries the joint's
 };
 
 // The capacities (slots) of the queues no config sizes (the EMG and motion queues are
@@ -123,8 +134,8 @@ inline constexpr size_t kReplySlots = 32;
 /// States to the publisher: 1024 steps, 1 s at 1 ms steps, what a publisher held up by its DDS
 /// writer may owe before a state is dropped (counted: state_queue_full).
 inline constexpr size_t kStateSlots = 1024;
-/// Surface frames to the publisher: a viewer wants the latest, not a backlog; a full queue
-/// skips the frame.
+/// Surface frames to the publisher, per muscle: a viewer wants the latest, not a backlog; a full
+/// queue skips the frame.
 inline constexpr size_t kMeshSlots = 3;
 
 struct HostChannels {
@@ -132,7 +143,8 @@ struct HostChannels {
       : emg(sizes.emg_frames,
             [&] {
               SampleFrame s;
-              s.samples.resize(sizes.samples_per_frame);
+              s.samples.resize(sizes.samples_per_frame * sizes.sample_width);
+              s.width = sizes.sample_width;
               return s;
             }),
         motion(sizes.motion_frames,
@@ -141,7 +153,15 @@ struct HostChannels {
                  s.samples.resize(sizes.motion_samples_per_frame);
                  return s;
                }),
-        mesh(kMeshSlots, [&] {
+        states(kStateSlots,
+               [&] {
+                 StateSlot s;
+                 s.muscles.resize(sizes.muscles);
+                 s.has_joint = sizes.joint;
+                 if (sizes.joint) s.joint_muscles.resize(sizes.muscles);
+                 return s;
+               }),
+        mesh(kMeshSlots * sizes.muscles, [&] {
           MeshSlot m;
           m.positions.resize(3 * sizes.surface_vertices);
           m.strain.resize(sizes.surface_vertices);
@@ -152,7 +172,7 @@ struct HostChannels {
   SpscQueue<SampleFrame> motion;
   SpscQueue<CommandSlot> commands{kCommandSlots};
   SpscQueue<ReplySlot> refusals{kReplySlots};
-  SpscQueue<StateSlot> states{kStateSlots};
+  SpscQueue<StateSlot> states;
   SpscQueue<MeshSlot> mesh;
   SpscQueue<ReplySlot> replies{kReplySlots};
   Doorbell step_bell, publish_bell;

@@ -17,9 +17,9 @@ constexpr int64_t kWaitNs = 100'000'000;
 // Frames taken per wake-up before the commands get their turn.
 constexpr int kFrameBatches = 16;
 
-FrameCheckLimits motion_limits(const io::MuscleHostConfig& m, const io::DaemonConfig& d) {
+FrameCheckLimits motion_limits(const HostInputs& in, const io::DaemonConfig& d) {
   return FrameCheckLimits{.channel_count = 1,
-                          .sample_rate_hz = m.motion_rate_hz,
+                          .sample_rate_hz = in.motion_rate_hz,
                           .max_frame_samples = d.max_frame_samples,
                           .max_gap_s = d.max_gap_s,
                           .stale_timeout_ns = std::llround(d.stale_timeout_s * 1e9),
@@ -28,30 +28,40 @@ FrameCheckLimits motion_limits(const io::MuscleHostConfig& m, const io::DaemonCo
 
 }  // namespace
 
-Reception::Reception(const io::MuscleHostConfig& muscle, const io::DaemonConfig& d,
-                     const msgs::Participant& participant, HostChannels& channels, bool driven)
-    : cfg_(muscle),
+HostInputs muscle_inputs(const io::MuscleHostConfig& m, bool driven) {
+  return HostInputs{.name = m.name,
+                    .emg_stream = m.emg_stream,
+                    .channel_count = m.channel_count,
+                    .sample_rate_hz = m.sample_rate_hz,
+                    .channels = {m.channel},
+                    .muscles = {{m.name, m.channel}},
+                    .motion = driven,
+                    .motion_rate_hz = m.motion_rate_hz};
+}
+
+Reception::Reception(HostInputs in, const io::DaemonConfig& d, const msgs::Participant& participant,
+                     HostChannels& channels)
+    : in_(std::move(in)),
       ch_(channels),
-      intake_(FrameCheckLimits{.channel_count = muscle.channel_count,
-                               .sample_rate_hz = muscle.sample_rate_hz,
+      intake_(FrameCheckLimits{.channel_count = in_.channel_count,
+                               .sample_rate_hz = in_.sample_rate_hz,
                                .max_frame_samples = d.max_frame_samples,
                                .max_gap_s = d.max_gap_s,
                                .stale_timeout_ns = std::llround(d.stale_timeout_s * 1e9),
                                .max_abs_sample = io::kMaxSampleVolts},
-              muscle.channel),
-      motion_intake_(motion_limits(muscle, d), 0),
-      driven_(driven),
-      scope_{muscle.name, muscle.emg_stream, muscle.channel, {}},
-      emg_reader_(participant, msgs::emg_topic(muscle.emg_stream), msgs::QosProfile::kEmg),
-      info_reader_(participant, msgs::emg_info_topic(muscle.emg_stream),
-                   msgs::QosProfile::kLatched),
-      cmd_reader_(participant, msgs::command_topic(muscle.name), msgs::QosProfile::kCommand),
+              in_.channels),
+      motion_intake_(motion_limits(in_, d), 0),
+      emg_reader_(participant, msgs::emg_topic(in_.emg_stream), msgs::QosProfile::kEmg),
+      info_reader_(participant, msgs::emg_info_topic(in_.emg_stream), msgs::QosProfile::kLatched),
+      cmd_reader_(participant, msgs::command_topic(in_.name), msgs::QosProfile::kCommand),
       waitset_(participant) {
+  for (const auto& [muscle, channel] : in_.muscles)
+    scopes_.push_back(CommandScope{muscle, in_.emg_stream, channel, {}});
   waitset_.attach(emg_reader_.get());
   waitset_.attach(info_reader_.get());
   waitset_.attach(cmd_reader_.get());
-  if (driven_) {
-    motion_reader_ = msgs::Reader<msgs::MotionFrame>(participant, msgs::motion_topic(muscle.name),
+  if (in_.motion) {
+    motion_reader_ = msgs::Reader<msgs::MotionFrame>(participant, msgs::motion_topic(in_.name),
                                                      msgs::QosProfile::kEmg);
     waitset_.attach(motion_reader_.get());
   }
@@ -69,10 +79,12 @@ void Reception::run() {
 
 void Reception::receive_stream_info() {
   info_reader_.take([&](const msgs::EmgStreamInfo& info, const dds_sample_info_t&) {
-    scope_.labels.clear();
-    for (uint32_t i = 0; i < info.channel_labels._length; ++i)
-      scope_.labels.emplace_back(info.channel_labels._buffer[i]);
-    spdlog::info("[{}] EMG stream '{}': {} channels at {} Hz from '{}'", cfg_.name, cfg_.emg_stream,
+    for (CommandScope& scope : scopes_) {
+      scope.labels.clear();
+      for (uint32_t i = 0; i < info.channel_labels._length; ++i)
+        scope.labels.emplace_back(info.channel_labels._buffer[i]);
+    }
+    spdlog::info("[{}] EMG stream '{}': {} channels at {} Hz from '{}'", in_.name, in_.emg_stream,
                  info.channel_count, info.sample_rate_hz, info.device ? info.device : "");
   });
 }
@@ -92,7 +104,7 @@ void Reception::receive_frames() {
 }
 
 void Reception::receive_motion() {
-  if (!driven_) return;
+  if (!in_.motion) return;
   bool any = false;
   for (int batch = 0; batch < kFrameBatches; ++batch) {
     const int got = motion_reader_.take([&](const msgs::MotionFrame& f, const dds_sample_info_t&) {
@@ -116,9 +128,34 @@ void Reception::refuse(const msgs::Command& c, const std::string& why) {
   ch_.publish_bell.ring();
 }
 
+std::string Reception::route(const msgs::Command& c, size_t* muscle) const {
+  const CommandRequest request{static_cast<int>(c.kind), c.value, c.channel};
+  *muscle = 0;
+  if (scopes_.size() == 1 || c.kind != myofem_msg_dds__SET_MVC)
+    return command_refusal(request, scopes_.front());
+  // A limb: SET_MVC is one muscle's, the one whose channel it names.
+  std::string channels;
+  for (const CommandScope& s : scopes_)
+    channels += (channels.empty() ? "" : ", ") + std::to_string(s.channel) + " (" + s.muscle + ")";
+  const std::string named = c.channel ? c.channel : "";
+  if (named.empty())
+    return "SET_MVC on limb '" + in_.name +
+           "' names the channel of one of its muscles: " + channels;
+  for (size_t k = 0; k < scopes_.size(); ++k)
+    if (command_refusal(request, scopes_[k]).empty()) {
+      *muscle = k;
+      return "";
+    }
+  const std::string why = command_refusal({request.kind, request.value, nullptr}, scopes_.front());
+  if (!why.empty()) return why;
+  return "limb '" + in_.name + "' has no muscle on channel '" + named + "' of stream '" +
+         in_.emg_stream + "' (its channels: " + channels + ")";
+}
+
 void Reception::receive_commands() {
   cmd_reader_.take([&](const msgs::Command& c, const dds_sample_info_t&) {
-    const std::string why = command_refusal({static_cast<int>(c.kind), c.value, c.channel}, scope_);
+    size_t muscle = 0;
+    const std::string why = route(c, &muscle);
     if (!why.empty()) return refuse(c, why);
     CommandSlot* s = ch_.commands.begin_push();
     if (s == nullptr)
@@ -126,6 +163,7 @@ void Reception::receive_commands() {
     s->id = c.id;
     s->kind = c.kind;
     s->value = c.value;
+    s->muscle = muscle;
     std::snprintf(s->client, sizeof s->client, "%s", c.client ? c.client : "");
     ch_.commands.end_push();
     ch_.step_bell.ring();

@@ -15,7 +15,7 @@
 #include "common/installed_paths.hpp"
 #include "msgs/topics.hpp"
 #include "myofemd/commands.hpp"
-#include "myofemd/muscle_host.hpp"
+#include "myofemd/host.hpp"
 #include "myofemd/realtime.hpp"
 #include "runtime/refresh_worker.hpp"
 #include "setup/daemon_config.hpp"
@@ -51,7 +51,7 @@ int run_daemon(const RunOptions& o) {
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
 
   msgs::Participant participant({cfg.domain_id, cfg.dds_config});
-  std::vector<std::unique_ptr<daemon::MuscleHost>> hosts;
+  std::vector<std::unique_ptr<daemon::Host>> hosts;
   // The muscles' preconditioner refreshes, off their step threads (one worker for all).
   RefreshWorker refresh;
   for (const io::MuscleHostConfig& m : cfg.muscles) {
@@ -65,17 +65,32 @@ int run_daemon(const RunOptions& o) {
         muscle.definition.mesh.tet_count(), muscle.definition.fibers.lines.size(),
         muscle.quality.worst_aspect_ratio, muscle.quality.min_dihedral_deg);
     for (const std::string& w : muscle.warnings) spdlog::warn("[{}] {}", m.name, w);
-    hosts.push_back(std::make_unique<daemon::MuscleHost>(m, muscle.definition, cfg, participant,
-                                                         refresh.bell()));
-    refresh.add(hosts.back()->background_work());
+    hosts.push_back(
+        std::make_unique<daemon::Host>(m, muscle.definition, cfg, participant, refresh.bell()));
   }
+  for (const io::LimbHostConfig& l : cfg.limbs) {
+    spdlog::info("[{}] building limb from {} ({} muscles, EMG stream '{}' of {} channels, {} Hz)",
+                 l.name, l.limb.path, l.limb.muscles.size(), l.emg_stream, l.channels.size(),
+                 l.sample_rate_hz);
+    LimbDefinition limb = io::load_limb(l.limb, l.channels);
+    for (size_t k = 0; k < limb.muscles.size(); ++k) {
+      limb.muscles[k].emg.mvc = l.mvc[k];
+      spdlog::info("[{}] muscle '{}': {} tets, channel '{}', MVC {:.6g}", l.name,
+                   limb.muscles[k].muscle.name, limb.muscles[k].muscle.mesh.tet_count(),
+                   l.limb.muscles[k].channel, l.mvc[k]);
+    }
+    hosts.push_back(std::make_unique<daemon::Host>(l, limb, cfg, participant, refresh.bell()));
+  }
+  for (auto& h : hosts)
+    for (BackgroundRefresh* b : h->background_work()) refresh.add(*b);
 
   char host[128] = "localhost";
   gethostname(host, sizeof host - 1);
   const std::string id = std::string(host) + ":" + std::to_string(getpid());
   const std::string version = "myofem " MYOFEM_VERSION;
   std::vector<msgs::HostedMuscle> listed;
-  for (auto& h : hosts) listed.push_back(h->description());
+  for (auto& h : hosts)
+    for (const msgs::HostedMuscle& m : h->description()) listed.push_back(m);
   msgs::MuscleInfo info{};
   info.daemon = msgs::borrow(id);
   info.version = msgs::borrow(version);
@@ -94,7 +109,8 @@ int run_daemon(const RunOptions& o) {
     const std::string why = daemon::lock_memory();
     if (!why.empty()) spdlog::warn("memory not locked: {}", why);
   }
-  spdlog::info("{} serving {} muscle(s) on DDS domain {}{}", id, hosts.size(), cfg.domain_id,
+  spdlog::info("{} serving {} muscle(s) and {} limb(s) on DDS domain {}{}", id, cfg.muscles.size(),
+               cfg.limbs.size(), cfg.domain_id,
                cfg.dds_config.empty() ? "" : " with " + cfg.dds_config);
 
   int sig = -1;

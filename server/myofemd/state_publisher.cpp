@@ -33,19 +33,34 @@ void fill_stream_counts(const StreamCounters& c, uint64_t* accepted, msgs::Rejec
 
 }  // namespace
 
-StatePublisher::StatePublisher(std::string muscle, const msgs::Participant& participant,
+StatePublisher::StatePublisher(HostOutputs outputs, const msgs::Participant& participant,
                                double status_rate_hz, bool deterministic, HostChannels& channels)
-    : name_(std::move(muscle)),
+    : out_(std::move(outputs)),
+      name_(out_.name),
       ch_(channels),
       status_period_ns_(std::llround(1e9 / status_rate_hz)),
       deterministic_(deterministic),
-      state_writer_(participant, msgs::state_topic(name_), msgs::QosProfile::kState),
-      mesh_writer_(participant, msgs::mesh_topic(name_), msgs::QosProfile::kMesh),
-      topology_writer_(participant, msgs::topology_topic(name_), msgs::QosProfile::kLatched),
-      status_writer_(participant, msgs::status_topic(name_), msgs::QosProfile::kLatched),
-      reply_writer_(participant, msgs::reply_topic(name_), msgs::QosProfile::kCommand) {}
+      reply_writer_(participant, msgs::reply_topic(name_), msgs::QosProfile::kCommand) {
+  for (const std::string& m : out_.muscles)
+    muscles_.push_back(Writers{
+        m,
+        msgs::Writer<msgs::MuscleState>(participant, msgs::state_topic(m),
+                                        msgs::QosProfile::kState),
+        msgs::Writer<msgs::SurfaceFrame>(participant, msgs::mesh_topic(m), msgs::QosProfile::kMesh),
+        msgs::Writer<msgs::SurfaceTopology>(participant, msgs::topology_topic(m),
+                                            msgs::QosProfile::kLatched),
+        msgs::Writer<msgs::ServerStatus>(participant, msgs::status_topic(m),
+                                         msgs::QosProfile::kLatched)});
+  if (!out_.joint.empty()) {
+    host_status_ = msgs::Writer<msgs::ServerStatus>(participant, msgs::status_topic(name_),
+                                                    msgs::QosProfile::kLatched);
+    joint_writer_ = msgs::Writer<msgs::JointState>(participant, msgs::joint_topic(name_),
+                                                   msgs::QosProfile::kState);
+  }
+}
 
-void StatePublisher::publish_topology(const Surface& surface, const Eigen::Matrix3Xd& rest) {
+void StatePublisher::publish_topology(size_t k, const Surface& surface,
+                                      const Eigen::Matrix3Xd& rest) {
   std::vector<float> positions(3 * surface.node_of_vertex.size());
   for (size_t v = 0; v < surface.node_of_vertex.size(); ++v)
     for (int i = 0; i < 3; ++i)
@@ -63,8 +78,8 @@ void StatePublisher::publish_topology(const Surface& surface, const Eigen::Matri
   msgs::borrow(topo.triangles, triangles.data(), triangles.size());
   msgs::borrow(topo.triangle_region, regions.data(), regions.size());
   msgs::borrow(topo.region_names, const_cast<char**>(kRegionNames), 2);
-  if (!topology_writer_.write(topo))
-    throw msgs::DdsError("publishing " + topology_writer_.topic(), DDS_RETCODE_ERROR);
+  msgs::Writer<msgs::SurfaceTopology>& w = muscles_[k].topology;
+  if (!w.write(topo)) throw msgs::DdsError("publishing " + w.topic(), DDS_RETCODE_ERROR);
 }
 
 void StatePublisher::publish_reply(const ReplySlot& r) {
@@ -83,9 +98,19 @@ void StatePublisher::publish_reply(const ReplySlot& r) {
 void StatePublisher::publish_queues() {
   HostCounters& counters = ch_.counters;
   while (StateSlot* s = ch_.states.front()) {
-    if (s->arrival_ns != 0)
-      s->msg.latency_us = static_cast<double>(monotonic_ns() - s->arrival_ns) * 1e-3;
-    if (!state_writer_.write(s->msg)) counters.publish_errors.fetch_add(1);
+    const double latency_us =
+        s->arrival_ns != 0 ? static_cast<double>(monotonic_ns() - s->arrival_ns) * 1e-3 : 0;
+    for (size_t k = 0; k < muscles_.size(); ++k) {
+      s->muscles[k].latency_us = latency_us;
+      if (!muscles_[k].state.write(s->muscles[k])) counters.publish_errors.fetch_add(1);
+    }
+    if (s->has_joint) {
+      for (size_t k = 0; k < muscles_.size(); ++k)
+        s->joint_muscles[k].name = const_cast<char*>(out_.muscles[k].c_str());
+      s->joint.joint = const_cast<char*>(out_.joint.c_str());
+      msgs::borrow(s->joint.muscles, s->joint_muscles.data(), s->joint_muscles.size());
+      if (!joint_writer_.write(s->joint)) counters.publish_errors.fetch_add(1);
+    }
     ch_.states.pop();
   }
   while (MeshSlot* m = ch_.mesh.front()) {
@@ -93,9 +118,9 @@ void StatePublisher::publish_queues() {
     f.mesh_version = 1;
     f.seq = m->seq;
     f.sim_time_ns = m->sim_time_ns;
-    msgs::borrow(f.positions, m->positions.data(), m->positions.size());
-    msgs::borrow(f.strain, m->strain.data(), m->strain.size());
-    if (!mesh_writer_.write(f)) counters.publish_errors.fetch_add(1);
+    msgs::borrow(f.positions, m->positions.data(), 3 * m->vertices);
+    msgs::borrow(f.strain, m->strain.data(), m->vertices);
+    if (!muscles_[m->muscle].mesh.write(f)) counters.publish_errors.fetch_add(1);
     ch_.mesh.pop();
   }
   for (SpscQueue<ReplySlot>* q : {&ch_.replies, &ch_.refusals})
@@ -110,7 +135,6 @@ void StatePublisher::publish_status(int64_t period_ns) {
   msgs::ServerStatus s{};
   s.seq = status_seq_++;
   s.wall_time_ns = wall_ns();
-  s.muscle = msgs::borrow(name_);
   switch (static_cast<RunMode>(c.mode.load())) {
     case RunMode::kStream:
       s.state = myofem_msg_dds__RUNNING;
@@ -173,7 +197,15 @@ void StatePublisher::publish_status(int64_t period_ns) {
   s.mvc = c.mvc.load();
   const std::string error = ch_.last_error.get();
   s.last_error = msgs::borrow(error);
-  if (!status_writer_.write(s)) ch_.counters.publish_errors.fetch_add(1);
+  // The same status on each muscle's name (what a muscle's viewer reads) and a limb's own.
+  for (Writers& w : muscles_) {
+    s.muscle = msgs::borrow(w.name);
+    if (!w.status.write(s)) ch_.counters.publish_errors.fetch_add(1);
+  }
+  if (host_status_) {
+    s.muscle = msgs::borrow(name_);
+    if (!host_status_.write(s)) ch_.counters.publish_errors.fetch_add(1);
+  }
 }
 
 void StatePublisher::log_mode_change(int mode) {

@@ -1,20 +1,22 @@
 #pragma once
-// A hosted muscle's real-time step loop (the real-time rules, docs/design.md): it allocates
-// nothing, logs nothing, takes no lock and makes no DDS call. EMG and commands arrive through the
-// channels' queues and go into the muscle's MuscleDriver, as `myofemd simulate`'s file does;
-// states, surface frames and replies leave through preallocated queues to the publisher, woken
-// by a futex doorbell. Whether a due step is taken now, skipped or replaced by wall-clock steps
-// is StepTiming's to say.
+// A host's real-time step loop (the real-time rules, docs/design.md): it allocates nothing,
+// logs nothing, takes no lock and makes no DDS call. EMG and commands arrive through the
+// channels' queues and go into the host's StepTarget (a muscle's MuscleDriver or a limb's
+// LimbDriver), as `myofemd simulate`'s file does; each muscle's state and surface frames, a
+// limb's joint state, and replies leave through preallocated queues to the publisher, woken by a
+// futex doorbell. Whether a due step is taken now, skipped or replaced by wall-clock steps is
+// StepTiming's to say.
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "mesh/tet_mesh.hpp"
 #include "myofemd/host_channels.hpp"
 #include "myofemd/motion_feed.hpp"
+#include "myofemd/step_target.hpp"
 #include "myofemd/step_timing.hpp"
 #include "outputs/surface_strain.hpp"
-#include "sim/muscle_driver.hpp"
 
 namespace myofem::daemon {
 
@@ -29,11 +31,12 @@ struct StepLoopSettings {
 
 class StepLoop {
  public:
-  /// @param driver the muscle, its EMG chain at the stream's rate; the loop's alone while it
-  /// runs (a refresh thread may factorise its preconditioner beside it).
-  /// @param refresh_bell rung when the simulator wants a preconditioner refreshed.
-  StepLoop(MuscleDriver& driver, const Surface& surface, const StepLoopSettings& settings,
-           HostChannels& channels, Doorbell* refresh_bell);
+  /// @param target the muscle or limb, its EMG chains at the stream's rate; the loop's alone
+  /// while it runs (a refresh thread may factorise its preconditioners beside it).
+  /// @param surfaces each muscle's of the target, in its order.
+  /// @param refresh_bell rung when a simulator wants a preconditioner refreshed.
+  StepLoop(StepTarget& target, const std::vector<Surface>& surfaces,
+           const StepLoopSettings& settings, HostChannels& channels, Doorbell* refresh_bell);
 
   /// The thread's body: until channels.stop, then returns.
   void run();
@@ -45,25 +48,26 @@ class StepLoop {
   bool feed_samples();
   /// Whether the driver's due step held the last pose (a driven muscle's motion had not come).
   void note_motion_hold(bool held);
-  /// Publishes the step just taken (outputs `o`) and its counters.
-  void publish_step(const MuscleOutputs& o, double compute_us, int64_t arrival_ns,
-                    int64_t source_time_ns);
+  /// Publishes the step just taken (each muscle's outputs, the joint's) and its counters.
+  void publish_step(double compute_us, int64_t arrival_ns, int64_t source_time_ns);
+  /// The preconditioner counters of every muscle, summed, into the counters; rings the refresh
+  /// thread when one wants a refresh.
+  void count_refreshes();
   void take_stream_step(int64_t arrival_ns);
   void take_wall_clock_step();
   void count_skipped(long steps);
-  void emit_mesh();
+  void emit_mesh(size_t k);
   void reply(const CommandSlot& c, bool ok, const char* message);
   void set_mode(RunMode mode);
   void drop_current();
 
-  MuscleDriver& driver_;
-  MuscleSimulator& sim_;  // the driver's
-  const Surface& surface_;
-  std::unique_ptr<SurfaceStrainMap> strain_map_;
+  StepTarget& target_;
+  const std::vector<Surface>& surfaces_;
+  std::vector<std::unique_ptr<SurfaceStrainMap>> strain_maps_;
   HostChannels& ch_;
   Doorbell* refresh_bell_;
   StepTiming timing_;
-  std::optional<MotionFeed> motion_;  // a driven muscle's
+  std::optional<MotionFeed> motion_;  // a driven muscle's or limb's
   long mesh_every_;
 
   SampleFrame* cur_ = nullptr;  // the frame being fed, still in the queue

@@ -14,20 +14,36 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Peak envelope of `channel` over the config's MVC window of a recorded MVC trial.
-double calibrate_from(const MuscleHostConfig& m, const std::string& file) {
+// What an MVC trial calibrates: a muscle's run config, on the channel of the trial's
+// recording that is its stream's.
+struct MvcTrial {
+  const RunConfig& run;
+  const std::string& muscle;
+  double sample_rate_hz;      // its stream's
+  int channel = 0;            // its index in the stream (and the recording, unless labelled)
+  std::string label;          // a limb's muscle: its channel's label, found in the recording
+  double volts_per_unit = 0;  // of the recording (0: in volts)
+};
+
+// Peak envelope of the muscle's channel over its config's MVC window of a recorded MVC trial.
+double calibrate_from(const MvcTrial& m, const std::string& file) {
   EmgRecording rec = read_emg(file);
   // In volts, as the stream is: a file in counts by the factor its replay takes too.
-  if (m.mvc_calibration_volts_per_unit != 0) to_volts(&rec, m.mvc_calibration_volts_per_unit);
+  if (m.volts_per_unit != 0) to_volts(&rec, m.volts_per_unit);
   if (std::abs(rec.sample_rate_hz - m.sample_rate_hz) > 1e-9)
     throw std::runtime_error(file + ": sampled at " + std::to_string(rec.sample_rate_hz) +
-                             " Hz, but muscle '" + m.name + "' expects " +
+                             " Hz, but muscle '" + m.muscle + "' expects " +
                              std::to_string(m.sample_rate_hz) + " Hz");
-  if (m.channel >= static_cast<int>(rec.data.size()))
+  int channel = m.channel;
+  if (!m.label.empty()) {
+    for (size_t c = 0; c < rec.channels.size(); ++c)
+      if (rec.channels[c] == m.label) channel = static_cast<int>(c);
+  }
+  if (channel >= static_cast<int>(rec.data.size()))
     throw std::runtime_error(file + ": has " + std::to_string(rec.data.size()) +
-                             " channels; muscle '" + m.name + "' uses channel " +
-                             std::to_string(m.channel));
-  const std::vector<double>& x = rec.data[m.channel];
+                             " channels; muscle '" + m.muscle + "' uses channel " +
+                             std::to_string(channel));
+  const std::vector<double>& x = rec.data[channel];
   const auto index = [&](double t) {
     const double i = std::max(0.0, (t - rec.start_time_s) * rec.sample_rate_hz);
     return static_cast<size_t>(std::min<double>(i, static_cast<double>(x.size())));
@@ -40,6 +56,120 @@ double calibrate_from(const MuscleHostConfig& m, const std::string& file) {
   return mvc;
 }
 
+// A hosted entry's `step_s` and `threads`, when given, in place of its simulation config's.
+void read_live_step(YamlReader& r, const YAML::Node& m, const std::string& p, RunConfig* run) {
+  if (m["step_s"]) {
+    r.number(m, "step_s", p, &run->sim.step);
+    if (!(run->sim.step > 0 && run->sim.step <= 0.05))
+      r.fail(m["step_s"],
+             "'" + p + ".step_s' = " + std::to_string(run->sim.step) + ": accepted (0, 0.05] s");
+  }
+  if (m["threads"]) {
+    r.integer(m, "threads", p, &run->threads);
+    if (run->threads != 1 && run->threads != 2)
+      r.fail(m["threads"],
+             "'" + p + ".threads' = " + std::to_string(run->threads) + ": accepted 1 or 2");
+  }
+}
+
+// The `limbs` list: each entry's keys, its limb config, its stream and each muscle's MVC.
+void read_limbs(YamlReader& r, const YAML::Node& ls, const std::string& path,
+                std::set<std::string>* names, DaemonConfig* cfg) {
+  if (!ls.IsSequence()) r.fail(ls, "'limbs' must be a list of limbs");
+  cfg->lines["limbs"] = ls.Mark().line + 1;
+  for (size_t i = 0; i < ls.size(); ++i) {
+    const std::string p = "limbs[" + std::to_string(i) + "]";
+    YAML::Node holder;
+    holder[p] = ls[i];
+    const YAML::Node m =
+        r.section(holder, p, p,
+                  {"name", "limb", "emg_stream", "channels", "sample_rate_hz", "motion_rate_hz",
+                   "mvc_calibration", "mvc_calibration_volts_per_unit", "step_s", "threads"});
+    if (!m) r.fail(ls[i], "'" + p + "' must be a map");
+    LimbHostConfig h;
+    std::string file;
+    if (!m["limb"]) r.fail(m, "'" + p + ".limb' is required (a limb's config file)");
+    r.get(m, "limb", p, &file, "a file name");
+    r.get(m, "emg_stream", p, &h.emg_stream, "a string");
+    h.channels = r.names(m, "channels", p);
+    r.number(m, "sample_rate_hz", p, &h.sample_rate_hz);
+    r.number(m, "motion_rate_hz", p, &h.motion_rate_hz);
+    r.get(m, "mvc_calibration", p, &h.mvc_calibration, "a file name");
+    r.number(m, "mvc_calibration_volts_per_unit", p, &h.mvc_calibration_volts_per_unit);
+    try {
+      h.limb = load_limb_config(resolve_beside(path, file));
+    } catch (const std::runtime_error& e) {
+      r.fail(m["limb"], "'" + p + ".limb' = '" + file + "': " + e.what());
+    }
+    h.name = h.limb.name;
+    r.get(m, "name", p, &h.name, "a string");
+    const auto hosted = [&](const std::string& name, const YAML::Node& at, const std::string& key) {
+      if (!msgs::valid_name(name))
+        r.fail(at, "'" + key + "' = '" + name + "': accepted " + std::string(msgs::kNameRule) +
+                       " (not 'emg' or 'muscles')");
+      if (!names->insert(name).second)
+        r.fail(at, "'" + key + "' = '" + name + "' is hosted twice (every hosted name is a topic)");
+    };
+    hosted(h.name, m["name"] ? m["name"] : m["limb"], p + ".name");
+    for (const LimbMuscleConfig& mc : h.limb.muscles)
+      hosted(mc.name, m["limb"], p + ".limb's muscle");
+    if (!msgs::valid_name(h.emg_stream))
+      r.fail(m["emg_stream"] ? m["emg_stream"] : ls[i], "'" + p + ".emg_stream' = '" +
+                                                            h.emg_stream + "': accepted " +
+                                                            std::string(msgs::kNameRule));
+    if (h.channels.size() > 256) r.fail(m["channels"], "'" + p + ".channels': at most 256");
+    if (!(h.sample_rate_hz >= 100 && h.sample_rate_hz <= 100000))
+      r.fail(m["sample_rate_hz"], "'" + p +
+                                      ".sample_rate_hz' = " + std::to_string(h.sample_rate_hz) +
+                                      ": accepted 100..100000 Hz");
+    if (!(h.motion_rate_hz >= 1 && h.motion_rate_hz <= 10000))
+      r.fail(m["motion_rate_hz"], "'" + p + ".motion_rate_hz' = " +
+                                      std::to_string(h.motion_rate_hz) + ": accepted 1..10000 Hz");
+    for (LimbMuscleConfig& mc : h.limb.muscles) read_live_step(r, m, p, &mc.run);
+    h.mvc_calibration = resolve_beside(path, h.mvc_calibration);
+    for (LimbMuscleConfig& mc : h.limb.muscles) {
+      int channel = -1;
+      for (size_t c = 0; c < h.channels.size(); ++c)
+        if (h.channels[c] == mc.channel) channel = static_cast<int>(c);
+      if (channel < 0) {
+        std::string list;
+        for (const auto& c : h.channels) list += (list.empty() ? "" : ", ") + c;
+        r.fail(m["channels"], "'" + p + ".channels' (" + list + ") lacks '" + mc.channel +
+                                  "', the channel of the limb's muscle '" + mc.name + "'");
+      }
+      try {
+        validate_emg_params(mc.run.emg, h.sample_rate_hz, "emg");
+      } catch (const std::invalid_argument& e) {
+        try {
+          mc.run.fail(e);
+        } catch (const std::runtime_error& named) {
+          r.fail(m["limb"], "'" + p + ".limb' = '" + file + "': " + named.what());
+        }
+      }
+      double mvc = mc.run.calibrate_mvc ? 0 : mc.run.emg.mvc;
+      if (!(mvc > 0)) {
+        if (h.mvc_calibration.empty())
+          r.fail(ls[i], "'" + p + "': a live stream cannot calibrate muscle '" + mc.name +
+                            "''s MVC from the whole recording (" + mc.run.path +
+                            " says emg.mvc: calibrate): give " + p +
+                            ".mvc_calibration (a recording of an MVC trial with its channel, '" +
+                            mc.channel + "')");
+        try {
+          mvc = calibrate_from(MvcTrial{mc.run, mc.name, h.sample_rate_hz, channel, mc.channel,
+                                        h.mvc_calibration_volts_per_unit},
+                               h.mvc_calibration);
+        } catch (const std::runtime_error& e) {
+          r.fail(m["mvc_calibration"],
+                 "'" + p + ".mvc_calibration' = '" + h.mvc_calibration + "': " + e.what());
+        }
+      }
+      mc.run.emg.mvc = mvc;
+      h.mvc.push_back(mvc);
+    }
+    cfg->limbs.push_back(std::move(h));
+  }
+}
+
 }  // namespace
 
 void DaemonConfig::fail(const std::exception& e) const { fail_at_key(path, lines, e); }
@@ -49,11 +179,11 @@ DaemonConfig load_daemon_config(const std::string& path, KeyLog* log) {
   cfg.path = path;
   const YAML::Node root = load_yaml_map(path);
   YamlReader r(path, &cfg.lines, log);
-  const std::set<std::string> sections = {"daemon", "dds", "muscles"};
+  const std::set<std::string> sections = {"daemon", "dds", "muscles", "limbs"};
   for (const auto& kv : root)
     if (!sections.count(kv.first.as<std::string>()))
       r.fail(kv.first, "unknown section '" + kv.first.as<std::string>() +
-                           "' (accepted: daemon, dds, muscles)");
+                           "' (accepted: daemon, dds, muscles, limbs)");
 
   const YAML::Node d = r.section(root, "daemon", "daemon",
                                  {"mesh_rate_hz", "status_rate_hz", "stale_timeout_s", "max_lag_s",
@@ -78,11 +208,13 @@ DaemonConfig load_daemon_config(const std::string& path, KeyLog* log) {
   r.get(dds, "config", "dds", &cfg.dds_config, "a file name");
   cfg.dds_config = resolve_beside(path, cfg.dds_config);
 
-  const YAML::Node ms = root["muscles"];
-  if (!ms || !ms.IsSequence() || ms.size() == 0)
-    throw std::runtime_error(path + ":" + std::to_string(ms ? ms.Mark().line + 1 : 1) +
-                             ": 'muscles' must be a list of at least one muscle");
-  cfg.lines["muscles"] = ms.Mark().line + 1;
+  const YAML::Node ms = root["muscles"] ? root["muscles"] : YAML::Node(YAML::NodeType::Sequence);
+  const YAML::Node ls = root["limbs"];
+  if (!ms.IsSequence() || (ms.size() == 0 && !(ls && ls.IsSequence() && ls.size() > 0)))
+    throw std::runtime_error(path + ":" + std::to_string(root["muscles"] ? ms.Mark().line + 1 : 1) +
+                             ": 'muscles' must be a list of at least one muscle (or 'limbs' of "
+                             "at least one limb)");
+  if (root["muscles"]) cfg.lines["muscles"] = ms.Mark().line + 1;
   std::set<std::string> names;
   for (size_t i = 0; i < ms.size(); ++i) {
     const std::string p = "muscles[" + std::to_string(i) + "]";
@@ -106,14 +238,15 @@ DaemonConfig load_daemon_config(const std::string& path, KeyLog* log) {
     r.get(m, "mvc_calibration", p, &h.mvc_calibration, "a file name");
     r.number(m, "mvc_calibration_volts_per_unit", p, &h.mvc_calibration_volts_per_unit);
     if (!msgs::valid_name(h.name))
-      r.fail(m["name"] ? m["name"] : ms[i],
-             "'" + p + ".name' = '" + h.name +
-                 "': accepted 1..64 of A-Z a-z 0-9 _ - (not 'emg' or 'muscles')");
+      r.fail(m["name"] ? m["name"] : ms[i], "'" + p + ".name' = '" + h.name + "': accepted " +
+                                                std::string(msgs::kNameRule) +
+                                                " (not 'emg' or 'muscles')");
     if (!names.insert(h.name).second)
       r.fail(m["name"], "'" + p + ".name' = '" + h.name + "' is hosted twice");
     if (!msgs::valid_name(h.emg_stream))
-      r.fail(m["emg_stream"] ? m["emg_stream"] : ms[i],
-             "'" + p + ".emg_stream' = '" + h.emg_stream + "': accepted 1..64 of A-Z a-z 0-9 _ -");
+      r.fail(m["emg_stream"] ? m["emg_stream"] : ms[i], "'" + p + ".emg_stream' = '" +
+                                                            h.emg_stream + "': accepted " +
+                                                            std::string(msgs::kNameRule));
     // Errors in the files a muscle names (its simulation config, its MVC trial) name that
     // file and line, and this config's key that brought it in.
     const auto in_named_file = [&](const char* key, const std::string& value, auto&& read) {
@@ -124,18 +257,7 @@ DaemonConfig load_daemon_config(const std::string& path, KeyLog* log) {
       }
     };
     in_named_file("simulation", sim, [&] { h.run = load_run_config(resolve_beside(path, sim)); });
-    if (m["step_s"]) {
-      r.number(m, "step_s", p, &h.run.sim.step);
-      if (!(h.run.sim.step > 0 && h.run.sim.step <= 0.05))
-        r.fail(m["step_s"],
-               "'" + p + ".step_s' = " + std::to_string(h.run.sim.step) + ": accepted (0, 0.05] s");
-    }
-    if (m["threads"]) {
-      r.integer(m, "threads", p, &h.run.threads);
-      if (h.run.threads != 1 && h.run.threads != 2)
-        r.fail(m["threads"],
-               "'" + p + ".threads' = " + std::to_string(h.run.threads) + ": accepted 1 or 2");
-    }
+    read_live_step(r, m, p, &h.run);
     h.mvc_calibration = resolve_beside(path, h.mvc_calibration);
     try {
       if (h.channel_count < 1 || h.channel_count > 256)
@@ -168,12 +290,16 @@ DaemonConfig load_daemon_config(const std::string& path, KeyLog* log) {
         r.fail(ms[i], "'" + p + "': a live stream cannot calibrate MVC from the whole recording (" +
                           h.run.path + " says emg.mvc: calibrate): give " + p + ".mvc (V) or " + p +
                           ".mvc_calibration (a recording of an MVC trial)");
-      in_named_file("mvc_calibration", h.mvc_calibration,
-                    [&] { h.mvc = calibrate_from(h, h.mvc_calibration); });
+      in_named_file("mvc_calibration", h.mvc_calibration, [&] {
+        h.mvc = calibrate_from(MvcTrial{h.run, h.name, h.sample_rate_hz, h.channel, "",
+                                        h.mvc_calibration_volts_per_unit},
+                               h.mvc_calibration);
+      });
     }
     h.run.emg.mvc = h.mvc;
     cfg.muscles.push_back(std::move(h));
   }
+  if (ls) read_limbs(r, ls, path, &names, &cfg);
 
   try {
     if (domain < 0 || domain > 230)

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "setup/limb_config.hpp"
 #include "setup/simulation_config.hpp"
 
 namespace myofem::io {
@@ -33,9 +34,30 @@ struct MuscleHostConfig {
   double mvc_calibration_volts_per_unit = 0;
 };
 
+/// A hosted limb (docs/limb.md): its muscles stepped together on one EMG stream, each on its
+/// channel, the joint isometric, driven by an angle stream or free, as its config says.
+struct LimbHostConfig {
+  /// The <limb> of rt/myofem/<limb>/joint, .../command, .../status and, driven, .../motion (an
+  /// angle in rad); its muscles publish on their own names, as lone muscles do.
+  std::string name;
+  /// limbs[i].limb: bodies, hinge, mode, muscles; every muscle's step and fem.threads replaced
+  /// by limbs[i].step_s and .threads when given
+  LimbConfig limb;
+  std::string emg_stream;             ///< the <stream> of rt/myofem/emg/<stream>
+  std::vector<std::string> channels;  ///< its frames' channel labels, in order
+  double sample_rate_hz = 2000;       ///< Hz the stream's frames must carry
+  double motion_rate_hz = 100;        ///< Hz a driven joint's angle frames must carry
+  /// Per muscle (V): its simulation config's emg.mvc when a number, else calibrated from
+  /// `mvc_calibration`'s channel of its label.
+  std::vector<double> mvc;
+  std::string mvc_calibration;  ///< resolved path, or empty
+  double mvc_calibration_volts_per_unit = 0;
+};
+
 struct DaemonConfig {
   std::string path;
   std::vector<MuscleHostConfig> muscles;
+  std::vector<LimbHostConfig> limbs;
   double mesh_rate_hz = 60;      ///< SurfaceFrame_ per second of simulation
   double status_rate_hz = 2;     ///< ServerStatus_ per wall second
   double stale_timeout_s = 0.5;  ///< no EMG for this long: step on the wall clock, emg-stale
@@ -65,8 +87,9 @@ struct DaemonConfig {
 };
 
 /// Reads the daemon config; relative file names resolve against its folder. Each muscle's
-/// simulation config is read too (its errors name that file). Calibrates MVC from
-/// mvc_calibration recordings.
+/// simulation config and each limb's config are read too (their errors name that file).
+/// Calibrates MVC from mvc_calibration recordings. Every hosted name (muscles, limbs, limbs'
+/// muscles) is unique: each is a topic path.
 /// @throws std::runtime_error "FILE:LINE: ..." naming the key and what is accepted.
 /// `log`, when given, records this file's keys and defaults (not its simulation configs').
 DaemonConfig load_daemon_config(const std::string& path, KeyLog* log = nullptr);

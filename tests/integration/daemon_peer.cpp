@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -30,7 +31,7 @@ std::string make_temp_dir(const std::string& name) {
 
 std::string write_daemon_config(const std::string& dir, int domain,
                                 const std::vector<HostedSpec>& muscles,
-                                const std::string& daemon_keys) {
+                                const std::string& daemon_keys, const std::string& sections) {
   const std::string path = dir + "/myofemd.yaml";
   std::ofstream f(path);
   // Test defaults, unless the test sets the key itself.
@@ -41,8 +42,8 @@ std::string write_daemon_config(const std::string& dir, int domain,
     if (keys.find(key) == std::string::npos) keys += std::string("  ") + d + "\n";
   }
   f << "daemon:\n"
-    << keys << "dds:\n  domain_id: " << domain << "\n  config: " << loopback_config()
-    << "\nmuscles:\n";
+    << keys << "dds:\n  domain_id: " << domain << "\n  config: " << loopback_config() << "\n"
+    << (muscles.empty() ? "" : "muscles:\n");
   for (const HostedSpec& m : muscles) {
     f << "  - name: " << m.name << "\n    simulation: "
       << (m.simulation.empty() ? std::string(MYOFEM_SOURCE_DIR) + "/config/paper.yaml"
@@ -51,7 +52,19 @@ std::string write_daemon_config(const std::string& dir, int domain,
     if (m.extra.find("mvc") == std::string::npos) f << "    mvc: 0.001\n";
     if (!m.extra.empty()) f << "    " << m.extra << "\n";
   }
+  f << sections;
   return path;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+msgs::Participant participant(int domain) {
+  return msgs::Participant({static_cast<uint32_t>(domain), loopback_config()});
 }
 
 std::string program(const char* name) {

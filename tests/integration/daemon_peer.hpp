@@ -19,6 +19,10 @@ namespace myofem::test {
 std::string loopback_config();
 /// A fresh folder under the test temp dir.
 std::string make_temp_dir(const std::string& name);
+/// The whole of a file ("" when it cannot be read).
+std::string read_file(const std::string& path);
+/// A participant on `domain` over loopback.
+msgs::Participant participant(int domain);
 
 struct HostedSpec {
   HostedSpec(std::string name = "m", std::string stream = "s", std::string extra = "",
@@ -35,10 +39,12 @@ struct HostedSpec {
 
 /// Writes `dir`/myofemd.yaml hosting `muscles` on `domain` (realtime off, the paper muscle
 /// unless a spec names its simulation,
-/// MVC 0.001 V unless `extra` says otherwise) with `daemon_keys` added to the daemon section.
+/// MVC 0.001 V unless `extra` says otherwise) with `daemon_keys` added to the daemon section
+/// and `sections` (YAML: a `limbs` list) after the muscles.
 std::string write_daemon_config(const std::string& dir, int domain,
                                 const std::vector<HostedSpec>& muscles,
-                                const std::string& daemon_keys = "");
+                                const std::string& daemon_keys = "",
+                                const std::string& sections = "");
 
 /// A child process; killed with SIGKILL on destruction if still running.
 class Process {

@@ -30,17 +30,6 @@ struct Daemon {
   Process process;
 };
 
-std::string read_file(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-msgs::Participant participant(int domain) {
-  return msgs::Participant({static_cast<uint32_t>(domain), loopback_config()});
-}
-
 bool wait_status(MusclePeer& peer, myofem_msg_dds__RunState_ state, std::chrono::milliseconds t) {
   return eventually(
       [&] {

@@ -71,6 +71,55 @@ TEST(DaemonConfig, AMusclesThreadsOverrideItsSimulationsAndAreChecked) {
       << error_of(bad);
 }
 
+TEST(DaemonConfig, TheShippedLimbConfigHostsTwoMusclesEachCalibratedOnItsChannel) {
+  const DaemonConfig c =
+      load_daemon_config(std::string(MYOFEM_SOURCE_DIR) + "/config/myofemd-limb.yaml");
+  EXPECT_TRUE(c.muscles.empty());
+  ASSERT_EQ(c.limbs.size(), 1u);
+  const LimbHostConfig& l = c.limbs[0];
+  EXPECT_EQ(l.name, "paper_pair");  // the limb config's name
+  EXPECT_EQ(l.channels, (std::vector<std::string>{"emg1", "emg2"}));
+  ASSERT_EQ(l.mvc.size(), 2u);
+  // Each muscle its own channel's MVC: the two channels' envelopes differ.
+  EXPECT_GT(l.mvc[0], 0);
+  EXPECT_GT(l.mvc[1], 0);
+  EXPECT_NE(l.mvc[0], l.mvc[1]);
+  for (const LimbMuscleConfig& m : l.limb.muscles) EXPECT_EQ(m.run.sim.step, 0.005);
+  EXPECT_EQ(l.limb.muscles[1].run.emg.mvc, l.mvc[1]);
+}
+
+TEST(DaemonConfig, ALimbsMistakesNameFileLineAndKey) {
+  const std::string limb = std::string(MYOFEM_SOURCE_DIR) + "/config/limb-paper.yaml";
+  const std::string head = "limbs:\n  - limb: " + limb + "\n    emg_stream: s\n";
+  const std::string calib = "    mvc_calibration: " + std::string(MYOFEM_SOURCE_DIR) +
+                            "/data/emg/agonist_antagonist.csv\n";
+  // A channel of one of its muscles missing from the stream's.
+  const std::string missing = write("missing.yaml", head + "    channels: [emg1, emgX]\n" + calib);
+  EXPECT_NE(error_of(missing).find(":4: 'limbs[0].channels' (emg1, emgX) lacks 'emg2', the "
+                                   "channel of the limb's muscle 'extensor'"),
+            std::string::npos)
+      << error_of(missing);
+  // Its muscles' names are topics too: a lone muscle of the same name clashes.
+  const std::string clash =
+      write("clash.yaml", "muscles:\n  - name: flexor\n    simulation: " + kPaper +
+                              "\n    emg_stream: s\n    mvc: 1\n" + head +
+                              "    channels: [emg1, emg2]\n" + calib);
+  EXPECT_NE(error_of(clash).find("'limbs[0].limb's muscle' = 'flexor' is hosted twice"),
+            std::string::npos)
+      << error_of(clash);
+  // A '-' is no topic name DDS takes.
+  const std::string hyphen =
+      write("hyphen.yaml", head + "    name: paper-pair\n    channels: [emg1, emg2]\n" + calib);
+  EXPECT_NE(error_of(hyphen).find(":4: 'limbs[0].name' = 'paper-pair': accepted 1..64 of A-Z a-z "
+                                  "0-9 _ (not 'emg' or 'muscles')"),
+            std::string::npos)
+      << error_of(hyphen);
+  // paper.yaml calibrates its MVC: a live limb needs the trial.
+  const std::string uncalibrated = write("nomvc.yaml", head + "    channels: [emg1, emg2]\n");
+  EXPECT_NE(error_of(uncalibrated).find("give limbs[0].mvc_calibration"), std::string::npos)
+      << error_of(uncalibrated);
+}
+
 TEST(DaemonConfig, BadValuesNameFileLineAndWhatIsAccepted) {
   const std::string m =
       "muscles:\n  - name: a\n    simulation: " + kPaper + "\n    emg_stream: s\n";
