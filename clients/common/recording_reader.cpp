@@ -153,4 +153,15 @@ std::vector<recorded::StateSample> RecordingReader::states(int topic_id) {
   return out;
 }
 
+std::vector<recorded::JointMoment> RecordingReader::joint_moments(int topic_id) {
+  std::vector<recorded::JointMoment> out;
+  if (!has_table("joint_state")) return out;
+  Statement q(db_,
+              "SELECT sim_time_ns, joint, net_torque_n_m FROM joint_state WHERE topic_id = ? "
+              "ORDER BY sim_time_ns, seq");
+  q.bind(1, int64_t{topic_id});
+  while (q.next()) out.push_back({q.integer(0), q.text(1), q.real(2)});
+  return out;
+}
+
 }  // namespace myofem::clients

@@ -47,6 +47,11 @@ struct StateSample {
   int64_t sim_time_ns;
   double activation, force_n;
 };
+struct JointMoment {
+  int64_t sim_time_ns;
+  std::string joint;  ///< the hinge's name
+  double net_torque_n_m;
+};
 }  // namespace recorded
 
 class RecordingReader {
@@ -77,6 +82,9 @@ class RecordingReader {
   void surface_frames(int topic_id, const std::function<bool(const recorded::SurfaceFrame&)>& f);
   /// The activation and force of state topic `topic_id`, in simulation-time order.
   std::vector<recorded::StateSample> states(int topic_id);
+  /// The net torque of joint topic `topic_id` (rt/myofem/<limb>/joint), in simulation-time
+  /// order; none in a recording before schema 5.
+  std::vector<recorded::JointMoment> joint_moments(int topic_id);
 
   /// The file, for a query of its own (a table's columns as they are, e.g.).
   Database& database() { return db_; }

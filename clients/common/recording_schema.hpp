@@ -9,9 +9,10 @@ namespace myofem::clients {
 /// 2 added the gap table and server_status.frames_lost, rejected_out_of_range; 3 the
 /// motion_frame table, muscle_state.mtu_length_m and mtu_velocity_m_s, and server_status's
 /// motion columns; 4 the rest of ServerStatus_ (preconditioner_refreshes, late_refreshes,
-/// refresh_waits, deterministic, motion_gaps_filled). Readers take 1 to 4 (RecordingReader
-/// refuses the others, for every reader).
-inline constexpr int kRecordingSchemaVersion = 4;
+/// refresh_waits, deterministic, motion_gaps_filled); 5 the joint_state and joint_muscle tables
+/// (a hosted limb's rt/myofem/<limb>/joint). Readers take 1 to 5 (RecordingReader refuses the
+/// others, for every reader).
+inline constexpr int kRecordingSchemaVersion = 5;
 inline constexpr int kOldestReadableSchemaVersion = 1;
 
 inline constexpr const char* kRecordingSchema = R"SQL(
@@ -41,6 +42,17 @@ CREATE TABLE IF NOT EXISTS muscle_state(
   ce_strain_max REAL, ce_strain_rate_mean REAL, volume_ratio REAL, cg_iterations INTEGER,
   step_ok INTEGER, step_compute_us REAL, latency_us REAL, mtu_length_m REAL,
   mtu_velocity_m_s REAL);
+-- rt/myofem/<limb>/joint: one row per step of a limb (rad, rad/s, N m), and one joint_muscle
+-- row per muscle of it for that step (seq), in the limb's order (N, N m, m).
+CREATE TABLE IF NOT EXISTS joint_state(
+  topic_id INTEGER NOT NULL, seq INTEGER NOT NULL, sim_time_ns INTEGER NOT NULL,
+  source_time_ns INTEGER NOT NULL, receive_ns INTEGER NOT NULL, joint TEXT NOT NULL,
+  angle_rad REAL, angular_velocity_rad_s REAL, net_torque_n_m REAL, co_contraction REAL,
+  step_ok INTEGER);
+CREATE TABLE IF NOT EXISTS joint_muscle(
+  topic_id INTEGER NOT NULL, seq INTEGER NOT NULL, muscle_index INTEGER NOT NULL,
+  muscle TEXT NOT NULL, force_n REAL, force_x_n REAL, force_y_n REAL, force_z_n REAL,
+  torque_n_m REAL, moment_arm_m REAL);
 -- rt/myofem/<muscle>/mesh: positions float32 xyz (m), strain float32 per vertex.
 CREATE TABLE IF NOT EXISTS surface_frame(
   topic_id INTEGER NOT NULL, mesh_version INTEGER NOT NULL, seq INTEGER NOT NULL,
@@ -80,6 +92,8 @@ CREATE TABLE IF NOT EXISTS gap(
 CREATE INDEX IF NOT EXISTS emg_frame_time ON emg_frame(topic_id, t0_ns);
 CREATE INDEX IF NOT EXISTS motion_frame_time ON motion_frame(topic_id, t0_ns);
 CREATE INDEX IF NOT EXISTS muscle_state_time ON muscle_state(topic_id, sim_time_ns);
+CREATE INDEX IF NOT EXISTS joint_state_time ON joint_state(topic_id, sim_time_ns);
+CREATE INDEX IF NOT EXISTS joint_muscle_seq ON joint_muscle(topic_id, seq);
 CREATE INDEX IF NOT EXISTS surface_frame_time ON surface_frame(topic_id, sim_time_ns);
 CREATE INDEX IF NOT EXISTS server_status_time ON server_status(topic_id, wall_time_ns);
 )SQL";

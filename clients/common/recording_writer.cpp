@@ -163,6 +163,38 @@ void RecordingWriter::insert(const StateRow& r) {
       .run();
 }
 
+void RecordingWriter::insert(const JointRow& r) {
+  count(r.topic, r.seq, r.receive_ns, Losses::kNoted);
+  statement("INSERT INTO joint_state VALUES (?,?,?,?,?,?,?,?,?,?,?)")
+      .bind(1, int64_t{r.topic})
+      .bind(2, static_cast<int64_t>(r.seq))
+      .bind(3, r.sim_time_ns)
+      .bind(4, r.source_time_ns)
+      .bind(5, r.receive_ns)
+      .bind(6, r.joint)
+      .bind(7, r.angle_rad)
+      .bind(8, r.angular_velocity_rad_s)
+      .bind(9, r.net_torque_n_m)
+      .bind(10, r.co_contraction)
+      .bind(11, int64_t{r.step_ok})
+      .run();
+  for (size_t k = 0; k < r.muscles.size(); ++k) {
+    const JointRow::Muscle& m = r.muscles[k];
+    statement("INSERT INTO joint_muscle VALUES (?,?,?,?,?,?,?,?,?,?)")
+        .bind(1, int64_t{r.topic})
+        .bind(2, static_cast<int64_t>(r.seq))
+        .bind(3, static_cast<int64_t>(k))
+        .bind(4, m.name)
+        .bind(5, m.force_n)
+        .bind(6, m.force_x_n)
+        .bind(7, m.force_y_n)
+        .bind(8, m.force_z_n)
+        .bind(9, m.torque_n_m)
+        .bind(10, m.moment_arm_m)
+        .run();
+  }
+}
+
 void RecordingWriter::insert(const SurfaceRow& r) {
   count(r.topic, r.seq, r.receive_ns, Losses::kExpected);
   statement("INSERT INTO surface_frame VALUES (?,?,?,?,?,?,?)")

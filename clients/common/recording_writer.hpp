@@ -48,6 +48,21 @@ struct StateRow {
   msgs::MuscleState state;
   int64_t receive_ns;
 };
+/// One JointState_, its strings and sequence copied out.
+struct JointRow {
+  struct Muscle {
+    std::string name;
+    double force_n, force_x_n, force_y_n, force_z_n, torque_n_m, moment_arm_m;
+  };
+  int topic;
+  uint64_t seq;
+  int64_t sim_time_ns, source_time_ns;
+  std::string joint;
+  double angle_rad, angular_velocity_rad_s, net_torque_n_m, co_contraction;
+  bool step_ok;
+  std::vector<Muscle> muscles;
+  int64_t receive_ns;
+};
 struct SurfaceRow {
   int topic;
   uint32_t mesh_version;
@@ -74,7 +89,7 @@ struct MusclesRow {
   std::string daemon, version, muscles;  ///< muscles: "name:stream,..."
   int64_t receive_ns;
 };
-using Row = std::variant<TopicRow, EmgRow, MotionRow, StreamInfoRow, StateRow, SurfaceRow,
+using Row = std::variant<TopicRow, EmgRow, MotionRow, StreamInfoRow, StateRow, JointRow, SurfaceRow,
                          TopologyRow, StatusRow, MusclesRow>;
 }  // namespace recording
 
@@ -118,6 +133,7 @@ class RecordingWriter {
   void insert(const recording::MotionRow& r);
   void insert(const recording::StreamInfoRow& r);
   void insert(const recording::StateRow& r);
+  void insert(const recording::JointRow& r);
   void insert(const recording::SurfaceRow& r);
   void insert(const recording::TopologyRow& r);
   void insert(const recording::StatusRow& r);

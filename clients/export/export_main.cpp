@@ -1,6 +1,7 @@
 // myofem-export: a myofem recording (SQLite, from myofem-record) to one CSV per topic, to
 // OpenSim storage files (.sto) of activation and tendon force against time, one per muscle, and
-// to a ParaView series (.pvd of .vtu) of each muscle's recorded deforming surface.
+// of a limb's joint moment (inverse dynamics' layout), and to a ParaView series (.pvd of .vtu)
+// of each muscle's recorded deforming surface.
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -199,6 +200,21 @@ size_t export_sto(RecordingReader& recording, int topic_id, const std::string& m
   return states.size();
 }
 
+// OpenSim's inverse-dynamics layout, as `myofemd simulate` writes joint.sto: time and
+// <joint>_moment (the muscles' net torque, N m).
+size_t export_joint_sto(RecordingReader& recording, int topic_id, const std::string& limb,
+                        const fs::path& out) {
+  const std::vector<recorded::JointMoment> moments = recording.joint_moments(topic_id);
+  const std::string joint = moments.empty() ? "joint" : moments.front().joint;
+  std::ofstream f = open_out(out);
+  f << "Inverse Dynamics Generalized Forces (myofem " << limb
+    << ")\nversion=1\nnRows=" << moments.size() << "\nnColumns=2\ninDegrees=no\nendheader\ntime\t"
+    << joint << "_moment\n";
+  for (const recorded::JointMoment& m : moments)
+    f << static_cast<double>(m.sim_time_ns) * 1e-9 << "\t" << m.net_torque_n_m << "\n";
+  return moments.size();
+}
+
 int run(const std::string& recording, const std::string& out_dir, bool sto_only) {
   RecordingReader file(recording);
   Database& db = file.database();
@@ -213,6 +229,16 @@ int run(const std::string& recording, const std::string& out_dir, bool sto_only)
                   export_sto(file, t.id, muscle, sto));
       if (sto_only) continue;
       rows = export_scalars(db, "muscle_state", "sim_time_ns, seq", t.id, csv);
+    } else if (t.type == "JointState_") {
+      const std::string limb = t.name.substr(10, t.name.size() - 10 - 6);  // rt/myofem/<l>/joint
+      const fs::path sto = fs::path(out_dir) / (limb + "_joint.sto");
+      std::printf("%-40s -> %s (%zu rows)\n", t.name.c_str(), sto.string().c_str(),
+                  export_joint_sto(file, t.id, limb, sto));
+      if (sto_only) continue;
+      const fs::path muscles = fs::path(out_dir) / (file_stem(t.name) + "_muscles.csv");
+      std::printf("%-40s -> %s (%zu rows)\n", t.name.c_str(), muscles.string().c_str(),
+                  export_scalars(db, "joint_muscle", "seq, muscle_index", t.id, muscles));
+      rows = export_scalars(db, "joint_state", "sim_time_ns, seq", t.id, csv);
     } else if (sto_only) {
       continue;
     } else if (t.type == "EmgFrame_") {

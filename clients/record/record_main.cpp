@@ -37,8 +37,9 @@ std::vector<uint8_t> bytes_of(const T* data, uint32_t n) {
 }
 std::string str(const char* s) { return s ? s : ""; }
 
-// Readers of one muscle's or one stream's topics.
+// Readers of one muscle's, one limb's or one stream's topics.
 struct Subscription {
+  std::unique_ptr<msgs::Reader<msgs::JointState>> joint;
   std::unique_ptr<msgs::Reader<msgs::MuscleState>> state;
   std::unique_ptr<msgs::Reader<msgs::SurfaceFrame>> mesh;
   std::unique_ptr<msgs::Reader<msgs::SurfaceTopology>> topology;
@@ -47,7 +48,7 @@ struct Subscription {
   std::unique_ptr<msgs::Reader<msgs::EmgFrame>> emg;
   std::unique_ptr<msgs::Reader<msgs::EmgStreamInfo>> info;
   int state_id = 0, mesh_id = 0, topology_id = 0, status_id = 0, motion_id = 0, emg_id = 0,
-      info_id = 0;
+      info_id = 0, joint_id = 0;
 };
 
 class Recorder {
@@ -87,6 +88,25 @@ class Recorder {
     subs_.push_back(std::move(s));
   }
 
+  // A limb's joint and its own status and angle stream (its muscles are muscles: add_muscle).
+  void add_limb(const std::string& l) {
+    if (!msgs::valid_name(l)) throw std::invalid_argument("limb name '" + l + "' is not valid");
+    if (!limbs_.insert(l).second) return;
+    Subscription s;
+    s.joint = std::make_unique<msgs::Reader<msgs::JointState>>(participant_, msgs::joint_topic(l),
+                                                               msgs::QosProfile::kStateKeepEvery);
+    s.status = std::make_unique<msgs::Reader<msgs::ServerStatus>>(
+        participant_, msgs::status_topic(l), msgs::QosProfile::kLatched);
+    s.motion = std::make_unique<msgs::Reader<msgs::MotionFrame>>(
+        participant_, msgs::motion_topic(l), msgs::QosProfile::kEmg);
+    s.joint_id = topic_id(msgs::joint_topic(l), "JointState_");
+    s.status_id = topic_id(msgs::status_topic(l), "ServerStatus_");
+    s.motion_id = topic_id(msgs::motion_topic(l), "MotionFrame_");
+    for (dds_entity_t r : {s.joint->get(), s.status->get(), s.motion->get()}) ws_.attach(r);
+    std::lock_guard lock(subs_mutex_);
+    subs_.push_back(std::move(s));
+  }
+
   void add_stream(const std::string& e) {
     if (!msgs::valid_name(e))
       throw std::invalid_argument("EMG stream name '" + e + "' is not valid");
@@ -109,7 +129,7 @@ class Recorder {
     while (!stop_) {
       ws_.wait(20'000'000);
       const int64_t rx = monotonic_ns();
-      std::vector<std::string> new_muscles, new_streams;
+      std::vector<std::string> new_muscles, new_streams, new_limbs;
       muscles_reader_->take([&](const msgs::MuscleInfo& m, const dds_sample_info_t&) {
         std::string list;
         for (uint32_t i = 0; i < m.muscles._length; ++i) {
@@ -118,14 +138,42 @@ class Recorder {
           if (discover) {
             new_muscles.push_back(h.name);
             new_streams.push_back(h.emg_stream);
+            if (h.limb && h.limb[0] != '\0') new_limbs.push_back(h.limb);
           }
         }
         push(MusclesRow{muscles_id_, str(m.daemon), str(m.version), list, rx});
       });
       for (const auto& m : new_muscles) add_muscle(m);
       for (const auto& e : new_streams) add_stream(e);
+      for (const auto& l : new_limbs) add_limb(l);
       std::lock_guard lock(subs_mutex_);
       for (Subscription& s : subs_) {
+        if (s.joint) {
+          while (s.joint->take([&](const msgs::JointState& v, const dds_sample_info_t&) {
+            JointRow r{s.joint_id,
+                       v.seq,
+                       v.sim_time_ns,
+                       v.source_time_ns,
+                       str(v.joint),
+                       v.angle_rad,
+                       v.angular_velocity_rad_s,
+                       v.net_torque_n_m,
+                       v.co_contraction,
+                       v.step_ok,
+                       {},
+                       rx};
+            for (uint32_t k = 0; k < v.muscles._length; ++k) {
+              const msgs::JointMuscle& m = v.muscles._buffer[k];
+              r.muscles.push_back({str(m.name), m.force_n, m.force_vector_n[0], m.force_vector_n[1],
+                                   m.force_vector_n[2], m.torque_n_m, m.moment_arm_m});
+            }
+            push(std::move(r));
+          }) > 0) {
+          }
+          take_status(s, rx);
+          take_motion(s, rx);
+          continue;
+        }
         if (s.state) {
           while (s.state->take([&](const msgs::MuscleState& v, const dds_sample_info_t&) {
             push(StateRow{s.state_id, v, rx});
@@ -146,17 +194,8 @@ class Recorder {
                              bytes_of(v.triangle_region._buffer, v.triangle_region._length), names,
                              rx});
           });
-          s.status->take([&](const msgs::ServerStatus& v, const dds_sample_info_t&) {
-            StatusRow r{s.status_id, v, str(v.last_error), rx};
-            r.status.muscle = nullptr;
-            r.status.last_error = nullptr;
-            push(std::move(r));
-          });
-          while (s.motion->take([&](const msgs::MotionFrame& v, const dds_sample_info_t&) {
-            push(MotionRow{s.motion_id, v.seq, v.t0_ns, v.sample_rate_hz,
-                           bytes_of(v.values._buffer, v.values._length), rx});
-          }) > 0) {
-          }
+          take_status(s, rx);
+          take_motion(s, rx);
         }
         if (s.emg) {
           while (s.emg->take([&](const msgs::EmgFrame& v, const dds_sample_info_t&) {
@@ -167,13 +206,33 @@ class Recorder {
           }
           s.info->take([&](const msgs::EmgStreamInfo& v, const dds_sample_info_t&) {
             std::string labels;
-            for (uint32_t i = 0; i < v.channel_labels._length; ++i)
-              labels += (i ? "," : "") + str(v.channel_labels._buffer[i]);
+            for (uint32_t i = 0; i < v.channel_labels._length; ++i) {
+              // Appended piecewise: g++ 12's -Wrestrict misfires on ("," + str) here.
+              if (i > 0) labels += ',';
+              labels += str(v.channel_labels._buffer[i]);
+            }
             push(StreamInfoRow{s.info_id, rx, str(v.stream), labels, str(v.units), str(v.device),
                                v.sample_rate_hz, v.channel_count});
           });
         }
       }
+    }
+  }
+
+  // `rx`: when the wait that brought them ended (monotonic ns), as every row of the pass.
+  void take_status(Subscription& s, int64_t rx) {
+    s.status->take([&](const msgs::ServerStatus& v, const dds_sample_info_t&) {
+      StatusRow r{s.status_id, v, str(v.last_error), rx};
+      r.status.muscle = nullptr;
+      r.status.last_error = nullptr;
+      push(std::move(r));
+    });
+  }
+  void take_motion(Subscription& s, int64_t rx) {
+    while (s.motion->take([&](const msgs::MotionFrame& v, const dds_sample_info_t&) {
+      push(MotionRow{s.motion_id, v.seq, v.t0_ns, v.sample_rate_hz,
+                     bytes_of(v.values._buffer, v.values._length), rx});
+    }) > 0) {
     }
   }
 
@@ -207,7 +266,7 @@ class Recorder {
   msgs::WaitSet ws_;
   std::unique_ptr<msgs::Reader<msgs::MuscleInfo>> muscles_reader_;
   int muscles_id_ = 0;
-  std::set<std::string> muscles_, streams_;
+  std::set<std::string> muscles_, streams_, limbs_;
   std::vector<Subscription> subs_;
   std::mutex subs_mutex_, pending_mutex_;
   std::vector<Row> pending_;
@@ -232,7 +291,7 @@ void print_summary(const std::map<std::string, TopicCount>& counts) {
 int main(int argc, char** argv) {
   using namespace myofem::clients;
   std::string out;
-  std::vector<std::string> muscles, streams;
+  std::vector<std::string> muscles, streams, limbs;
   bool all = false, overwrite = false;
   double duration = 0, commit_s = 0.25;
   myofem::msgs::DomainSettings domain;
@@ -241,7 +300,10 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "Recording file (.db)")->required();
   app.add_option("--muscle", muscles, "Record a muscle's state, mesh, topology and status");
   app.add_option("--emg", streams, "Record an EMG stream's frames and info");
-  app.add_flag("--all", all, "Every muscle on the domain (rt/myofem/muscles) and its EMG stream");
+  app.add_option("--limb", limbs,
+                 "Record a limb's joint, status and angle stream (its muscles: --muscle each)");
+  app.add_flag("--all", all,
+               "Every muscle on the domain (rt/myofem/muscles), its EMG stream and its limb");
   app.add_option("--duration", duration, "Seconds to record (0: until SIGINT/SIGTERM)")
       ->capture_default_str();
   app.add_option("--commit", commit_s,
@@ -253,8 +315,8 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, [](int) { g_stop = 1; });
   try {
     app.parse(argc, argv);
-    if (muscles.empty() && streams.empty() && !all)
-      throw std::invalid_argument("nothing to record: give --muscle, --emg or --all");
+    if (muscles.empty() && streams.empty() && limbs.empty() && !all)
+      throw std::invalid_argument("nothing to record: give --muscle, --limb, --emg or --all");
     if (!(commit_s > 0 && commit_s <= 1))
       throw std::invalid_argument("--commit: accepted (0, 1] s");
     if (std::FILE* f = std::fopen(out.c_str(), "r")) {
@@ -268,6 +330,7 @@ int main(int argc, char** argv) {
     Recorder rec(domain);
     for (const auto& m : muscles) rec.add_muscle(m);
     for (const auto& e : streams) rec.add_stream(e);
+    for (const auto& l : limbs) rec.add_limb(l);
     std::thread taker([&] { rec.take_loop(all); });
     const int64_t start = monotonic_ns();
     size_t rows = 0;

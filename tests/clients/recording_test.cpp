@@ -53,13 +53,56 @@ TEST(Recording, WhatTheWriterWritesTheReaderReadsInTimeOrderWithItsSamples) {
     // Arrival order is not time order: a reader sorts by the frames' source times.
     writer.write({TopicRow{1, "rt/myofem/emg/emg0", "EmgFrame_"},
                   emg_row(1, 0, 2'000'000, {0.1f, -0.2f, 0.3f, -0.4f})});
-    writer.write({emg_row(1, 1, 1'000'000, {1e-3f, 2e-3f}),
-                  TopicRow{2, "rt/myofem/paper/motion", "MotionFrame_"},
-                  MotionRow{2, 7, 500'000, 100.0, bytes_of({0.25f}), 600'000}});
+    writer.write(
+        {emg_row(1, 1, 1'000'000, {1e-3f, 2e-3f}),
+         TopicRow{2, "rt/myofem/paper/motion", "MotionFrame_"},
+         MotionRow{2, 7, 500'000, 100.0, bytes_of({0.25f}), 600'000},
+         TopicRow{3, "rt/myofem/arm/joint", "JointState_"},
+         // Two steps of a limb, the later written first: read back in time order.
+         JointRow{3,
+                  6,
+                  10'000'000,
+                  10'000'000,
+                  "elbow",
+                  0.2,
+                  0.1,
+                  -1.5,
+                  0.4,
+                  true,
+                  {{"flexor", 10, 0, 8, 6, 0.3, 0.03}, {"extensor", 12, 0, -12, 0, -1.8, -0.15}},
+                  11'000'000},
+         JointRow{3,
+                  5,
+                  5'000'000,
+                  5'000'000,
+                  "elbow",
+                  0.1,
+                  0.1,
+                  2.5,
+                  0,
+                  true,
+                  {{"flexor", 50, 0, 40, 30, 2.5, 0.05}, {"extensor", 0, 0, 0, 0, 0, 0}},
+                  6'000'000}});
     EXPECT_EQ(writer.counts().at("rt/myofem/emg/emg0").samples, 2u);
   }
   RecordingReader reader(path.string());
-  EXPECT_EQ(reader.schema_version(), 4);
+  EXPECT_EQ(reader.schema_version(), 5);
+  const std::vector<recorded::JointMoment> moments =
+      reader.joint_moments(reader.topics_of_type("JointState_").at(0).id);
+  ASSERT_EQ(moments.size(), 2u);
+  EXPECT_EQ(moments[0].sim_time_ns, 5'000'000);
+  EXPECT_EQ(moments[0].net_torque_n_m, 2.5);
+  EXPECT_EQ(moments[1].joint, "elbow");
+  EXPECT_EQ(moments[1].net_torque_n_m, -1.5);
+  {
+    Statement q(reader.database(),
+                "SELECT muscle, torque_n_m FROM joint_muscle WHERE seq = 6 ORDER BY muscle_index");
+    ASSERT_TRUE(q.next());
+    EXPECT_EQ(q.text(0), "flexor");
+    ASSERT_TRUE(q.next());
+    EXPECT_EQ(q.real(1), -1.8);
+    EXPECT_FALSE(q.next());
+  }
   const std::vector<recorded::Topic> emg = reader.topics_of_type("EmgFrame_");
   ASSERT_EQ(emg.size(), 1u);
   EXPECT_EQ(emg[0].name, "rt/myofem/emg/emg0");
@@ -162,7 +205,7 @@ TEST(Recording, TheReaderRefusesWhatIsNotARecordingItReads) {
     FAIL() << "a recording of a newer schema was read";
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()),
-              path.string() + ": schema version 99, this program reads 1 to 4");
+              path.string() + ": schema version 99, this program reads 1 to 5");
   }
 }
 
