@@ -150,6 +150,13 @@ if(NODE)
     COMMAND ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/dashboard_test.mjs
             ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/test-artifacts)
   add_test(NAME dashboard_band COMMAND ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/band_test.mjs)
+  # A hosted limb's joint panel, against myofemd hosting config/myofemd-limb.yaml.
+  add_test(NAME dashboard_limb_browser
+    COMMAND ${NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/limb_test.mjs
+            ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/test-artifacts)
+  set_tests_properties(dashboard_limb_browser PROPERTIES RUN_SERIAL TRUE TIMEOUT 300
+    LABELS "integration;browser"
+    ENVIRONMENT "MYOFEM_DAEMON=$<TARGET_FILE:myofemd>;MYOFEM_REPLAY=$<TARGET_FILE:myofem-replay>;MYOFEM_DASHBOARD=$<TARGET_FILE:myofem-dashboard>")
   set_tests_properties(dashboard_browser PROPERTIES RUN_SERIAL TRUE TIMEOUT 300
     LABELS "integration;browser"
     ENVIRONMENT "MYOFEM_DAEMON=$<TARGET_FILE:myofemd>;MYOFEM_REPLAY=$<TARGET_FILE:myofem-replay>;MYOFEM_DASHBOARD=$<TARGET_FILE:myofem-dashboard>;MYOFEM_RECORD=$<TARGET_FILE:myofem-record>;MYOFEM_MONITOR=$<TARGET_FILE:myofem-monitor>")

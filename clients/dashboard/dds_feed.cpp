@@ -81,6 +81,13 @@ struct DdsFeed::Watched {
   msgs::Reader<msgs::ServerStatus> status;
 };
 
+struct DdsFeed::WatchedLimb {
+  WatchedLimb(const msgs::Participant& p, const std::string& name)
+      : joint(p, msgs::joint_topic(name), msgs::QosProfile::kState) {}
+  std::string name;
+  msgs::Reader<msgs::JointState> joint;
+};
+
 DdsFeed::DdsFeed(const msgs::DomainSettings& domain, Hub& hub, std::function<void()> notify,
                  int64_t coalesce_ns)
     : participant_(clients::resolve_domain(domain)),
@@ -105,7 +112,14 @@ void DdsFeed::follow(const msgs::HostedMuscle& h, const std::string& daemon) {
   d.surface_vertices = h.surface_vertices;
   d.surface_triangles = h.surface_triangles;
   d.step_s = h.step_s;
+  d.limb = h.limb ? h.limb : "";
   if (!msgs::valid_name(d.name)) return;  // not a topic we could subscribe to
+  if (msgs::valid_name(d.limb) && !limbs_.count(d.limb)) {
+    auto l = std::make_unique<WatchedLimb>(participant_, d.limb);
+    l->name = d.limb;
+    waitset_.attach(l->joint.get());
+    limbs_[d.limb] = std::move(l);
+  }
   const uint32_t id = hub_.add_muscle(d);
   auto& w = muscles_[d.name];
   if (w) return;
@@ -124,6 +138,26 @@ bool DdsFeed::take_all() {
       follow(m.muscles._buffer[i], m.daemon ? m.daemon : "");
     any = true;
   });
+  for (auto& [name, l] : limbs_) {
+    while (l->joint.take([&](const msgs::JointState& j, const dds_sample_info_t&) {
+      LimbDescription d{name, j.joint ? j.joint : "", {}};
+      JointPoint p;
+      p.seq = j.seq;
+      p.sim_time_s = static_cast<double>(j.sim_time_ns) * 1e-9;
+      p.angle_rad = j.angle_rad;
+      p.net_torque_n_m = j.net_torque_n_m;
+      p.co_contraction = j.co_contraction;
+      for (uint32_t k = 0; k < j.muscles._length; ++k) {
+        const msgs::JointMuscle& m = j.muscles._buffer[k];
+        d.muscles.emplace_back(m.name ? m.name : "");
+        p.torque_n_m.push_back(m.torque_n_m);
+        p.moment_arm_m.push_back(m.moment_arm_m);
+      }
+      hub_.push_joint(hub_.add_limb(d), p);
+      any = true;
+    }) > 0) {
+    }
+  }
   for (auto& [name, w] : muscles_) {
     Watched& x = *w;
     x.topology.take([&](const msgs::SurfaceTopology& t, const dds_sample_info_t&) {

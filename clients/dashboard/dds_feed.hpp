@@ -1,6 +1,7 @@
 #pragma once
 // The dashboard bridge's DDS side: follows rt/myofem/muscles, subscribes to each muscle's
-// state, surface mesh, topology and status, and keeps the Hub up to date. Runs on its own
+// state, surface mesh, topology and status, and to the joint of each limb they belong to, and
+// keeps the Hub up to date. Runs on its own
 // thread, so a slow browser never delays a DDS take (and DDS history never fills).
 
 #include <atomic>
@@ -33,6 +34,7 @@ class DdsFeed {
 
  private:
   struct Watched;
+  struct WatchedLimb;
   bool take_all();
   void follow(const msgs::HostedMuscle& h, const std::string& daemon);
 
@@ -43,6 +45,7 @@ class DdsFeed {
   std::function<void()> notify_;
   int64_t coalesce_ns_;
   std::map<std::string, std::unique_ptr<Watched>> muscles_;
+  std::map<std::string, std::unique_ptr<WatchedLimb>> limbs_;
   std::vector<uint8_t> scratch_;
   std::atomic<uint64_t> dropped_{0};
 };

@@ -77,6 +77,34 @@ void Hub::set_status(uint32_t id, std::string json) {
   ++f.status_version;
 }
 
+uint32_t Hub::add_limb(const LimbDescription& l) {
+  std::lock_guard lock(mu_);
+  for (size_t i = 0; i < joints_.size(); ++i) {
+    if (joints_[i].desc.name != l.name) continue;
+    if (joints_[i].desc.joint != l.joint || joints_[i].desc.muscles != l.muscles) {
+      joints_[i].desc = l;  // a restarted daemon hosting another limb of the name
+      joints_[i].count = 0;
+      ++limbs_version_;
+    }
+    return static_cast<uint32_t>(i);
+  }
+  JointFeed f;
+  f.desc = l;
+  f.ring.resize(capacity_);
+  joints_.push_back(std::move(f));
+  ++limbs_version_;
+  return static_cast<uint32_t>(joints_.size() - 1);
+}
+
+void Hub::push_joint(uint32_t id, const JointPoint& p) {
+  std::lock_guard lock(mu_);
+  JointFeed& f = joints_.at(id);
+  const size_t n = f.desc.muscles.size();
+  if (p.torque_n_m.size() != n || p.moment_arm_m.size() != n) return;
+  f.ring[f.count % capacity_] = p;
+  ++f.count;
+}
+
 size_t Hub::muscle_count() const {
   std::lock_guard lock(mu_);
   return feeds_.size();
@@ -98,10 +126,86 @@ std::string Hub::muscles_json() const {
     s += R"(,"surface_triangles":)" + std::to_string(d.surface_triangles);
     s += R"(,"step_s":)";
     append_json_number(s, d.step_s);
+    s += R"(,"limb":)";
+    append_json_string(s, d.limb);
     s += '}';
   }
   s += "]}";
   return s;
+}
+
+std::string Hub::limbs_json() const {
+  std::string s = R"({"type":"limbs","limbs":[)";
+  for (size_t i = 0; i < joints_.size(); ++i) {
+    const LimbDescription& d = joints_[i].desc;
+    if (i) s += ',';
+    s += R"({"id":)" + std::to_string(i) + R"(,"name":)";
+    append_json_string(s, d.name);
+    s += R"(,"joint":)";
+    append_json_string(s, d.joint);
+    s += R"(,"muscles":[)";
+    for (size_t k = 0; k < d.muscles.size(); ++k) {
+      if (k) s += ',';
+      append_json_string(s, d.muscles[k]);
+    }
+    s += "]}";
+  }
+  s += "]}";
+  return s;
+}
+
+std::string Hub::joints_json(const JointFeed& f, uint32_t id, uint64_t from, uint64_t to) const {
+  std::string s;
+  s.reserve(64 + (to - from) * (60 + 40 * f.desc.muscles.size()));
+  s += R"({"type":"joint","limb_id":)" + std::to_string(id);
+  s += R"(,"first_seq":)" + std::to_string(f.ring[from % capacity_].seq);
+  const auto column = [&](const char* key, auto get) {
+    s += ",\"";
+    s += key;
+    s += "\":[";
+    for (uint64_t k = from; k < to; ++k) {
+      if (k != from) s += ',';
+      append_json_number(s, get(f.ring[k % capacity_]));
+    }
+    s += ']';
+  };
+  column("t", [](const JointPoint& p) { return p.sim_time_s; });
+  column("angle", [](const JointPoint& p) { return p.angle_rad; });
+  column("net", [](const JointPoint& p) { return p.net_torque_n_m; });
+  column("cc", [](const JointPoint& p) { return p.co_contraction; });
+  // Per muscle: one column each, in the limb's order.
+  for (const char* key : {"torque", "arm"}) {
+    s += ",\"";
+    s += key;
+    s += "\":[";
+    for (size_t m = 0; m < f.desc.muscles.size(); ++m) {
+      if (m) s += ',';
+      s += '[';
+      for (uint64_t k = from; k < to; ++k) {
+        if (k != from) s += ',';
+        const JointPoint& p = f.ring[k % capacity_];
+        append_json_number(s, key[0] == 't' ? p.torque_n_m[m] : p.moment_arm_m[m]);
+      }
+      s += ']';
+    }
+    s += ']';
+  }
+  s += '}';
+  return s;
+}
+
+bool Hub::next_joint(uint32_t id, Cursor& c, Message& out) {
+  const JointFeed& f = joints_[id];
+  uint64_t& sent = c.joint_count[id];
+  if (f.count < sent) sent = 0;  // the limb was announced again: start over
+  if (f.count == sent) return false;
+  uint64_t from = sent;
+  const uint64_t oldest = f.count > capacity_ ? f.count - capacity_ : 0;
+  if (from < oldest) from = oldest;
+  out.binary = false;
+  out.text = joints_json(f, id, from, f.count);
+  sent = f.count;
+  return true;
 }
 
 std::string Hub::states_json(const Feed& f, uint32_t id, uint64_t from, uint64_t to) const {
@@ -190,10 +294,20 @@ bool Hub::next(Cursor& c, Message& out) {
     c.muscles.resize(feeds_.size());
     return true;
   }
-  const size_t n = c.muscles.size();
+  if (c.limbs_version != limbs_version_) {
+    out.binary = false;
+    out.text = limbs_json();
+    c.limbs_version = limbs_version_;
+    c.joint_count.resize(joints_.size());
+    return true;
+  }
+  // Muscles and then limbs, in turn: ids below n are muscles', the rest limbs'.
+  const size_t muscles = c.muscles.size(), n = muscles + c.joint_count.size();
   for (size_t k = 0; k < n; ++k) {
     const size_t id = (c.rotate + k) % n;
-    if (next_for(static_cast<uint32_t>(id), c, out)) {
+    const bool sent = id < muscles ? next_for(static_cast<uint32_t>(id), c, out)
+                                   : next_joint(static_cast<uint32_t>(id - muscles), c, out);
+    if (sent) {
       c.rotate = id + 1;
       return true;
     }

@@ -27,9 +27,27 @@ struct StatePoint {
   int64_t published_ns = 0;  // wall clock (ns since the epoch) when the daemon wrote it
 };
 
+/// One JointState_ as the page plots it (a hosted limb's step).
+struct JointPoint {
+  uint64_t seq = 0;
+  double sim_time_s = 0;      // s
+  double angle_rad = 0;       // rad from the rest pose
+  double net_torque_n_m = 0;  // N m, the muscles' torques summed
+  double co_contraction = 0;  // [0, 1]
+  /// Per muscle of the limb, in its order: torque about the axis (N m), moment arm (m).
+  std::vector<double> torque_n_m, moment_arm_m;
+};
+
+/// A hosted limb (from its JointState_: the hinge's and the muscles' names).
+struct LimbDescription {
+  std::string name, joint;
+  std::vector<std::string> muscles;
+};
+
 /// What the DDS side knows of a hosted muscle (from rt/myofem/muscles).
 struct MuscleDescription {
   std::string name, daemon, emg_stream;
+  std::string limb;  // the limb it is a muscle of; empty: a lone muscle
   uint32_t tetrahedra = 0, surface_vertices = 0, surface_triangles = 0;
   double step_s = 0;  // s
 };
@@ -68,8 +86,10 @@ class Hub {
       bool rest_pending = false;  // the topology's JSON went, its rest positions not yet
     };
     std::vector<PerMuscle> muscles;
-    size_t rotate = 0;            // fairness across muscles
-    uint64_t states_skipped = 0;  // states this client never got (it fell behind the ring)
+    uint64_t limbs_version = 0;
+    std::vector<uint64_t> joint_count;  // per limb: joint states sent
+    size_t rotate = 0;                  // fairness across muscles
+    uint64_t states_skipped = 0;        // states this client never got (it fell behind the ring)
     uint64_t mesh_frames_skipped = 0;
   };
 
@@ -85,11 +105,17 @@ class Hub {
   void push_state(uint32_t id, const StatePoint& s);
   /// Replaces the status (`json`: the whole "status" message).
   void set_status(uint32_t id, std::string json);
+  /// The id of limb `l.name`, adding it when new or announcing it again when its hinge or
+  /// muscles changed (ids are stable for the hub's life).
+  uint32_t add_limb(const LimbDescription& l);
+  /// `p`'s per-muscle vectors hold one value per muscle of the limb (else the point is dropped).
+  void push_joint(uint32_t id, const JointPoint& p);
 
   // --- WebSocket side -----------------------------------------------------------------------
   /// Fills `out` with the next message `c` lacks and advances `c`; false when it has it all.
-  /// Order: the muscle list, then per muscle (rotating) topology + rest positions, status,
-  /// states since the cursor (one batch, at most the ring), the latest mesh frame.
+  /// Order: the muscle list, the limb list, then per muscle (rotating) topology + rest
+  /// positions, status, states since the cursor (one batch, at most the ring), the latest mesh
+  /// frame, and per limb its joint states since the cursor (one batch, at most the ring).
   bool next(Cursor& c, Message& out);
 
   size_t muscle_count() const;
@@ -108,14 +134,23 @@ class Hub {
     uint64_t status_version = 0;
     std::string status_json;
   };
+  struct JointFeed {
+    LimbDescription desc;
+    std::vector<JointPoint> ring;
+    uint64_t count = 0;  // points pushed in all; ring[i % capacity]
+  };
   bool next_for(uint32_t id, Cursor& c, Message& out);
+  bool next_joint(uint32_t id, Cursor& c, Message& out);
   std::string muscles_json() const;
+  std::string limbs_json() const;
+  std::string joints_json(const JointFeed& f, uint32_t id, uint64_t from, uint64_t to) const;
   std::string states_json(const Feed& f, uint32_t id, uint64_t from, uint64_t to) const;
 
   mutable std::mutex mu_;
   size_t capacity_;
-  uint64_t muscles_version_ = 0;
+  uint64_t muscles_version_ = 0, limbs_version_ = 0;
   std::vector<Feed> feeds_;
+  std::vector<JointFeed> joints_;
 };
 
 }  // namespace myofem::dashboard

@@ -76,6 +76,41 @@ TEST_F(HubTest, NewClientGetsListTopologyRestStatusInOrderThenNothing) {
   EXPECT_FALSE(hub.next(c, m));
 }
 
+TEST_F(HubTest, ALimbsJointStatesComeAfterItsListInOneBatchWithAColumnPerMuscle) {
+  while (hub.next(c, m)) {
+  }
+  const uint32_t limb = hub.add_limb({"arm", "elbow", {"biceps", "triceps"}});
+  const double extensor[] = {0.0, -1.0, -2.0};  // N m
+  for (uint64_t k = 0; k < 3; ++k) {
+    JointPoint p;
+    p.seq = k;
+    p.sim_time_s = 0.005 * static_cast<double>(k + 1);
+    p.net_torque_n_m = static_cast<double>(k);
+    p.torque_n_m = {2.0 * static_cast<double>(k), extensor[k]};
+    p.moment_arm_m = {0.03, -0.02};
+    hub.push_joint(limb, p);
+  }
+  JointPoint wrong;  // one value for a limb of two muscles: dropped
+  wrong.torque_n_m = {1.0};
+  wrong.moment_arm_m = {0.01};
+  hub.push_joint(limb, wrong);
+  ASSERT_TRUE(hub.next(c, m));
+  EXPECT_EQ(
+      m.text,
+      R"({"type":"limbs","limbs":[{"id":0,"name":"arm","joint":"elbow","muscles":["biceps","triceps"]}]})");
+  ASSERT_TRUE(hub.next(c, m));
+  EXPECT_EQ(m.text,
+            R"({"type":"joint","limb_id":0,"first_seq":0,"t":[0.005,0.01,0.015],"angle":[0,0,0],)"
+            R"("net":[0,1,2],"cc":[0,0,0],"torque":[[0,2,4],[0,-1,-2]],)"
+            R"("arm":[[0.03,0.03,0.03],[-0.02,-0.02,-0.02]]})");
+  EXPECT_FALSE(hub.next(c, m));
+  // The same limb hosting other muscles (a restarted daemon) is announced again.
+  EXPECT_EQ(hub.add_limb({"arm", "elbow", {"biceps"}}), limb);
+  ASSERT_TRUE(hub.next(c, m));
+  EXPECT_NE(m.text.find(R"("muscles":["biceps"])"), std::string::npos);
+  EXPECT_FALSE(hub.next(c, m));
+}
+
 TEST_F(HubTest, SlowClientGetsOnlyTheNewestMeshFrame) {
   while (hub.next(c, m)) {
   }

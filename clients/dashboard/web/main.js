@@ -1,12 +1,15 @@
-// The dashboard page: one Panel per muscle the bridge reports, fed over one WebSocket, drawn
-// once per animation frame. window.myofem holds the page's own figures (frame rate, the delay
+// The dashboard page: one Panel per muscle the bridge reports and one JointPanel per limb, fed
+// over one WebSocket, drawn once per animation frame. window.myofem holds the page's own figures (frame rate, the delay
 // from a MuscleState's publication to the frame that shows it) for people and for the test.
 
 import { Connection } from './connection.js';
+import { JointPanel } from './joint_panel.js';
 import { Panel } from './panel.js';
 
 const panels = new Map();   // name -> Panel
 let byId = new Map();       // the bridge's muscle id -> Panel, per connection
+const jointPanels = new Map();  // limb name -> JointPanel
+let limbsById = new Map();      // the bridge's limb id -> JointPanel, per connection
 const DELAYS_KEPT = 20000;
 
 const stats = {
@@ -16,6 +19,7 @@ const stats = {
   bridgeDelaysMs: [],   // published -> sent by the bridge
   delaysTotal: 0, receiveTotal: 0,
   panels: {},
+  joints: {},
 };
 window.myofem = stats;
 
@@ -30,9 +34,29 @@ function panelFor(name) {
   return p;
 }
 
+function jointPanelFor(limb) {
+  let p = jointPanels.get(limb.name);
+  if (!p || p.limb.joint !== limb.joint || p.limb.muscles.join() !== limb.muscles.join()) {
+    p?.root.remove();
+    document.getElementById('empty')?.remove();
+    p = new JointPanel(document.getElementById('panels'), limb);
+    jointPanels.set(limb.name, p);
+    stats.joints[limb.name] = p.stats;
+  }
+  return p;
+}
+
 function onMessage(m) {
   if (m.type === 'muscles') {
     byId = new Map(m.muscles.map((d) => [d.id, panelFor(d.name)]));
+    return;
+  }
+  if (m.type === 'limbs') {
+    limbsById = new Map(m.limbs.map((d) => [d.id, jointPanelFor(d)]));
+    return;
+  }
+  if (m.type === 'joint') {
+    limbsById.get(m.limb_id)?.onJoint(m);
     return;
   }
   const p = byId.get(m.muscle_id);
@@ -89,10 +113,11 @@ function median(a) {
 function tick(now) {
   let drewAny = false;
   const wallNow = performance.timeOrigin + performance.now();  // not `now`: the frame's start
-  for (const p of panels.values()) {
+  for (const p of [...jointPanels.values(), ...panels.values()]) {
     const { drawn, meshDrew } = p.frame(now);
     if (drawn.length || meshDrew) drewAny = true;
     for (const m of drawn) {
+      if (m.published_ms == null) continue;  // a joint's batch: the delay is its muscles'
       stats.delaysTotal += 1;
       stats.delaysMs.push(wallNow - m.published_ms);
       if (stats.delaysMs.length > DELAYS_KEPT) stats.delaysMs.shift();

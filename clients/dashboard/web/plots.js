@@ -6,6 +6,7 @@
 import uPlot from 'uplot';
 
 export const WINDOW_S = 10;
+export { AXIS };
 
 export class History {
   constructor() { this.clear(); }
@@ -30,40 +31,50 @@ export class History {
 
 const AXIS = { stroke: '#8a98a4', grid: { stroke: '#263039' }, ticks: { stroke: '#263039' } };
 
+// A trace whose colour follows its height against a target band: a vertical gradient with hard
+// stops at the band's edges, so every point is green inside the band and red outside (white
+// without a band). `band()` gives { low, high } in the plot's y units.
+export function bandStroke(band) {
+  return (u) => {
+    const b = band();
+    if (b.low == null || b.high == null) return '#e8eef2';
+    const top = u.bbox.top, h = u.bbox.height;
+    if (!(h > 0)) return '#e8eef2';
+    const yHi = u.valToPos(b.high, 'y', true), yLo = u.valToPos(b.low, 'y', true);
+    const g = u.ctx.createLinearGradient(0, top, 0, top + h);
+    const at = (y) => Math.max(0, Math.min(1, (y - top) / h));
+    g.addColorStop(0, '#ff5a4e');
+    g.addColorStop(at(yHi), '#ff5a4e');
+    g.addColorStop(at(yHi), '#2ecc71');
+    g.addColorStop(at(yLo), '#2ecc71');
+    g.addColorStop(at(yLo), '#ff5a4e');
+    g.addColorStop(1, '#ff5a4e');
+    return g;
+  };
+}
+
+// The band itself, drawn behind the traces (a drawClear hook).
+export function bandFill(band) {
+  return (u) => {
+    const b = band();
+    if (b.low == null || b.high == null) return;
+    const yHi = u.valToPos(b.high, 'y', true), yLo = u.valToPos(b.low, 'y', true);
+    const top = Math.max(u.bbox.top, Math.min(yHi, yLo));
+    const bottom = Math.min(u.bbox.top + u.bbox.height, Math.max(yHi, yLo));
+    if (bottom <= top) return;
+    u.ctx.save();
+    u.ctx.fillStyle = 'rgba(46, 204, 113, 0.16)';
+    u.ctx.fillRect(u.bbox.left, top, u.bbox.width, bottom - top);
+    u.ctx.restore();
+  };
+}
+
 export class Plots {
   constructor(container, band) {
     this.band = band;  // { low, high } in N, or low/high null: no band
     const width = Math.max(300, container.clientWidth || 700);
-    // The force trace's colour follows its height: a vertical gradient with hard stops at the
-    // band's edges, so every point is green inside the band and red outside.
-    const forceStroke = (u) => {
-      const b = this.band;
-      if (b.low == null || b.high == null) return '#e8eef2';
-      const top = u.bbox.top, h = u.bbox.height;
-      if (!(h > 0)) return '#e8eef2';
-      const yHi = u.valToPos(b.high, 'y', true), yLo = u.valToPos(b.low, 'y', true);
-      const g = u.ctx.createLinearGradient(0, top, 0, top + h);
-      const at = (y) => Math.max(0, Math.min(1, (y - top) / h));
-      g.addColorStop(0, '#ff5a4e');
-      g.addColorStop(at(yHi), '#ff5a4e');
-      g.addColorStop(at(yHi), '#2ecc71');
-      g.addColorStop(at(yLo), '#2ecc71');
-      g.addColorStop(at(yLo), '#ff5a4e');
-      g.addColorStop(1, '#ff5a4e');
-      return g;
-    };
-    const drawBand = (u) => {
-      const b = this.band;
-      if (b.low == null || b.high == null) return;
-      const yHi = u.valToPos(b.high, 'y', true), yLo = u.valToPos(b.low, 'y', true);
-      const top = Math.max(u.bbox.top, Math.min(yHi, yLo));
-      const bottom = Math.min(u.bbox.top + u.bbox.height, Math.max(yHi, yLo));
-      if (bottom <= top) return;
-      u.ctx.save();
-      u.ctx.fillStyle = 'rgba(46, 204, 113, 0.16)';
-      u.ctx.fillRect(u.bbox.left, top, u.bbox.width, bottom - top);
-      u.ctx.restore();
-    };
+    const forceStroke = bandStroke(() => this.band);
+    const drawBand = bandFill(() => this.band);
     const xRange = (u, min, max) => [max - WINDOW_S, max];
     this.force = new uPlot({
       width, height: 230,

@@ -1,0 +1,209 @@
+// A hosted limb in the dashboard, in a real browser (Debian's chromium through playwright-core,
+// headless), against real peers: myofemd hosting config/limb-paper.yaml's two muscles on one
+// hinge, fed by myofem-replay of the bundled two-channel agonist-antagonist EMG, and
+// myofem-dashboard bridging them to the page.
+//
+// Checks: the joint's panel appears beside each muscle's; its net torque, angle and
+// co-contraction arrive and change; the net torque the page shows is the sum of the muscles'
+// torques it shows (to the 9 digits the bridge's JSON carries); the two muscles alternate (each in turn pulls most); the torque
+// plot's pixels change; a target band on the net torque colours the trace. Saves a screenshot.
+//
+//   node tests/browser/limb_test.mjs <build dir> <artifact dir>
+// Environment: MYOFEM_CHROMIUM (default /usr/bin/chromium), MYOFEM_TEST_DOMAIN (default 62).
+
+import { spawn } from 'node:child_process';
+import { createRequire } from 'node:module';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const root = path.resolve(here, '../..');
+const build = path.resolve(process.argv[2] ?? path.join(root, 'build'));
+const artifacts = path.resolve(process.argv[3] ?? path.join(build, 'test-artifacts'));
+const webDir = path.join(root, 'clients/dashboard/web');
+const { chromium } = createRequire(path.join(webDir, 'package.json'))('playwright-core');
+const chromiumPath = process.env.MYOFEM_CHROMIUM ?? '/usr/bin/chromium';
+const domain = Number(process.env.MYOFEM_TEST_DOMAIN ?? 62);
+const port = 20000 + ((process.pid + 7919) % 20000);
+
+const bin = {
+  myofemd: process.env.MYOFEM_DAEMON ?? path.join(build, 'server/myofemd/myofemd'),
+  replay: process.env.MYOFEM_REPLAY ?? path.join(build, 'clients/myofem-replay'),
+  dashboard: process.env.MYOFEM_DASHBOARD ?? path.join(build, 'clients/myofem-dashboard'),
+};
+
+let failures = 0;
+function check(ok, what) {
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
+  if (!ok) failures += 1;
+  return ok;
+}
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+async function eventually(what, fn, timeoutMs = 20000) {
+  const end = Date.now() + timeoutMs;
+  let last;
+  while (Date.now() < end) {
+    try { last = await fn(); if (last) return check(true, what); } catch (e) { last = e.message; }
+    await sleep(100);
+  }
+  return check(false, `${what} (last: ${JSON.stringify(last)})`);
+}
+
+const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'myofem-limb-test-'));
+const children = new Set();
+function start(name, file, args) {
+  const log = fs.openSync(path.join(tmp, `${name}.log`), 'a');
+  const p = spawn(file, args, { stdio: ['ignore', 'pipe', log] });
+  p.output = '';
+  p.stdout.on('data', (d) => { p.output += d; fs.appendFileSync(path.join(tmp, `${name}.log`), d); });
+  p.exited = new Promise((r) => p.on('exit', (code, sig) => { children.delete(p); r(code ?? sig); }));
+  children.add(p);
+  return p;
+}
+async function stop(p) {
+  if (!children.has(p)) return p.exited;
+  p.kill('SIGTERM');
+  return p.exited;
+}
+
+// config/myofemd-limb.yaml on the test's domain, its files by absolute path, in the real-time
+// mode (the page is watched on the wall clock).
+function daemonConfig() {
+  const limb = fs.readFileSync(path.join(root, 'config/limb-paper.yaml'), 'utf8')
+    .replace(/simulation: paper.yaml/g, `simulation: ${root}/config/paper.yaml`);
+  fs.writeFileSync(path.join(tmp, 'limb.yaml'), limb);
+  const cfg = fs.readFileSync(path.join(root, 'config/myofemd-limb.yaml'), 'utf8')
+    .replace(/domain_id: 0/, `domain_id: ${domain}`)
+    .replace(/config: cyclonedds-loopback.xml/, `config: ${root}/config/cyclonedds-loopback.xml`)
+    .replace(/limb: limb-paper.yaml/, `limb: ${path.join(tmp, 'limb.yaml')}`)
+    .replace(/\.\.\/data\//g, `${root}/data/`)
+    .replace(/daemon:\n/, 'daemon:\n  deterministic: false\n');
+  const file = path.join(tmp, 'myofemd.yaml');
+  fs.writeFileSync(file, cfg);
+  return file;
+}
+
+async function plotPixels(page, selector) {
+  return page.evaluate((sel) => {
+    const src = document.querySelector(sel);
+    const c = document.createElement('canvas');
+    c.width = src.width; c.height = src.height;
+    const g = c.getContext('2d');
+    g.drawImage(src, 0, 0);
+    const d = g.getImageData(0, 0, c.width, c.height).data;
+    const near = (i, r, gg, b) => d[i + 3] > 200 &&
+      Math.abs(d[i] - r) + Math.abs(d[i + 1] - gg) + Math.abs(d[i + 2] - b) < 60;
+    let green = 0, red = 0, sum = 0;
+    for (let i = 0; i < d.length; i += 4) {
+      if (near(i, 46, 204, 113)) green += 1;
+      if (near(i, 255, 90, 78)) red += 1;
+      sum += (d[i] + d[i + 1] + d[i + 2]) * ((i / 4) % 97);
+    }
+    return { green, red, sum };
+  }, selector);
+}
+
+let browser;
+async function main() {
+  fs.mkdirSync(artifacts, { recursive: true });
+  if (!check(fs.existsSync(chromiumPath), `chromium at ${chromiumPath} (apt-get install chromium)`)) return;
+  for (const [k, f] of Object.entries(bin))
+    if (!check(fs.existsSync(f), `${k} built at ${f}`)) return;
+
+  const daemon = start('myofemd', bin.myofemd, ['run', '--config', daemonConfig()]);
+  const bridge = start('dashboard', bin.dashboard, ['--domain-id', String(domain), '--port', String(port)]);
+  await eventually('the bridge prints its address', () => bridge.output.includes(`http://127.0.0.1:${port}/`));
+  const replay = start('replay', bin.replay, ['--emg', path.join(root, 'data/emg/agonist_antagonist.csv'),
+    '--stream', 'emg0', '--frame-samples', '20', '--domain-id', String(domain), '--loop']);
+
+  browser = await chromium.launch({
+    executablePath: chromiumPath, headless: true,
+    args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update',
+      '--no-first-run', '--enable-unsafe-swiftshader'],
+  });
+  const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
+  const consoleErrors = [];
+  page.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
+  page.on('pageerror', (e) => consoleErrors.push(e.message));
+  await page.goto(`http://127.0.0.1:${port}/`);
+
+  const panel = '[data-limb="paper_pair"]';
+  const joint = async () => (await page.evaluate(() => JSON.parse(JSON.stringify(window.myofem)))).joints.paper_pair;
+  await eventually('a joint panel for the limb', async () => (await page.$(panel)) != null, 30000);
+  await eventually('a panel for each of its muscles',
+    async () => (await page.$('[data-muscle="flexor"]')) != null && (await page.$('[data-muscle="extensor"]')) != null);
+  await eventually('joint states arrive', async () => (await joint()).joints > 200, 30000);
+  const title = await page.textContent(`${panel} h2`);
+  check(title.includes('paper_pair') && title.includes('hinge'), `the panel names the limb and its hinge (${title})`);
+
+  // The net torque on the page is the sum of the muscles' torques on the page (the bridge's
+  // JSON carries 9 significant digits: each value within 5e-9 of its own size).
+  let sums = 0, sumsEqual = 0;
+  for (let i = 0; i < 20; ++i) {
+    const j = await joint();
+    if (j.lastTorques?.length === 2) {
+      sums += 1;
+      const [a, b] = j.lastTorques;
+      const scale = Math.max(Math.abs(a), Math.abs(b), Math.abs(j.lastNet));
+      if (Math.abs(j.lastNet - (a + b)) <= 1.5e-8 * scale) sumsEqual += 1;
+    }
+    await sleep(100);
+  }
+  check(sums === 20 && sumsEqual === sums, `net torque = flexor's + extensor's to 9 digits (${sumsEqual} of ${sums})`);
+
+  // The pattern alternates: the flexor's torque is positive about the axis, the extensor's
+  // negative; each side in turn pulls most.
+  let flexorLeads = false, extensorLeads = false;
+  const plot1 = await plotPixels(page, `${panel} .plots canvas`);
+  const end = Date.now() + 20000;
+  while (Date.now() < end && !(flexorLeads && extensorLeads)) {
+    const j = await joint();
+    if (j.lastTorques[0] > 0.5 && j.lastNet > 0.5) flexorLeads = true;
+    if (j.lastTorques[1] < -0.5 && j.lastNet < -0.5) extensorLeads = true;
+    await sleep(100);
+  }
+  check(flexorLeads, 'the flexor leads in its bursts (net torque > 0.5 N m)');
+  check(extensorLeads, 'the extensor leads in its bursts (net torque < -0.5 N m)');
+  const j = await joint();
+  check(j.lastCc >= 0 && j.lastCc <= 1, `co-contraction in [0, 1] (${j.lastCc})`);
+  check(Math.abs(j.lastAngleDeg) < 1e-9, `isometric: the angle holds at 0 (${j.lastAngleDeg})`);
+  const plot2 = await plotPixels(page, `${panel} .plots canvas`);
+  check(plot1.sum !== plot2.sum, 'the torque plot redraws as the torque changes');
+  const plots = await page.$$eval(`${panel} .plots .uplot`, (n) => n.length);
+  check(plots === 3, `three plots: torque (net and each muscle's), angle, co-contraction (${plots})`);
+
+  // A target band on the net torque, around half its recent swing: the trace turns green
+  // inside it, red outside.
+  const half = (0.5 * (await joint()).recentPeakNet).toFixed(2);
+  await page.fill(`${panel} .band-low`, `-${half}`);
+  await page.fill(`${panel} .band-high`, half);
+  await page.click(`${panel} .band-set`);
+  await page.click(`${panel} .exercise`);
+  await sleep(3000);
+  const banded = await plotPixels(page, `${panel} .plots canvas`);
+  check(banded.green > 50 && banded.red > 50, `the band colours the net torque (green ${banded.green}, red ${banded.red} px)`);
+  const share = await page.textContent(`${panel} .share`);
+  check(/% in band over/.test(share), `the share of time in the band shows (${share})`);
+  await page.locator(panel).screenshot({ path: path.join(artifacts, 'limb-joint-panel.png') });
+  await page.screenshot({ path: path.join(artifacts, 'limb-dashboard.png'), fullPage: true });
+  check(consoleErrors.length === 0, `no errors in the page's console (${consoleErrors.join(' | ')})`);
+
+  await stop(replay);
+  check((await stop(bridge)) === 0, 'the bridge exits 0 on SIGTERM');
+  check((await stop(daemon)) === 0, 'myofemd exits 0 on SIGTERM');
+}
+
+try {
+  await main();
+} catch (e) {
+  check(false, `unexpected: ${e.stack}`);
+} finally {
+  if (browser) await browser.close();
+  for (const p of children) p.kill('SIGKILL');
+  if (failures) console.log(`logs kept in ${tmp}`);
+  else fs.rmSync(tmp, { recursive: true, force: true });
+}
+console.log(failures ? `${failures} check(s) failed` : 'all checks passed');
+process.exit(failures ? 1 : 0);
