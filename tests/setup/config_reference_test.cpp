@@ -47,7 +47,10 @@ std::string write(const std::string& name, const std::string& text) {
 // ("muscles[0].mvc" -> "muscles[].mvc", "materials.belly.density" ->
 // "materials.<region>.density"). (No <regex>: GCC 12 warns inside it at -O2 with sanitizers.)
 std::string reference_name(const std::string& path) {
-  if (path.rfind("muscles[", 0) == 0) return "muscles[]" + path.substr(path.find(']') + 1);
+  for (const char* list : {"muscles[", "limbs["}) {
+    const std::string prefix = list;
+    if (path.rfind(prefix, 0) == 0) return prefix + "]" + path.substr(path.find(']') + 1);
+  }
   for (const auto& [section, generic_name] :
        {std::pair{"materials.", "<region>"}, std::pair{"attachments.", "<name>"}}) {
     const std::string prefix = section;
@@ -96,6 +99,15 @@ std::map<std::string, KeyLog::Key> keys_the_readers_accept() {
   load_daemon_config(write("myofemd.yaml", "muscles:\n  - {name: m, emg_stream: s, mvc: 1}\n"),
                      &daemon);
   merge(daemon, &keys);
+  // A hosted limb's keys (its limb config's own are docs/limb.md's).
+  KeyLog limb;
+  load_daemon_config(
+      write("myofemd-limb.yaml",
+            "limbs:\n  - {limb: " + (kSource / "config" / "limb-paper.yaml").string() +
+                ", emg_stream: s, channels: [emg1, emg2], mvc_calibration: " +
+                (kSource / "data" / "emg" / "agonist_antagonist.csv").string() + "}\n"),
+      &limb);
+  merge(limb, &keys);
   return keys;
 }
 
