@@ -539,6 +539,53 @@ TEST(MyofemdCli, SimulateRunsALimbAndWritesItsJointTorqueAndAnOpenSimMoment) {
   EXPECT_EQ(i, net.size());
 }
 
+TEST(MyofemdCli, TheRealElbowsBicepsFlexesItAndItsTricepsExtendsIt) {
+  // config/limb-elbow.yaml: the real arm's biceps (emg1) and triceps (emg2) on the flexion axis
+  // estimated from them. The biceps bursts over the first 0.3 s, the triceps over the next.
+  const fs::path dir = myofem::test::test_temp_dir("myofemd_cli");
+  const fs::path emg = dir / "elbow.csv";
+  {
+    std::ofstream f(emg);
+    f << "time_s,emg1,emg2\n";
+    f.precision(9);
+    for (int n = 0; n < 600; ++n) {
+      const double t = n / 1000.0;
+      const double wave = std::sin(2 * M_PI * 87 * t) + 0.5 * std::sin(2 * M_PI * 143 * t);
+      f << t << "," << (t < 0.3 ? 1e-3 : 5e-5) * wave << "," << (t >= 0.3 ? 1e-3 : 5e-5) * wave
+        << "\n";
+    }
+  }
+  std::string text;
+  ASSERT_EQ(
+      run("simulate --config " + std::string(MYOFEM_SOURCE_DIR) + "/config/limb-elbow.yaml --emg " +
+              emg.string() + " --step-s 0.005 --out " + (dir / "elbow").string(),
+          &text),
+      0)
+      << text;  // 0: no step failed
+  const std::string csv = slurp(dir / "elbow" / "joint.csv");
+  const std::vector<std::string> header = csv_header(csv);
+  const std::vector<double> biceps = column(csv, column_of(header, "biceps_torque_N_m"));
+  const std::vector<double> triceps = column(csv, column_of(header, "triceps_torque_N_m"));
+  const std::vector<double> biceps_arm = column(csv, column_of(header, "biceps_moment_arm_m"));
+  const std::vector<double> triceps_arm = column(csv, column_of(header, "triceps_moment_arm_m"));
+  ASSERT_EQ(biceps.size(), 120u);
+  const auto peak_at = [](const std::vector<double>& v, bool largest) {
+    size_t at = 0;
+    for (size_t i = 0; i < v.size(); ++i)
+      if (largest ? v[i] > v[at] : v[i] < v[at]) at = i;
+    return at;
+  };
+  // The axis's orientation (L x n): the biceps flexes (a positive torque), in its burst.
+  const size_t b = peak_at(biceps, true), t = peak_at(triceps, false);
+  EXPECT_GT(biceps[b], 5.0) << "N m";
+  EXPECT_LT(b, 70u) << "the biceps' peak lies in its burst (steps 0-59, and its force's decay)";
+  EXPECT_LT(triceps[t], -5.0) << "N m";
+  EXPECT_GE(t, 60u) << "the triceps' peak lies in its burst";
+  // The moment arms docs/limb.md quotes (from the 3D loads, at the meshes' pose).
+  EXPECT_NEAR(biceps_arm[b], 0.048, 0.003);
+  EXPECT_NEAR(triceps_arm[t], -0.019, 0.003);
+}
+
 TEST(MyofemdCli, ALimbsMistakesAreRefusedNamingTheFileLineAndKey) {
   const fs::path dir = myofem::test::test_temp_dir("myofemd_cli");
   const fs::path emg = pair_emg(dir, 0.05, 0.05);
