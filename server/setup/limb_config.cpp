@@ -1,6 +1,7 @@
 #include "setup/limb_config.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <set>
 #include <stdexcept>
@@ -147,6 +148,17 @@ LimbConfig load_limb_config(const std::string& path) {
       mc.run = load_run_config(resolve_beside(path, sim));
     } catch (const std::runtime_error& e) {
       r.fail(m["simulation"], "'" + p + ".simulation' = '" + sim + "': " + e.what());
+    }
+    // One clock: every muscle's config steps as the first's does (before --step-s or a daemon's
+    // limbs[].step_s sets them all alike: the configs themselves must agree).
+    if (!cfg.muscles.empty() && mc.run.sim.step != cfg.muscles.front().run.sim.step) {
+      char what[320];
+      std::snprintf(what, sizeof what,
+                    "'%s.simulation' = '%s' steps every %g s, muscle '%s' (muscles[0]) every "
+                    "%g s: a limb's muscles step on one clock (their fem.step_s)",
+                    p.c_str(), sim.c_str(), mc.run.sim.step, cfg.muscles.front().name.c_str(),
+                    cfg.muscles.front().run.sim.step);
+      r.fail(m["simulation"], what);
     }
     if (!m["channel"]) r.fail(m, "'" + p + ".channel' is required (the EMG channel's label)");
     r.get(m, "channel", p, &mc.channel, "a channel label");

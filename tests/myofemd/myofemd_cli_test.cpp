@@ -626,8 +626,8 @@ TEST(MyofemdCli, ALimbsMistakesAreRefusedNamingTheFileLineAndKey) {
   slow.replace(slow.find("step_s: 0.001"), 13, "step_s: 0.002");
   std::ofstream(dir / "slow.yaml") << slow;
   refused("simulation: paper.yaml\n    channel: emg2", "simulation: slow.yaml\n    channel: emg2",
-          "muscle 'extensor': step 0.002000 s, muscle 'flexor' 0.001000 s: a limb's muscles step "
-          "on one clock");
+          "limb.yaml:30: 'muscles[1].simulation' = 'slow.yaml' steps every 0.002 s, muscle "
+          "'flexor' (muscles[0]) every 0.001 s: a limb's muscles step on one clock");
   // An angle outside the range: 70 degrees on line 3 of the motion file.
   {
     std::ofstream angle(dir / "angle.csv");
