@@ -12,22 +12,11 @@
 namespace myofem::io {
 namespace {
 
+// The reader's [x, y, z] as a vector.
 Eigen::Vector3d read_vector(YamlReader& r, const YAML::Node& sec, const std::string& key,
                             const std::string& path, const char* unit) {
-  const YAML::Node n = sec[key];
-  if (!n) r.fail(sec, "'" + path + "." + key + "' is required (" + unit + ")");
-  if (!n.IsSequence() || n.size() != 3)
-    r.fail(n, "'" + path + "." + key + "' must be [x, y, z] (" + unit + ")");
-  Eigen::Vector3d v;
-  for (int i = 0; i < 3; ++i) {
-    try {
-      v[i] = n[i].as<double>();
-    } catch (const YAML::BadConversion&) {
-      r.fail(n, "'" + path + "." + key + "' must be three numbers (" + unit + ")");
-    }
-  }
-  if (!v.allFinite()) r.fail(n, "'" + path + "." + key + "' must be finite");
-  return v;
+  const std::array<double, 3> v = r.triple(sec, key, path, unit);
+  return {v[0], v[1], v[2]};
 }
 
 }  // namespace

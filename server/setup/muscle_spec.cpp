@@ -12,17 +12,13 @@ namespace {
 constexpr int kMaxFibers = 10000;
 constexpr int kMaxFiberElements = 200;
 
-Eigen::Vector3d read_vector(YamlReader& r, const YAML::Node& n, const std::string& key) {
-  if (!n.IsSequence() || n.size() != 3) r.fail(n, "'" + key + "' must be [x, y, z]");
-  Eigen::Vector3d v;
-  for (int i = 0; i < 3; ++i) {
-    try {
-      v[i] = n[i].as<double>();
-    } catch (const YAML::BadConversion&) {
-      r.fail(n, "'" + key + "' must be three numbers");
-    }
-  }
-  return v;
+// The reader's [x, y, z] as a vector: a point (kPoint, in the mesh file's units) or a direction.
+constexpr const char* kPoint = "file units";
+constexpr const char* kDirection = "a direction";
+Eigen::Vector3d read_vector(YamlReader& r, const YAML::Node& sec, const std::string& key,
+                            const std::string& path, const char* unit) {
+  const std::array<double, 3> v = r.triple(sec, key, path, unit);
+  return {v[0], v[1], v[2]};
 }
 
 double read_number(YamlReader& r, const YAML::Node& sec, const std::string& key,
@@ -39,19 +35,19 @@ NodeSelection read_geometry(YamlReader& r, const YAML::Node& a, const std::strin
   if (kind == "plane") {
     const YAML::Node s = r.section(a, "plane", p, {"point", "normal", "distance"});
     if (!s["point"] || !s["normal"]) r.fail(s, "'" + p + "' needs point, normal and distance");
-    return PlaneSelection{.point = read_vector(r, s["point"], p + ".point"),
-                          .normal = read_vector(r, s["normal"], p + ".normal"),
+    return PlaneSelection{.point = read_vector(r, s, "point", p, kPoint),
+                          .normal = read_vector(r, s, "normal", p, kDirection),
                           .distance = read_number(r, s, "distance", p)};
   }
   if (kind == "box") {
     const YAML::Node s = r.section(a, "box", p, {"min", "max"});
     if (!s["min"] || !s["max"]) r.fail(s, "'" + p + "' needs min and max");
-    return BoxSelection{.min = read_vector(r, s["min"], p + ".min"),
-                        .max = read_vector(r, s["max"], p + ".max")};
+    return BoxSelection{.min = read_vector(r, s, "min", p, kPoint),
+                        .max = read_vector(r, s, "max", p, kPoint)};
   }
   const YAML::Node s = r.section(a, "sphere", p, {"centre", "radius"});
   if (!s["centre"]) r.fail(s, "'" + p + "' needs centre and radius");
-  return SphereSelection{.centre = read_vector(r, s["centre"], p + ".centre"),
+  return SphereSelection{.centre = read_vector(r, s, "centre", p, kPoint),
                          .radius = read_number(r, s, "radius", p)};
 }
 
@@ -84,7 +80,7 @@ AttachmentSpec read_attachment(YamlReader& r, const YAML::Node& atts, const std:
   if (a["line_of_action"]) {
     if (name != "insertion")
       r.fail(a["line_of_action"], "'" + p + ".line_of_action': only the insertion takes one");
-    spec.line_of_action = read_vector(r, a["line_of_action"], p + ".line_of_action");
+    spec.line_of_action = read_vector(r, a, "line_of_action", p, kDirection);
     if (!(spec.line_of_action->norm() > 0))
       r.fail(a["line_of_action"], "'" + p + ".line_of_action' must not be zero");
   }
@@ -107,11 +103,11 @@ AttachmentSpec read_attachment(YamlReader& r, const YAML::Node& atts, const std:
   spec.kind = AttachmentKind::kRotation;
   for (const char* key : {"joint_axis", "joint_center"})
     if (!a[key]) r.fail(a, "'" + p + "." + key + "' is required with motion: rotation");
-  spec.joint_axis = read_vector(r, a["joint_axis"], p + ".joint_axis");
+  spec.joint_axis = read_vector(r, a, "joint_axis", p, kDirection);
   if (!(spec.joint_axis.norm() > 0))
     r.fail(a["joint_axis"], "'" + p + ".joint_axis' must not be zero");
   spec.joint_axis.normalize();
-  spec.joint_center = read_vector(r, a["joint_center"], p + ".joint_center");
+  spec.joint_center = read_vector(r, a, "joint_center", p, kPoint);
   return spec;
 }
 
@@ -232,7 +228,7 @@ void read_muscle_spec(YamlReader& r, const YAML::Node& root, const std::string& 
   if (spec->fiber_source == FiberSource::kFile && spec->fiber_file.empty())
     r.fail(fiber, "'fiber.source' = 'file' needs 'fiber.file'");
   if (fiber && fiber["direction"]) {
-    spec->fiber_direction = read_vector(r, fiber["direction"], "fiber.direction");
+    spec->fiber_direction = read_vector(r, fiber, "direction", "fiber", kDirection);
     if (!(spec->fiber_direction.norm() > 0))
       r.fail(fiber["direction"], "'fiber.direction' must not be zero");
   }

@@ -47,15 +47,8 @@ RunConfig load_run_config(const std::string& path, KeyLog* log) {
   r.number(fem, "rayleigh_mass", "fem", &sim.fem.rayleigh_mass);
   r.number(fem, "rayleigh_stiffness", "fem", &sim.fem.rayleigh_stiffness);
   if (fem && fem["gravity"]) {
-    const YAML::Node g = fem["gravity"];
-    if (!g.IsSequence() || g.size() != 3) r.fail(g, "'fem.gravity' must be [x, y, z] in m/s^2");
-    for (int i = 0; i < 3; ++i) {
-      try {
-        sim.fem.gravity[i] = g[i].as<double>();
-      } catch (const YAML::BadConversion&) {
-        r.fail(g, "'fem.gravity' must be three numbers (m/s^2)");
-      }
-    }
+    const std::array<double, 3> g = r.triple(fem, "gravity", "fem", "m/s^2");
+    for (int i = 0; i < 3; ++i) sim.fem.gravity[i] = g[static_cast<size_t>(i)];
   }
   sim.solver =
       solver_kind_from_string(r.choice(fem, "solver", "fem", "pcg-factor",

@@ -5,6 +5,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <iomanip>
@@ -76,6 +78,26 @@ class YamlReader {
   }
   void boolean(const YAML::Node& s, const std::string& k, const std::string& p, bool* out) {
     get(s, k, p, out, "true or false");
+  }
+  /// `sec[key]` as [x, y, z], three finite numbers, required (its absence is an error at
+  /// `sec`); `unit` ("m", "m/s^2", "file units"; may be empty) goes into the messages.
+  std::array<double, 3> triple(const YAML::Node& sec, const std::string& key,
+                               const std::string& path, const std::string& unit) {
+    const std::string name = "'" + path + "." + key + "'";
+    const std::string in = unit.empty() ? "" : " (" + unit + ")";
+    const YAML::Node n = sec[key];
+    if (!n) fail(sec, name + " is required: [x, y, z]" + in);
+    if (!n.IsSequence() || n.size() != 3) fail(n, name + " must be [x, y, z]" + in);
+    std::array<double, 3> v{};
+    for (size_t i = 0; i < 3; ++i) {
+      try {
+        v[i] = n[i].as<double>();
+      } catch (const YAML::BadConversion&) {
+        fail(n, name + " must be three numbers" + in);
+      }
+      if (!std::isfinite(v[i])) fail(n, name + " must be finite" + in);
+    }
+    return v;
   }
   /// A required list of one or more non-empty names.
   std::vector<std::string> names(const YAML::Node& sec, const std::string& key,
