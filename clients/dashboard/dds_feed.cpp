@@ -140,7 +140,11 @@ bool DdsFeed::take_all() {
   });
   for (auto& [name, l] : limbs_) {
     while (l->joint.take([&](const msgs::JointState& j, const dds_sample_info_t&) {
-      LimbDescription d{name, j.joint ? j.joint : "", {}};
+      LimbDescription d{name, j.joint ? j.joint : "", {}, {}, {}};
+      for (int i = 0; i < 3; ++i) {
+        d.axis[i] = j.axis[i];
+        d.centre[i] = j.centre[i];
+      }
       JointPoint p;
       p.seq = j.seq;
       p.sim_time_s = static_cast<double>(j.sim_time_ns) * 1e-9;

@@ -81,7 +81,8 @@ uint32_t Hub::add_limb(const LimbDescription& l) {
   std::lock_guard lock(mu_);
   for (size_t i = 0; i < joints_.size(); ++i) {
     if (joints_[i].desc.name != l.name) continue;
-    if (joints_[i].desc.joint != l.joint || joints_[i].desc.muscles != l.muscles) {
+    if (joints_[i].desc.joint != l.joint || joints_[i].desc.muscles != l.muscles ||
+        joints_[i].desc.axis != l.axis || joints_[i].desc.centre != l.centre) {
       joints_[i].desc = l;  // a restarted daemon hosting another limb of the name
       joints_[i].count = 0;
       ++limbs_version_;
@@ -147,6 +148,15 @@ std::string Hub::limbs_json() const {
     for (size_t k = 0; k < d.muscles.size(); ++k) {
       if (k) s += ',';
       append_json_string(s, d.muscles[k]);
+    }
+    for (const auto& [key, v] : {std::pair{"axis", &d.axis}, std::pair{"centre", &d.centre}}) {
+      s += "],\"";
+      s += key;
+      s += "\":[";
+      for (size_t i = 0; i < 3; ++i) {
+        if (i) s += ',';
+        append_json_number(s, (*v)[i]);
+      }
     }
     s += "]}";
   }

@@ -8,6 +8,7 @@
 // muscle); next() compares it with the hub and produces the one message it is missing most,
 // so what a slow client costs is bounded by the hub's own storage, whatever its speed.
 
+#include <array>
 #include <cstdint>
 #include <mutex>
 #include <string>
@@ -42,6 +43,7 @@ struct JointPoint {
 struct LimbDescription {
   std::string name, joint;
   std::vector<std::string> muscles;
+  std::array<double, 3> axis{}, centre{};  // the hinge's, in the meshes' frame (m)
 };
 
 /// What the DDS side knows of a hosted muscle (from rt/myofem/muscles).

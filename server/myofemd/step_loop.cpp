@@ -157,6 +157,11 @@ void StepLoop::publish_step(double compute_us, int64_t arrival_ns, int64_t sourc
       js.seq = seq;
       js.sim_time_ns = sim_ns;
       js.source_time_ns = source_time_ns;
+      const Hinge& hinge = limb->limb().hinge;
+      for (int i = 0; i < 3; ++i) {
+        js.axis[i] = hinge.axis[i];
+        js.centre[i] = hinge.centre[i];
+      }
       js.angle_rad = j.angle;
       js.angular_velocity_rad_s = j.angular_velocity;
       js.net_torque_n_m = j.net_torque;

@@ -1,9 +1,11 @@
 // A hosted limb in the dashboard, in a real browser (Debian's chromium through playwright-core,
 // headless), against real peers: myofemd hosting config/limb-paper.yaml's two muscles on one
-// hinge, fed by myofem-replay of the bundled two-channel agonist-antagonist EMG, and
-// myofem-dashboard bridging them to the page.
+// hinge, driven by an angle stream (0 to 23 degrees and back every 3 s), fed by myofem-replay of
+// the bundled two-channel agonist-antagonist EMG and of the angle, and myofem-dashboard bridging
+// them to the page.
 //
-// Checks: the joint's panel appears beside each muscle's; its net torque, angle and
+// Checks: the joint's panel appears beside each muscle's, with both muscles in its 3D view and
+// the forearm turning with the angle (its pixels change); its net torque, angle and
 // co-contraction arrive and change; the net torque the page shows is the sum of the muscles'
 // torques it shows (to the 9 digits the bridge's JSON carries); the two muscles alternate (each in turn pulls most); the torque
 // plot's pixels change; a target band on the net torque colours the trace. Saves a screenshot.
@@ -68,18 +70,20 @@ async function stop(p) {
   return p.exited;
 }
 
-// config/myofemd-limb.yaml on the test's domain, its files by absolute path, in the real-time
-// mode (the page is watched on the wall clock).
+// config/myofemd-limb.yaml on the test's domain, its files by absolute path, deterministic (its
+// default): every step takes its angle sample. (In the real-time mode a step whose angle sample
+// is late holds the last angle, and the catch-up after a 65 ms hold turned the paper tendons'
+// insertion 1.6 degrees in one step: 4 kN spikes, seen in this test's plot on a busy machine.)
 function daemonConfig() {
   const limb = fs.readFileSync(path.join(root, 'config/limb-paper.yaml'), 'utf8')
-    .replace(/simulation: paper.yaml/g, `simulation: ${root}/config/paper.yaml`);
+    .replace(/simulation: paper.yaml/g, `simulation: ${root}/config/paper.yaml`)
+    .replace(/  mode: isometric/, '  mode: driven');
   fs.writeFileSync(path.join(tmp, 'limb.yaml'), limb);
   const cfg = fs.readFileSync(path.join(root, 'config/myofemd-limb.yaml'), 'utf8')
     .replace(/domain_id: 0/, `domain_id: ${domain}`)
     .replace(/config: cyclonedds-loopback.xml/, `config: ${root}/config/cyclonedds-loopback.xml`)
     .replace(/limb: limb-paper.yaml/, `limb: ${path.join(tmp, 'limb.yaml')}`)
-    .replace(/\.\.\/data\//g, `${root}/data/`)
-    .replace(/daemon:\n/, 'daemon:\n  deterministic: false\n');
+    .replace(/\.\.\/data\//g, `${root}/data/`);
   const file = path.join(tmp, 'myofemd.yaml');
   fs.writeFileSync(file, cfg);
   return file;
@@ -115,8 +119,14 @@ async function main() {
   const daemon = start('myofemd', bin.myofemd, ['run', '--config', daemonConfig()]);
   const bridge = start('dashboard', bin.dashboard, ['--domain-id', String(domain), '--port', String(port)]);
   await eventually('the bridge prints its address', () => bridge.output.includes(`http://127.0.0.1:${port}/`));
+  // The angle: 0 to 0.4 rad and back every 3 s, over the recording's 15 s, at 100 Hz.
+  const angleFile = path.join(tmp, 'angle.csv');
+  let rows = 'time_s,elbow_rad\n';
+  for (let i = 0; i <= 1500; ++i) rows += `${(i / 100).toFixed(2)},${(0.2 * (1 - Math.cos((2 * Math.PI * i) / 300))).toFixed(6)}\n`;
+  fs.writeFileSync(angleFile, rows);
   const replay = start('replay', bin.replay, ['--emg', path.join(root, 'data/emg/agonist_antagonist.csv'),
-    '--stream', 'emg0', '--frame-samples', '20', '--domain-id', String(domain), '--loop']);
+    '--stream', 'emg0', '--frame-samples', '20', '--domain-id', String(domain), '--loop',
+    '--motion', angleFile, '--muscle', 'paper_pair']);
 
   browser = await chromium.launch({
     executablePath: chromiumPath, headless: true,
@@ -168,7 +178,17 @@ async function main() {
   check(extensorLeads, 'the extensor leads in its bursts (net torque < -0.5 N m)');
   const j = await joint();
   check(j.lastCc >= 0 && j.lastCc <= 1, `co-contraction in [0, 1] (${j.lastCc})`);
-  check(Math.abs(j.lastAngleDeg) < 1e-9, `isometric: the angle holds at 0 (${j.lastAngleDeg})`);
+  // The forearm follows the angle stream: seen bent, then nearly straight, it looks different.
+  const view = `${panel} .mesh canvas`;
+  await eventually('both muscles drawn in the joint\'s view', async () => (await joint()).meshFrames > 20);
+  await eventually('the joint bends past 18 degrees', async () => (await joint()).lastAngleDeg > 18, 10000);
+  const bent = await plotPixels(page, view);
+  await eventually('and straightens below 5 degrees', async () => (await joint()).lastAngleDeg < 5, 10000);
+  const straight = await plotPixels(page, view);
+  check(bent.sum !== straight.sum, 'the 3D view redraws as the forearm turns');
+  const drawn = await joint();
+  check(drawn.forearmDeg != null && Math.abs(drawn.forearmDeg - drawn.lastAngleDeg) < 1e-9,
+    `the forearm is drawn at the joint's angle (${drawn.forearmDeg} deg, the angle ${drawn.lastAngleDeg})`);
   const plot2 = await plotPixels(page, `${panel} .plots canvas`);
   check(plot1.sum !== plot2.sum, 'the torque plot redraws as the torque changes');
   const plots = await page.$$eval(`${panel} .plots .uplot`, (n) => n.length);
@@ -188,7 +208,8 @@ async function main() {
   check(/% in band over/.test(share), `the share of time in the band shows (${share})`);
   await page.locator(panel).screenshot({ path: path.join(artifacts, 'limb-joint-panel.png') });
   await page.screenshot({ path: path.join(artifacts, 'limb-dashboard.png'), fullPage: true });
-  check(consoleErrors.length === 0, `no errors in the page's console (${consoleErrors.join(' | ')})`);
+  check(consoleErrors.length === 0,
+    `no errors in the page's console (${consoleErrors.length}: ${consoleErrors.slice(0, 3).join(' | ')})`);
 
   await stop(replay);
   check((await stop(bridge)) === 0, 'the bridge exits 0 on SIGTERM');

@@ -79,7 +79,8 @@ TEST_F(HubTest, NewClientGetsListTopologyRestStatusInOrderThenNothing) {
 TEST_F(HubTest, ALimbsJointStatesComeAfterItsListInOneBatchWithAColumnPerMuscle) {
   while (hub.next(c, m)) {
   }
-  const uint32_t limb = hub.add_limb({"arm", "elbow", {"biceps", "triceps"}});
+  const uint32_t limb =
+      hub.add_limb({"arm", "elbow", {"biceps", "triceps"}, {1, 0, 0}, {0, 0.03, 0.2}});
   const double extensor[] = {0.0, -1.0, -2.0};  // N m
   for (uint64_t k = 0; k < 3; ++k) {
     JointPoint p;
@@ -95,9 +96,9 @@ TEST_F(HubTest, ALimbsJointStatesComeAfterItsListInOneBatchWithAColumnPerMuscle)
   wrong.moment_arm_m = {0.01};
   hub.push_joint(limb, wrong);
   ASSERT_TRUE(hub.next(c, m));
-  EXPECT_EQ(
-      m.text,
-      R"({"type":"limbs","limbs":[{"id":0,"name":"arm","joint":"elbow","muscles":["biceps","triceps"]}]})");
+  EXPECT_EQ(m.text,
+            R"({"type":"limbs","limbs":[{"id":0,"name":"arm","joint":"elbow","muscles":["biceps",)"
+            R"("triceps"],"axis":[1,0,0],"centre":[0,0.03,0.2]}]})");
   ASSERT_TRUE(hub.next(c, m));
   EXPECT_EQ(m.text,
             R"({"type":"joint","limb_id":0,"first_seq":0,"t":[0.005,0.01,0.015],"angle":[0,0,0],)"
@@ -105,7 +106,7 @@ TEST_F(HubTest, ALimbsJointStatesComeAfterItsListInOneBatchWithAColumnPerMuscle)
             R"("arm":[[0.03,0.03,0.03],[-0.02,-0.02,-0.02]]})");
   EXPECT_FALSE(hub.next(c, m));
   // The same limb hosting other muscles (a restarted daemon) is announced again.
-  EXPECT_EQ(hub.add_limb({"arm", "elbow", {"biceps"}}), limb);
+  EXPECT_EQ(hub.add_limb({"arm", "elbow", {"biceps"}, {1, 0, 0}, {0, 0.03, 0.2}}), limb);
   ASSERT_TRUE(hub.next(c, m));
   EXPECT_NE(m.text.find(R"("muscles":["biceps"])"), std::string::npos);
   EXPECT_FALSE(hub.next(c, m));

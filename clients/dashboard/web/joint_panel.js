@@ -1,10 +1,14 @@
-// One hosted limb's panel: the joint's angle, the muscles' net torque under a target band with
-// each muscle's torque (its share of it) beside, and the co-contraction index. Fed by main.js
-// with the bridge's "joint" messages for this limb; the limb's muscles have their own panels.
+// One hosted limb's panel: its muscles in one 3D view with the hinge's axis and the forearm
+// turning by the joint's angle, the muscles' net torque under a target band with each muscle's
+// torque (its share of it) beside, the angle and the co-contraction index. Fed by main.js with
+// the bridge's "joint" messages for this limb and its muscles' surfaces (which their own panels
+// show too).
 
+import * as THREE from 'three';
 import uPlot from 'uplot';
 
 import { BandExercise } from './band.js';
+import { MeshView, STRAIN_RANGE } from './mesh_view.js';
 import { AXIS, WINDOW_S, bandFill, bandStroke } from './plots.js';
 
 const MUSCLE_COLOURS = ['#f5a623', '#4aa3ff', '#b48cff', '#ff7eb6', '#5fd3c9', '#c8d65b'];
@@ -42,7 +46,8 @@ class JointHistory {
 }
 
 export class JointPanel {
-  // `limb`: the bridge's { name, joint, muscles } of it.
+  // `limb`: the bridge's { name, joint, muscles, axis, centre } of it (axis and centre in the
+  // meshes' frame, m).
   constructor(parent, limb) {
     this.limb = limb;
     this.root = el('section', 'panel joint');
@@ -52,6 +57,12 @@ export class JointPanel {
     this.angleText = el('span', 'facts angle', 'angle –');
     this.ccText = el('span', 'facts cc', 'co-contraction –');
     title.append(this.angleText, this.ccText);
+
+    const meshBox = el('div', 'mesh');
+    const legend = el('div', 'legend');
+    legend.append(el('div', null, 'contractile strain · the hinge axis · the forearm'),
+                  el('div', 'bar'), el('div', null, `-${STRAIN_RANGE}   0   +${STRAIN_RANGE}`));
+    meshBox.append(legend);
 
     const readout = el('div', 'readout');
     this.torqueText = el('div', 'force', '–');
@@ -69,8 +80,10 @@ export class JointPanel {
                     this.exerciseButton, this.bandError);
     readout.append(this.torqueText, this.shareText, this.musclesText, controls);
     const plots = el('div', 'plots');
-    this.root.append(title, readout, plots);
+    this.root.append(title, meshBox, readout, plots);
     parent.prepend(this.root);  // the joint first: it is what the lab measures
+    this.view = new MeshView(meshBox);
+    this.forearm = null;  // made once the muscles' shapes say where the forearm lies
 
     this.band = new BandExercise();
     this.history = new JointHistory(limb.muscles);
@@ -133,6 +146,47 @@ export class JointPanel {
     }, [[], []], container);
   }
 
+  // A muscle of the limb: its topology and its frames, drawn in this panel's one scene.
+  onMuscleTopology(name, m) { this.view.setTopology(m, name); }
+  onMuscleMesh(name, header, positions, strain) {
+    if (!this.view.setShape(header.meshVersion, positions, strain, name)) return;
+    this.stats.meshFrames = (this.stats.meshFrames ?? 0) + 1;
+    if (!this.forearm && this.view.parts.size === this.limb.muscles.length) this.makeForearm();
+  }
+
+  // The hinge's axis through its centre, and the forearm: a rod from the centre away from the
+  // muscles' middle (the forearm lies beyond the joint from the upper arm's muscles), square to
+  // the axis, turned by the joint's angle about it (the right-hand rule, as the angle's sign).
+  makeForearm() {
+    const axis = new THREE.Vector3(...this.limb.axis).normalize();
+    const centre = new THREE.Vector3(...this.limb.centre);
+    const box = new THREE.Box3();
+    for (const { mesh } of this.view.parts.values()) box.union(mesh.geometry.boundingBox);
+    const middle = new THREE.Vector3(), size = new THREE.Vector3();
+    box.getCenter(middle);
+    box.getSize(size);
+    const away = centre.clone().sub(middle);
+    away.addScaledVector(axis, -away.dot(axis));
+    if (away.lengthSq() < 1e-12) away.set(1, 0, 0).cross(axis);
+    away.normalize();
+    const length = 0.8 * Math.max(size.x, size.y, size.z);
+    const axisLine = new THREE.Line(
+      new THREE.BufferGeometry().setFromPoints([centre.clone().addScaledVector(axis, -0.3 * length),
+                                                centre.clone().addScaledVector(axis, 0.3 * length)]),
+      new THREE.LineBasicMaterial({ color: 0xf5a623 }));
+    this.view.add(axisLine);
+    const rod = new THREE.Mesh(new THREE.CylinderGeometry(0.015 * length, 0.015 * length, length, 12),
+                               new THREE.MeshStandardMaterial({ color: 0x8a98a4, roughness: 0.8 }));
+    rod.position.y = length / 2;  // the cylinder runs along its +y from the pivot
+    this.forearm = new THREE.Group();
+    this.forearm.add(rod);
+    this.forearm.position.copy(centre);
+    this.restQuaternion = new THREE.Quaternion().setFromUnitVectors(new THREE.Vector3(0, 1, 0), away);
+    this.forearm.quaternion.copy(this.restQuaternion);
+    this.axis = axis;
+    this.view.add(this.forearm);
+  }
+
   onJoint(m) {
     this.pending.push(m);
     this.stats.joints += m.t.length;
@@ -169,6 +223,15 @@ export class JointPanel {
         this.stats.recentPeakNet = peak;
       }
     }
+    if (this.forearm && this.stats.lastAngleDeg != null &&
+        this.stats.lastAngleDeg !== this.drawnAngleDeg) {
+      this.drawnAngleDeg = this.stats.lastAngleDeg;
+      const turn = new THREE.Quaternion().setFromAxisAngle(this.axis, (Math.PI / 180) * this.drawnAngleDeg);
+      this.forearm.quaternion.multiplyQuaternions(turn, this.restQuaternion);
+      this.stats.forearmDeg = this.drawnAngleDeg;
+      this.view.touch();
+    }
+    const meshDrew = this.view.render();
     if (now - (this.readoutAt ?? 0) >= 100 && this.stats.lastNet != null) {
       this.readoutAt = now;
       const tau = this.stats.lastNet;
@@ -185,6 +248,6 @@ export class JointPanel {
       this.musclesText.textContent = this.limb.muscles
         .map((n, k) => `${n} ${this.stats.lastTorques[k].toFixed(2)} N m`).join(' · ');
     }
-    return { drawn, meshDrew: false };
+    return { drawn, meshDrew };
   }
 }

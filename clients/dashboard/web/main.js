@@ -10,6 +10,8 @@ const panels = new Map();   // name -> Panel
 let byId = new Map();       // the bridge's muscle id -> Panel, per connection
 const jointPanels = new Map();  // limb name -> JointPanel
 let limbsById = new Map();      // the bridge's limb id -> JointPanel, per connection
+let limbOfMuscle = new Map();   // the bridge's muscle id -> [its limb's name, its name]
+const topologies = new Map();   // the bridge's muscle id -> its last "topology" message
 const DELAYS_KEPT = 20000;
 
 const stats = {
@@ -42,6 +44,9 @@ function jointPanelFor(limb) {
     p = new JointPanel(document.getElementById('panels'), limb);
     jointPanels.set(limb.name, p);
     stats.joints[limb.name] = p.stats;
+    // Its muscles' surfaces may have come before the limb did: give it their topologies.
+    for (const [id, [of, name]] of limbOfMuscle)
+      if (of === limb.name && topologies.has(id)) p.onMuscleTopology(name, topologies.get(id));
   }
   return p;
 }
@@ -49,6 +54,7 @@ function jointPanelFor(limb) {
 function onMessage(m) {
   if (m.type === 'muscles') {
     byId = new Map(m.muscles.map((d) => [d.id, panelFor(d.name)]));
+    limbOfMuscle = new Map(m.muscles.filter((d) => d.limb).map((d) => [d.id, [d.limb, d.name]]));
     return;
   }
   if (m.type === 'limbs') {
@@ -61,7 +67,12 @@ function onMessage(m) {
   }
   const p = byId.get(m.muscle_id);
   if (!p) return;
-  if (m.type === 'topology') p.onTopology(m);
+  if (m.type === 'topology') {
+    p.onTopology(m);
+    topologies.set(m.muscle_id, m);
+    const [limb, name] = limbOfMuscle.get(m.muscle_id) ?? [];
+    if (limb) jointPanels.get(limb)?.onMuscleTopology(name, m);
+  }
   else if (m.type === 'status') p.onStatus(m);
   else if (m.type === 'states') {
     stats.receiveTotal += 1;
@@ -86,7 +97,10 @@ function onBinary(buf) {
   if (!p) return;
   const positions = new Float32Array(buf, 32, 3 * n);
   const strain = kind === 2 ? new Float32Array(buf, 32 + 12 * n, n) : null;
-  p.onMesh({ kind, meshVersion, seq: Number(v.getBigUint64(16, true)) }, positions, strain);
+  const header = { kind, meshVersion, seq: Number(v.getBigUint64(16, true)) };
+  p.onMesh(header, positions, strain);
+  const [limb, name] = limbOfMuscle.get(id) ?? [];
+  if (limb) jointPanels.get(limb)?.onMuscleMesh(name, header, positions, strain);
 }
 
 const badge = document.getElementById('connection');

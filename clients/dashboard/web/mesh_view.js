@@ -1,6 +1,8 @@
-// One muscle's deforming surface in three.js: triangles from the topology, positions and
-// contractile strain per vertex from each binary frame, coloured blue (shortening) through
-// white to red (lengthening) over +-STRAIN_RANGE; orbit controls to turn it.
+// Deforming muscle surfaces in three.js, one or several in one scene (a lone muscle's panel has
+// one; a limb's has each of its muscles, each a "part" by name): triangles from each topology,
+// positions and contractile strain per vertex from each binary frame, coloured blue
+// (shortening) through white to red (lengthening) over +-STRAIN_RANGE; orbit controls to turn
+// the view. Other objects (a limb's hinge and forearm) can be added to the scene.
 
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
@@ -18,7 +20,7 @@ export function strainColor(eps, out) {
 }
 
 let software = null;
-function isSoftwareRenderer() {
+export function isSoftwareRenderer() {
   if (software === null) {
     const gl = document.createElement('canvas').getContext('webgl2');
     const info = gl && gl.getExtension('WEBGL_debug_renderer_info');
@@ -48,14 +50,18 @@ export class MeshView {
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.addEventListener('change', () => { this.dirty = true; });
     this.material = new THREE.MeshStandardMaterial({ vertexColors: true, roughness: 0.6, side: THREE.DoubleSide });
-    this.mesh = null;
-    this.version = -1;
+    this.parts = new Map();  // name -> { mesh, version, passive }
     this.dirty = true;
     this.frames = 0;
   }
 
-  setTopology(msg) {
-    if (this.mesh) { this.scene.remove(this.mesh); this.mesh.geometry.dispose(); }
+  // Another object in the scene (moved by its owner, who calls touch() after).
+  add(object) { this.scene.add(object); this.dirty = true; }
+  touch() { this.dirty = true; }
+
+  setTopology(msg, part = '') {
+    const old = this.parts.get(part);
+    if (old) { this.scene.remove(old.mesh); old.mesh.geometry.dispose(); }
     const g = new THREE.BufferGeometry();
     const n = msg.vertices;
     g.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3 * n), 3));
@@ -70,24 +76,27 @@ export class MeshView {
       if (tendon.has(r)) return;
       for (let k = 0; k < 3; ++k) onMuscle[msg.triangles[3 * t + k]] = 1;
     });
-    this.passive = tendon.size ? onMuscle.map((m) => 1 - m) : new Uint8Array(n);
-    this.mesh = new THREE.Mesh(g, this.material);
-    this.scene.add(this.mesh);
-    this.version = msg.mesh_version;
+    const mesh = new THREE.Mesh(g, this.material);
+    this.parts.set(part, {
+      mesh, version: msg.mesh_version,
+      passive: tendon.size ? onMuscle.map((m) => 1 - m) : new Uint8Array(n),
+    });
+    this.scene.add(mesh);
     this.fitted = false;
   }
 
   // positions: Float32Array(3n), m; strain: Float32Array(n) or null (rest shape).
-  setShape(version, positions, strain) {
-    if (!this.mesh || version !== this.version) return false;
-    const g = this.mesh.geometry;
+  setShape(version, positions, strain, part = '') {
+    const p = this.parts.get(part);
+    if (!p || version !== p.version) return false;
+    const g = p.mesh.geometry;
     if (positions.length !== g.attributes.position.array.length) return false;
     g.attributes.position.array.set(positions);
     g.attributes.position.needsUpdate = true;
     if (strain) {
       const c = g.attributes.color.array;
       for (let i = 0; i < strain.length; ++i) {
-        if (this.passive[i]) scratch.copy(kTendon);
+        if (p.passive[i]) scratch.copy(kTendon);
         else strainColor(strain[i], scratch);
         c[3 * i] = scratch.r; c[3 * i + 1] = scratch.g; c[3 * i + 2] = scratch.b;
       }
@@ -100,11 +109,14 @@ export class MeshView {
     return true;
   }
 
-  // Looks at the muscle from the side, its longest axis across the view.
+  // Looks at the muscles from the side, their longest extent across the view.
   fit() {
-    const g = this.mesh.geometry;
-    g.computeBoundingBox();
-    const box = g.boundingBox, size = new THREE.Vector3(), center = new THREE.Vector3();
+    const box = new THREE.Box3();
+    for (const { mesh } of this.parts.values()) {
+      mesh.geometry.computeBoundingBox();
+      box.union(mesh.geometry.boundingBox);
+    }
+    const size = new THREE.Vector3(), center = new THREE.Vector3();
     box.getSize(size);
     box.getCenter(center);
     const r = 0.5 * size.length();
@@ -136,7 +148,7 @@ export class MeshView {
       this.camera.updateProjectionMatrix();
       this.dirty = true;
     }
-    if (!this.dirty || !this.mesh) return false;
+    if (!this.dirty || this.parts.size === 0) return false;
     this.renderer.render(this.scene, this.camera);
     this.dirty = false;
     this.frames += 1;
