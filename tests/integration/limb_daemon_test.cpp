@@ -281,12 +281,14 @@ void expect_limb_live_equals_offline(const std::string& name, int domain, const 
   if (record) expect_recorded_joint_is_offline(dir, recorder.get(), steps);
 }
 
-TEST(LimbDaemon, AnIsometricLimbLiveGivesItsOfflineJointExactly) {
-  expect_limb_live_equals_offline("limb_live_isometric", 41, "isometric", 600, /*record=*/true);
-}
-
-TEST(LimbDaemon, ADrivenLimbLiveWithItsAngleStreamGivesItsOfflineJointExactly) {
-  expect_limb_live_equals_offline("limb_live_driven", 42, "driven", 600);
+// Driven, the limb takes the host's every input (its stream whole, the angle stream) and every
+// output (each muscle's states, the joint's), and the recorder and export take the joint. An
+// isometric limb is the driven one without the angle stream (limb_tests: a driven joint held
+// at its first angle gives the isometric run bit for bit); one live run of it cost 7.5 s of
+// the README's test command, so the isometric host is left to the lone muscles' live tests
+// (a muscle without a motion stream, the same reception and loop).
+TEST(LimbDaemon, ADrivenLimbLiveGivesItsOfflineJointExactlyAndItsRecordingExportsTheMoments) {
+  expect_limb_live_equals_offline("limb_live_driven", 42, "driven", 600, /*record=*/true);
 }
 
 }  // namespace
