@@ -48,7 +48,7 @@ CREATE TABLE IF NOT EXISTS joint_state(
   topic_id INTEGER NOT NULL, seq INTEGER NOT NULL, sim_time_ns INTEGER NOT NULL,
   source_time_ns INTEGER NOT NULL, receive_ns INTEGER NOT NULL, joint TEXT NOT NULL,
   angle_rad REAL, angular_velocity_rad_s REAL, net_torque_n_m REAL, co_contraction REAL,
-  step_ok INTEGER);
+  step_ok INTEGER, at_limit INTEGER);
 CREATE TABLE IF NOT EXISTS joint_muscle(
   topic_id INTEGER NOT NULL, seq INTEGER NOT NULL, muscle_index INTEGER NOT NULL,
   muscle TEXT NOT NULL, force_n REAL, force_x_n REAL, force_y_n REAL, force_z_n REAL,

@@ -165,7 +165,7 @@ void RecordingWriter::insert(const StateRow& r) {
 
 void RecordingWriter::insert(const JointRow& r) {
   count(r.topic, r.seq, r.receive_ns, Losses::kNoted);
-  statement("INSERT INTO joint_state VALUES (?,?,?,?,?,?,?,?,?,?,?)")
+  statement("INSERT INTO joint_state VALUES (?,?,?,?,?,?,?,?,?,?,?,?)")
       .bind(1, int64_t{r.topic})
       .bind(2, static_cast<int64_t>(r.seq))
       .bind(3, r.sim_time_ns)
@@ -177,6 +177,7 @@ void RecordingWriter::insert(const JointRow& r) {
       .bind(9, r.net_torque_n_m)
       .bind(10, r.co_contraction)
       .bind(11, int64_t{r.step_ok})
+      .bind(12, int64_t{r.at_limit})
       .run();
   for (size_t k = 0; k < r.muscles.size(); ++k) {
     const JointRow::Muscle& m = r.muscles[k];

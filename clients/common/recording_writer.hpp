@@ -59,7 +59,7 @@ struct JointRow {
   int64_t sim_time_ns, source_time_ns;
   std::string joint;
   double angle_rad, angular_velocity_rad_s, net_torque_n_m, co_contraction;
-  bool step_ok;
+  bool step_ok, at_limit;
   std::vector<Muscle> muscles;
   int64_t receive_ns;
 };

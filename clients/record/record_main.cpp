@@ -160,6 +160,7 @@ class Recorder {
                        v.net_torque_n_m,
                        v.co_contraction,
                        v.step_ok,
+                       v.at_limit,
                        {},
                        rx};
             for (uint32_t k = 0; k < v.muscles._length; ++k) {

@@ -98,7 +98,7 @@ void run_limb_simulate(const LimbSimulateOptions& o) {
     csv << "," << n << "_excitation," << n << "_activation," << n << "_force_N," << n
         << "_torque_N_m," << n << "_moment_arm_m," << n << "_step_ok";
   }
-  csv << "\n";
+  csv << ",at_limit\n";
   std::vector<std::pair<double, double>> moments;  // time (s), net torque (N m), for the .sto
 
   const long samples = static_cast<long>(rec.sample_count());
@@ -132,7 +132,7 @@ void run_limb_simulate(const LimbSimulateOptions& o) {
         }
         csv << "," << (m.report.ok ? 1 : 0);
       }
-      csv << "\n";
+      csv << "," << (j.at_limit ? 1 : 0) << "\n";
       moments.emplace_back(t, j.net_torque);
     }
   }

@@ -167,6 +167,7 @@ void StepLoop::publish_step(double compute_us, int64_t arrival_ns, int64_t sourc
       js.net_torque_n_m = j.net_torque;
       js.co_contraction = j.co_contraction;
       js.step_ok = j.ok;
+      js.at_limit = j.at_limit;
       for (size_t k = 0; k < target_.muscle_count(); ++k) {
         const AttachmentLoad& l = limb->load(k);
         msgs::JointMuscle& jm = s->joint_muscles[k];

@@ -69,6 +69,7 @@ TEST(Recording, WhatTheWriterWritesTheReaderReadsInTimeOrderWithItsSamples) {
                   -1.5,
                   0.4,
                   true,
+                  false,
                   {{"flexor", 10, 0, 8, 6, 0.3, 0.03}, {"extensor", 12, 0, -12, 0, -1.8, -0.15}},
                   11'000'000},
          JointRow{3,
@@ -80,6 +81,7 @@ TEST(Recording, WhatTheWriterWritesTheReaderReadsInTimeOrderWithItsSamples) {
                   0.1,
                   2.5,
                   0,
+                  true,
                   true,
                   {{"flexor", 50, 0, 40, 30, 2.5, 0.05}, {"extensor", 0, 0, 0, 0, 0, 0}},
                   6'000'000}});

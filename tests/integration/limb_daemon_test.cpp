@@ -23,7 +23,7 @@ struct JointRow {
   uint64_t seq = 0;
   int64_t sim_time_ns = 0;
   double angle = 0, velocity = 0, net_torque = 0, co_contraction = 0;
-  bool ok = false;
+  bool ok = false, at_limit = false;
   std::vector<std::string> names;
   std::vector<std::array<double, 3>> muscles;  // force (N), torque (N m), moment arm (m)
 };
@@ -40,6 +40,7 @@ struct JointPeer {
                  j.net_torque_n_m,
                  j.co_contraction,
                  j.step_ok,
+                 j.at_limit,
                  {},
                  {}};
       for (uint32_t k = 0; k < j.muscles._length; ++k) {
@@ -243,6 +244,7 @@ void expect_limb_live_equals_offline(const std::string& name, int domain, const 
     const msgs::MuscleState* m[2] = {&flexor.states[k], &extensor.states[k]};
     ASSERT_EQ(j.sim_time_ns, std::llround(v[0] * 1e9)) << "step " << k;
     ASSERT_EQ(j.muscles.size(), 2u);
+    EXPECT_EQ(j.at_limit, v.back() != 0) << "step " << k;  // joint.csv's last column
     EXPECT_EQ(j.names[0], "flexor");
     EXPECT_EQ(m[0]->seq, j.seq);
     std::vector<std::pair<double, double>> pairs = {

@@ -1,5 +1,6 @@
 #include "limb/limb_driver.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace myofem {
@@ -61,8 +62,15 @@ const JointOutputs& LimbDriver::step() { return step_all(/*on_stream=*/true); }
 
 const JointOutputs& LimbDriver::step_without_stream() { return step_all(/*on_stream=*/false); }
 
+double LimbDriver::driven_angle() {
+  const double a = angle_.change_at(due_end_ns());
+  const Hinge& h = limb_.hinge;
+  at_limit_ = a <= h.min_angle || a >= h.max_angle;
+  return std::clamp(a, h.min_angle, h.max_angle);
+}
+
 void LimbDriver::skip_step() {
-  if (!joint_) angle_now_ = angle_.change_at(due_end_ns());
+  if (!joint_) angle_now_ = driven_angle();
   for (auto& m : muscles_) {
     m->skip_step();  // its own (empty) track's motion: the limb's angle replaces it
     m->simulator().set_motion(angle_now_);
@@ -77,6 +85,7 @@ void LimbDriver::skip_without_stream(long steps) {
 void LimbDriver::reset() {
   for (auto& m : muscles_) m->reset();
   angle_now_ = 0;
+  at_limit_ = false;
   if (joint_) joint_->set_state({0.0, 0.0});
   out_ = JointOutputs{};
   for (AttachmentLoad& l : loads_) l = AttachmentLoad{};
@@ -92,8 +101,9 @@ const JointOutputs& LimbDriver::step_all(bool on_stream) {
   if (joint_) {
     joint_->step(h, out_.net_torque + external_torque_);
     angle_now_ = joint_->state().angle;
+    at_limit_ = joint_->at_limit();
   } else if (on_stream) {
-    angle_now_ = angle_.change_at(due_end_ns());
+    angle_now_ = driven_angle();
   }
   tasks_->run(static_cast<int>(muscles_.size()),
               [this, on_stream](int k) { step_muscle(static_cast<size_t>(k), on_stream); });
@@ -106,6 +116,7 @@ const JointOutputs& LimbDriver::step_all(bool on_stream) {
   }
   out_.time = muscles_.front()->simulator().outputs().time;
   out_.angle = angle_now_;
+  out_.at_limit = at_limit_;
   out_.angular_velocity = joint_ ? joint_->state().velocity : (out_.angle - angle_before) / h;
   out_.co_contraction = co_contraction_index(torques_);
   return out_;
@@ -138,6 +149,7 @@ void LimbDriver::restore(const LimbState& state) {
   external_torque_ = state.external_torque;
   out_ = state.outputs;
   angle_now_ = out_.angle;
+  at_limit_ = out_.at_limit;
 }
 
 }  // namespace myofem

@@ -25,6 +25,10 @@ struct JointOutputs {
   double net_torque = 0;        ///< N m: the muscles' torques on the child about the axis
   double co_contraction = 0;    ///< co_contraction_index of the muscles' torques
   bool ok = true;               ///< every muscle's step converged
+  /// The angle is at an end of the hinge's range: a driven angle beyond it was held there (a
+  /// live stream's value past the range: the bone's stop, not the stream's), or the free joint
+  /// stopped against it.
+  bool at_limit = false;
 };
 
 /// Everything a LimbDriver's next steps depend on besides its limb: every muscle's driver state,
@@ -77,8 +81,8 @@ class LimbDriver {
 
   /// The joint angle's samples (rad from the rest pose), on the EMG's clock: a host pushes them
   /// here as a driven muscle's motion (MotionTrack's rules), and every muscle's step takes the
-  /// one angle this track gives for its end. Without any the joint holds its rest pose:
-  /// isometric.
+  /// one angle this track gives for its end, held inside the hinge's range (JointOutputs::
+  /// at_limit says when it was held). Without any the joint holds its rest pose: isometric.
   MotionTrack& angle() { return angle_; }
   const MotionTrack& angle() const { return angle_; }
 
@@ -117,6 +121,8 @@ class LimbDriver {
   void step_muscle(size_t k, bool on_stream);
   /// The joint to the step's angle, every muscle's step, then the joint's outputs.
   const JointOutputs& step_all(bool on_stream);
+  /// The driven angle track's for the due step's end, inside the hinge's range; sets at_limit_.
+  double driven_angle();
 
   LimbDefinition limb_;
   std::vector<std::unique_ptr<MuscleDriver>> muscles_;
@@ -127,7 +133,8 @@ class LimbDriver {
   ParallelTasks* tasks_ = &inline_tasks();
   int channels_;
   MotionTrack angle_;
-  double angle_now_ = 0;  // rad: the due step's angle, which every muscle's task takes
+  double angle_now_ = 0;   // rad: the due step's angle, which every muscle's task takes
+  bool at_limit_ = false;  // the due step's angle is at an end of the range
   std::optional<JointDynamics> joint_;
   double external_torque_ = 0;
   JointOutputs out_;

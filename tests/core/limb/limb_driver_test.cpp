@@ -154,6 +154,44 @@ TEST(LimbDriver, ADrivenJointTurnsEveryMusclesInsertionTogether) {
   }
 }
 
+TEST(LimbDriver, ADrivenAngleBeyondTheRangeIsHeldAtItsEndAndSaidSo) {
+  LimbDefinition d = two_muscle_limb();
+  d.hinge.max_angle = 0.1;  // rad
+  LimbDriver limb(d, kRateHz, 2);
+  // 0.3 rad over 0.2 s: past 0.1 rad after a third of it (a stream the offline run would refuse,
+  // a live one brings).
+  limb.muscle(0).set_activation_override(0.0);
+  limb.muscle(1).set_activation_override(0.0);
+  limb.begin_timeline(0);
+  limb.angle().begin(0, kRateHz);
+  const float sample[2] = {0.0f, 0.0f};
+  long held = 0, free_steps = 0;
+  for (long n = 0; n < 200; ++n) {
+    limb.angle().push(0.3 * static_cast<double>(n) / 200.0);
+    limb.feed(sample);
+    while (limb.step_due()) {
+      const JointOutputs& out = limb.step();
+      EXPECT_TRUE(out.ok);
+      EXPECT_LE(out.angle, 0.1);
+      if (out.at_limit) {
+        EXPECT_EQ(out.angle, 0.1);
+        ++held;
+      } else {
+        EXPECT_LT(out.angle, 0.1);
+        ++free_steps;
+      }
+    }
+  }
+  EXPECT_GT(held, 120);  // steps 67-199
+  EXPECT_GT(free_steps, 60);
+  // Every insertion stands where the range's end puts it.
+  const MuscleDefinition& m = limb.muscle(0).simulator().muscle();
+  EXPECT_NEAR((centroid(limb.muscle(0).simulator().state().x, m.insertion().nodes) -
+               hinge_point(d.hinge, 0.1, centroid(m.mesh.rest, m.insertion().nodes)))
+                  .norm(),
+              0.0, 1e-12);
+}
+
 // Free: the forearm hanging (with a hand-held weight: 15 kg, its centre 0.3 m beyond the hinge,
 // down being +z here, along the arm) released at the rest pose with the flexor fully active.
 // The joint and the muscles are coupled staggered; at 1 ms and at 5 ms the swing settles where
