@@ -32,4 +32,27 @@ std::string command_refusal(const CommandRequest& c, const CommandScope& scope) 
   return "";
 }
 
+std::string command_route(const CommandRequest& c, const std::vector<CommandScope>& scopes,
+                          const std::string& host, size_t* muscle) {
+  *muscle = 0;
+  if (scopes.size() == 1 || c.kind != myofem_msg_dds__SET_MVC)
+    return command_refusal(c, scopes.front());
+  // A limb: SET_MVC is one muscle's, the one whose channel it names.
+  std::string channels;
+  for (const CommandScope& s : scopes)
+    channels += (channels.empty() ? "" : ", ") + std::to_string(s.channel) + " (" + s.muscle + ")";
+  const std::string named = c.channel ? c.channel : "";
+  if (named.empty())
+    return "SET_MVC on limb '" + host + "' names the channel of one of its muscles: " + channels;
+  for (size_t k = 0; k < scopes.size(); ++k)
+    if (command_refusal(c, scopes[k]).empty()) {
+      *muscle = k;
+      return "";
+    }
+  const std::string why = command_refusal({c.kind, c.value, nullptr}, scopes.front());
+  if (!why.empty()) return why;
+  return "limb '" + host + "' has no muscle on channel '" + named + "' of stream '" +
+         scopes.front().stream + "' (its channels: " + channels + ")";
+}
+
 }  // namespace myofem::daemon

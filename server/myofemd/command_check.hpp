@@ -28,4 +28,11 @@ struct CommandScope {
 /// (accepted: none, the channel's index, or its label), ACTIVATION_OVERRIDE above 1.
 std::string command_refusal(const CommandRequest& c, const CommandScope& scope);
 
+/// A command to a host of several muscles (a limb `host`, each muscle's scope in its order):
+/// "" and the muscle it is for in `*muscle` (0 for those meant for the whole host), or why it
+/// is refused: command_refusal's reasons, and a SET_MVC that names no channel or one no muscle
+/// of the host is driven by (the reply lists theirs). One scope: command_refusal alone.
+std::string command_route(const CommandRequest& c, const std::vector<CommandScope>& scopes,
+                          const std::string& host, size_t* muscle);
+
 }  // namespace myofem::daemon

@@ -128,34 +128,11 @@ void Reception::refuse(const msgs::Command& c, const std::string& why) {
   ch_.publish_bell.ring();
 }
 
-std::string Reception::route(const msgs::Command& c, size_t* muscle) const {
-  const CommandRequest request{static_cast<int>(c.kind), c.value, c.channel};
-  *muscle = 0;
-  if (scopes_.size() == 1 || c.kind != myofem_msg_dds__SET_MVC)
-    return command_refusal(request, scopes_.front());
-  // A limb: SET_MVC is one muscle's, the one whose channel it names.
-  std::string channels;
-  for (const CommandScope& s : scopes_)
-    channels += (channels.empty() ? "" : ", ") + std::to_string(s.channel) + " (" + s.muscle + ")";
-  const std::string named = c.channel ? c.channel : "";
-  if (named.empty())
-    return "SET_MVC on limb '" + in_.name +
-           "' names the channel of one of its muscles: " + channels;
-  for (size_t k = 0; k < scopes_.size(); ++k)
-    if (command_refusal(request, scopes_[k]).empty()) {
-      *muscle = k;
-      return "";
-    }
-  const std::string why = command_refusal({request.kind, request.value, nullptr}, scopes_.front());
-  if (!why.empty()) return why;
-  return "limb '" + in_.name + "' has no muscle on channel '" + named + "' of stream '" +
-         in_.emg_stream + "' (its channels: " + channels + ")";
-}
-
 void Reception::receive_commands() {
   cmd_reader_.take([&](const msgs::Command& c, const dds_sample_info_t&) {
     size_t muscle = 0;
-    const std::string why = route(c, &muscle);
+    const std::string why =
+        command_route({static_cast<int>(c.kind), c.value, c.channel}, scopes_, in_.name, &muscle);
     if (!why.empty()) return refuse(c, why);
     CommandSlot* s = ch_.commands.begin_push();
     if (s == nullptr)

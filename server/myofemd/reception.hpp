@@ -48,9 +48,6 @@ class Reception {
   void receive_commands();
   void receive_stream_info();
   void refuse(const msgs::Command& c, const std::string& why);
-  /// "" and the muscle `c` is for, or why it is refused (command_refusal, and a limb's SET_MVC
-  /// must name one muscle's channel).
-  std::string route(const msgs::Command& c, size_t* muscle) const;
 
   HostInputs in_;
   HostChannels& ch_;
