@@ -66,7 +66,7 @@ Host::Host(const io::MuscleHostConfig& muscle, const MuscleDefinition& definitio
   step_s_.push_back(muscle.run.sim.step);
   build(d, participant, refresh_bell, muscle.run.sim.step,
         HostOutputs{muscle.name, {muscle.name}, ""});
-  channels_->counters.mvc.store(muscle.mvc);
+  channels_->counters.mvc[0].store(muscle.mvc);
   // The rest state's factor is made (and pinned) when the simulator is built, as offline: the
   // first step of a live stream does not factorise.
 }
@@ -92,7 +92,7 @@ Host::Host(const io::LimbHostConfig& l, const LimbDefinition& definition, const 
   }
   const double h = definition.muscles.front().config.step;
   build(d, participant, refresh_bell, h, std::move(out));
-  channels_->counters.mvc.store(l.mvc.front());
+  for (size_t k = 0; k < l.mvc.size(); ++k) channels_->counters.mvc[k].store(l.mvc[k]);
 }
 
 void Host::build(const io::DaemonConfig& d, const msgs::Participant& participant,

@@ -91,7 +91,8 @@ struct HostCounters {
   std::atomic<double> step_us_max{0};
   std::atomic<int64_t> sim_time_ns{0};
   std::atomic<int> mode{static_cast<int>(RunMode::kWaiting)};
-  std::atomic<double> mvc{0};
+  /// Each muscle's MVC in use (V), in the host's order: sized once, before the threads start.
+  std::vector<std::atomic<double>> mvc;
 };
 
 /// The last error the status reports (reception and publisher write it; never the step loop).
@@ -166,7 +167,9 @@ struct HostChannels {
           m.positions.resize(3 * sizes.surface_vertices);
           m.strain.resize(sizes.surface_vertices);
           return m;
-        }) {}
+        }) {
+    counters.mvc = std::vector<std::atomic<double>>(sizes.muscles);  // before any thread
+  }
 
   SpscQueue<SampleFrame> emg;
   SpscQueue<SampleFrame> motion;

@@ -194,16 +194,19 @@ void StatePublisher::publish_status(int64_t period_ns) {
   }
   s.publish_errors = c.publish_errors.load() + c.state_queue_full.load();
   s.step_compute_us_max = ch_.counters.step_us_max.exchange(0);
-  s.mvc = c.mvc.load();
   const std::string error = ch_.last_error.get();
   s.last_error = msgs::borrow(error);
-  // The same status on each muscle's name (what a muscle's viewer reads) and a limb's own.
-  for (Writers& w : muscles_) {
+  // The same status on each muscle's name (what a muscle's viewer reads), with its own MVC,
+  // and on a limb's own name, whose MVC is none (0: each muscle has its own).
+  for (size_t k = 0; k < muscles_.size(); ++k) {
+    Writers& w = muscles_[k];
     s.muscle = msgs::borrow(w.name);
+    s.mvc = c.mvc[k].load();
     if (!w.status.write(s)) ch_.counters.publish_errors.fetch_add(1);
   }
   if (host_status_) {
     s.muscle = msgs::borrow(name_);
+    s.mvc = 0;
     if (!host_status_.write(s)) ch_.counters.publish_errors.fetch_add(1);
   }
 }

@@ -213,7 +213,7 @@ void StepLoop::run_commands() {
         break;
       case myofem_msg_dds__SET_MVC:
         target_.set_mvc(c->muscle, c->value);  // > 0, a muscle of the host: checked on reception
-        ch_.counters.mvc.store(c->value, std::memory_order_relaxed);
+        ch_.counters.mvc[c->muscle].store(c->value, std::memory_order_relaxed);
         reply(*c, true, "MVC set");
         break;
       case myofem_msg_dds__PAUSE:

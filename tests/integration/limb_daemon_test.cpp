@@ -220,6 +220,12 @@ void expect_limb_live_equals_offline(const std::string& name, int domain, const 
       << read_file(dir + "/myofemd.log");
   poll_all();
   EXPECT_TRUE(whole.status.deterministic);
+  // Each muscle's status carries its own MVC (its channel's, calibrated apart); the limb's none.
+  ASSERT_TRUE(flexor.have_status && extensor.have_status);
+  EXPECT_GT(flexor.status.mvc, 0);
+  EXPECT_GT(extensor.status.mvc, 0);
+  EXPECT_NE(flexor.status.mvc, extensor.status.mvc);
+  EXPECT_EQ(whole.status.mvc, 0);
   EXPECT_EQ(whole.status.deadline_misses, 0u) << "a skipped step makes the runs differ";
   EXPECT_EQ(whole.status.late_refreshes, 0u);
   if (driven) {
