@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The daemon's threads under ThreadSanitizer, for real: a TSan-built myofemd (reception, step
-# loop and publisher threads per muscle, one refresh thread) and two TSan-built myofem-record,
+# loop and publisher threads per host, one refresh thread) hosting a driven muscle and a limb of
+# two muscles stepped one per thread (config/limb-paper.yaml on its own two-channel stream, the
+# joint's state beside each muscle's), and two TSan-built myofem-record,
 # one of --muscle and one of --all (whose reader thread subscribes as daemons announce
 # muscles, while the main thread commits), driven by the
 # bundled recording and length cycle from the Release myofem-replay over loopback DDS (the
@@ -21,7 +23,16 @@ trap 'kill $(jobs -p) 2>/dev/null || true; rm -rf "$work"' EXIT
 export TSAN_OPTIONS="halt_on_error=0 exitcode=66 report_signal_unsafe=0 \
 suppressions=$root/tests/tsan/suppressions.txt log_path=$work/tsan"
 
-"$tsan/server/myofemd/myofemd" run --config "$root/config/myofemd-driven.yaml" --domain-id "$domain" \
+# config/myofemd-driven.yaml's muscle, and the paper pair as a limb on stream "pair".
+sed "s|simulation: paper.yaml|simulation: $root/config/paper.yaml|" "$root/config/limb-paper.yaml" \
+  >"$work/limb.yaml"
+sed -e "s|simulation: paper-driven.yaml|simulation: $root/config/paper-driven.yaml|" \
+    -e "s|config: cyclonedds-loopback.xml|config: $root/config/cyclonedds-loopback.xml|" \
+    -e "s|\.\./data/|$root/data/|" "$root/config/myofemd-driven.yaml" >"$work/myofemd.yaml"
+printf '%s\n' "limbs:" "  - limb: $work/limb.yaml" "    emg_stream: pair" \
+  "    channels: [emg1, emg2]" "    step_s: 0.005" "    threads: 2" \
+  "    mvc_calibration: $root/data/emg/agonist_antagonist.csv" >>"$work/myofemd.yaml"
+"$tsan/server/myofemd/myofemd" run --config "$work/myofemd.yaml" --domain-id "$domain" \
   --log-level warn &
 daemon=$!
 "$tsan/clients/myofem-record" --domain-id "$domain" --out "$work/run.db" --muscle paper \
@@ -31,9 +42,14 @@ recorder=$!
   --duration "$((seconds + 4))" &
 all_recorder=$!
 sleep 2
+"$release/clients/myofem-replay" --domain-id "$domain" \
+  --emg "$root/data/emg/agonist_antagonist.csv" --stream pair --duration "$seconds" --wait 10 \
+  >/dev/null &
+pair=$!
 "$release/clients/myofem-replay" --domain-id "$domain" --emg "$root/data/emg/sample_emg.csv" \
   --stream emg0 --duration "$seconds" --wait 10 \
   --motion "$root/data/motion/sample_mtu_length.csv" --muscle paper >/dev/null
+wait "$pair"
 wait "$recorder" || { echo "tsan: myofem-record exited $?"; cat "$work"/tsan* 2>/dev/null; exit 1; }
 wait "$all_recorder" || {
   echo "tsan: myofem-record --all exited $?"
@@ -53,6 +69,8 @@ states=$(sqlite3 "$work/run.db" "select count(*) from muscle_state;")
 motion=$(sqlite3 "$work/run.db" "select count(*) from motion_frame;")
 all_states=$(sqlite3 "$work/all.db" "select count(*) from muscle_state;")
 all_emg=$(sqlite3 "$work/all.db" "select count(*) from emg_frame;")
+all_joint=$(sqlite3 "$work/all.db" "select count(*) from joint_state;")
 echo "tsan: no reports; the recording holds $states states and $motion motion frames, the" \
-  "--all one $all_states states and $all_emg EMG frames"
-[ "$states" -gt 0 ] && [ "$motion" -gt 0 ] && [ "$all_states" -gt 0 ] && [ "$all_emg" -gt 0 ]
+  "--all one $all_states states, $all_emg EMG frames and $all_joint joint states"
+[ "$states" -gt 0 ] && [ "$motion" -gt 0 ] && [ "$all_states" -gt 0 ] && [ "$all_emg" -gt 0 ] &&
+  [ "$all_joint" -gt 0 ]
