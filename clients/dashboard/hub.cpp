@@ -22,6 +22,21 @@ void append_wall_ms(std::string& out, int64_t ns) {
   out += buf;
 }
 
+// Appends `,"key":[v, ...]` of get(ring[k % ring.size()]) for k in [from, to): a message's column
+// of the points a ring holds.
+template <typename Point, typename Get>
+void append_column(std::string& s, const char* key, const std::vector<Point>& ring, uint64_t from,
+                   uint64_t to, Get get) {
+  s += ",\"";
+  s += key;
+  s += "\":[";
+  for (uint64_t k = from; k < to; ++k) {
+    if (k != from) s += ',';
+    append_json_number(s, get(ring[k % ring.size()]));
+  }
+  s += ']';
+}
+
 }  // namespace
 
 Hub::Hub(size_t state_capacity) : capacity_(state_capacity == 0 ? 1 : state_capacity) {}
@@ -170,14 +185,7 @@ std::string Hub::joints_json(const JointFeed& f, uint32_t id, uint64_t from, uin
   s += R"({"type":"joint","limb_id":)" + std::to_string(id);
   s += R"(,"first_seq":)" + std::to_string(f.ring[from % capacity_].seq);
   const auto column = [&](const char* key, auto get) {
-    s += ",\"";
-    s += key;
-    s += "\":[";
-    for (uint64_t k = from; k < to; ++k) {
-      if (k != from) s += ',';
-      append_json_number(s, get(f.ring[k % capacity_]));
-    }
-    s += ']';
+    append_column(s, key, f.ring, from, to, get);
   };
   column("t", [](const JointPoint& p) { return p.sim_time_s; });
   column("angle", [](const JointPoint& p) { return p.angle_rad; });
@@ -224,14 +232,7 @@ std::string Hub::states_json(const Feed& f, uint32_t id, uint64_t from, uint64_t
   s += R"({"type":"states","muscle_id":)" + std::to_string(id);
   s += R"(,"first_seq":)" + std::to_string(f.ring[from % capacity_].seq);
   const auto column = [&](const char* key, auto get) {
-    s += ",\"";
-    s += key;
-    s += "\":[";
-    for (uint64_t k = from; k < to; ++k) {
-      if (k != from) s += ',';
-      append_json_number(s, get(f.ring[k % capacity_]));
-    }
-    s += ']';
+    append_column(s, key, f.ring, from, to, get);
   };
   column("t", [](const StatePoint& p) { return p.sim_time_s; });
   column("u", [](const StatePoint& p) { return p.excitation; });
