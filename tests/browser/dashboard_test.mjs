@@ -12,7 +12,7 @@
 //   node tests/browser/dashboard_test.mjs <build dir> <artifact dir>
 // Environment: MYOFEM_CHROMIUM (default /usr/bin/chromium), MYOFEM_TEST_DOMAIN (default 61).
 
-import { execFileSync, spawn } from 'node:child_process';
+import { execFileSync } from 'node:child_process';
 import crypto from 'node:crypto';
 import net from 'node:net';
 import { createRequire } from 'node:module';
@@ -20,6 +20,8 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+
+import { check, eventually, failures, processes, sleep } from './harness.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const root = path.resolve(here, '../..');
@@ -39,39 +41,8 @@ const bin = {
   monitor: process.env.MYOFEM_MONITOR ?? path.join(build, 'clients/myofem-monitor'),
 };
 
-let failures = 0;
-function check(ok, what) {
-  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
-  if (!ok) failures += 1;
-  return ok;
-}
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-async function eventually(what, fn, timeoutMs = 10000) {
-  const end = Date.now() + timeoutMs;
-  let last;
-  while (Date.now() < end) {
-    try { last = await fn(); if (last) return check(true, what); } catch (e) { last = e.message; }
-    await sleep(100);
-  }
-  return check(false, `${what} (last: ${JSON.stringify(last)})`);
-}
-
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'myofem-dashboard-test-'));
-const children = new Set();
-function start(name, file, args) {
-  const log = fs.openSync(path.join(tmp, `${name}.log`), 'a');
-  const p = spawn(file, args, { stdio: ['ignore', 'pipe', log] });
-  p.output = '';
-  p.stdout.on('data', (d) => { p.output += d; fs.appendFileSync(path.join(tmp, `${name}.log`), d); });
-  p.exited = new Promise((r) => p.on('exit', (code, sig) => { children.delete(p); r(code ?? sig); }));
-  children.add(p);
-  return p;
-}
-async function stop(p) {
-  if (!children.has(p)) return p.exited;
-  p.kill('SIGTERM');
-  return p.exited;
-}
+const { start, stop, children } = processes(tmp);
 
 function daemonConfig() {
   const cfg = fs.readFileSync(path.join(root, 'config/myofemd.yaml'), 'utf8')
@@ -431,8 +402,8 @@ try {
 } finally {
   if (browser) await browser.close();
   for (const p of children) p.kill('SIGKILL');
-  if (failures) console.log(`logs kept in ${tmp}`);
+  if (failures()) console.log(`logs kept in ${tmp}`);
   else fs.rmSync(tmp, { recursive: true, force: true });
 }
-console.log(failures ? `${failures} check(s) failed` : 'all checks passed');
-process.exit(failures ? 1 : 0);
+console.log(failures() ? `${failures()} check(s) failed` : 'all checks passed');
+process.exit(failures() ? 1 : 0);
