@@ -21,7 +21,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
-import { check, eventually, failures, processes, sleep } from './harness.mjs';
+import { canvasPixels, check, eventually, gridChange, processes, runTest, sleep } from './harness.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const root = path.resolve(here, '../..');
@@ -68,35 +68,6 @@ const replayArgs = ['--emg', path.join(root, 'data/emg/sample_emg.csv'), '--stre
   '--frame-samples', '20', '--domain-id', String(domain), '--loop'];
 const dashboardArgs = (extra = []) => ['--domain-id', String(domain), '--port', String(port), ...extra];
 
-// Pixels of a canvas in the page, read back through a 2D canvas (WebGL's too: the page keeps
-// its drawing buffer). Returns counts of trace-green and trace-red pixels and a coarse
-// luminance grid for comparing two moments.
-async function canvasPixels(page, selector) {
-  return page.evaluate((sel) => {
-    const src = document.querySelector(sel);
-    const c = document.createElement('canvas');
-    c.width = src.width; c.height = src.height;
-    const g = c.getContext('2d');
-    g.drawImage(src, 0, 0);
-    const d = g.getImageData(0, 0, c.width, c.height).data;
-    // Opaque pixels only: the band's translucent fill has the trace-green's colour too.
-    const near = (i, r, gg, b) => d[i + 3] > 200 &&
-      Math.abs(d[i] - r) + Math.abs(d[i + 1] - gg) + Math.abs(d[i + 2] - b) < 60;
-    let green = 0, red = 0, lit = 0;
-    const grid = new Array(32 * 16).fill(0);
-    for (let y = 0; y < c.height; ++y) for (let x = 0; x < c.width; ++x) {
-      const i = 4 * (y * c.width + x);
-      if (near(i, 46, 204, 113)) green += 1;
-      if (near(i, 255, 90, 78)) red += 1;
-      const l = d[i] + d[i + 1] + d[i + 2];
-      if (l > 120) lit += 1;
-      grid[Math.floor((16 * y) / c.height) * 32 + Math.floor((32 * x) / c.width)] += l;
-    }
-    return { green, red, lit, total: c.width * c.height, grid };
-  }, selector);
-}
-const gridChange = (a, b) => a.grid.reduce((s, v, i) => s + Math.abs(v - b.grid[i]), 0) /
-  Math.max(1, a.grid.reduce((s, v) => s + v, 0));
 
 // A WebSocket client on a raw socket, so the test can stop reading (a browser too slow to
 // keep up) and look at exactly what arrives: the kinds and seqs of the mesh messages.
@@ -395,15 +366,4 @@ async function main() {
   check((await stop(daemon)) === 0, 'myofemd exits 0 on SIGTERM');
 }
 
-try {
-  await main();
-} catch (e) {
-  check(false, `unexpected: ${e.stack}`);
-} finally {
-  if (browser) await browser.close();
-  for (const p of children) p.kill('SIGKILL');
-  if (failures()) console.log(`logs kept in ${tmp}`);
-  else fs.rmSync(tmp, { recursive: true, force: true });
-}
-console.log(failures() ? `${failures()} check(s) failed` : 'all checks passed');
-process.exit(failures() ? 1 : 0);
+await runTest(main, { tmp, children, close: () => browser?.close() });

@@ -7,9 +7,7 @@ import path from 'node:path';
 
 export const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
-let failed = 0;
-/// The checks failed so far.
-export const failures = () => failed;
+let failed = 0;  // checks failed so far
 
 /// Prints `what` as passed or failed, counts a failure; returns `ok`.
 export function check(ok, what) {
@@ -50,4 +48,52 @@ export function processes(dir) {
     return p.exited;
   }
   return { start, stop, children };
+}
+
+// Pixels of a canvas in the page, read back through a 2D canvas (WebGL's too: the page keeps
+// its drawing buffer). Returns counts of trace-green and trace-red pixels and a coarse
+// luminance grid for comparing two moments.
+export async function canvasPixels(page, selector) {
+  return page.evaluate((sel) => {
+    const src = document.querySelector(sel);
+    const c = document.createElement('canvas');
+    c.width = src.width; c.height = src.height;
+    const g = c.getContext('2d');
+    g.drawImage(src, 0, 0);
+    const d = g.getImageData(0, 0, c.width, c.height).data;
+    // Opaque pixels only: the band's translucent fill has the trace-green's colour too.
+    const near = (i, r, gg, b) => d[i + 3] > 200 &&
+      Math.abs(d[i] - r) + Math.abs(d[i + 1] - gg) + Math.abs(d[i + 2] - b) < 60;
+    let green = 0, red = 0, lit = 0;
+    const grid = new Array(32 * 16).fill(0);
+    for (let y = 0; y < c.height; ++y) for (let x = 0; x < c.width; ++x) {
+      const i = 4 * (y * c.width + x);
+      if (near(i, 46, 204, 113)) green += 1;
+      if (near(i, 255, 90, 78)) red += 1;
+      const l = d[i] + d[i + 1] + d[i + 2];
+      if (l > 120) lit += 1;
+      grid[Math.floor((16 * y) / c.height) * 32 + Math.floor((32 * x) / c.width)] += l;
+    }
+    return { green, red, lit, total: c.width * c.height, grid };
+  }, selector);
+}
+export const gridChange = (a, b) => a.grid.reduce((s, v, i) => s + Math.abs(v - b.grid[i]), 0) /
+  Math.max(1, a.grid.reduce((s, v) => s + v, 0));
+
+/// Runs the test's `main`, an exception a failed check; then closes the browser (`close`),
+/// kills the children left, keeps `tmp` (the logs) only if a check failed, prints the verdict
+/// and exits 1 on any failure.
+export async function runTest(main, { tmp, children, close }) {
+  try {
+    await main();
+  } catch (e) {
+    check(false, `unexpected: ${e.stack}`);
+  } finally {
+    await close();
+    for (const p of children) p.kill('SIGKILL');
+    if (failed) console.log(`logs kept in ${tmp}`);
+    else fs.rmSync(tmp, { recursive: true, force: true });
+  }
+  console.log(failed ? `${failed} check(s) failed` : 'all checks passed');
+  process.exit(failed ? 1 : 0);
 }

@@ -19,7 +19,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
-import { check, eventually, failures, processes, sleep } from './harness.mjs';
+import { canvasPixels, check, eventually, gridChange, processes, runTest, sleep } from './harness.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const root = path.resolve(here, '../..');
@@ -59,25 +59,6 @@ function daemonConfig() {
   return file;
 }
 
-async function plotPixels(page, selector) {
-  return page.evaluate((sel) => {
-    const src = document.querySelector(sel);
-    const c = document.createElement('canvas');
-    c.width = src.width; c.height = src.height;
-    const g = c.getContext('2d');
-    g.drawImage(src, 0, 0);
-    const d = g.getImageData(0, 0, c.width, c.height).data;
-    const near = (i, r, gg, b) => d[i + 3] > 200 &&
-      Math.abs(d[i] - r) + Math.abs(d[i + 1] - gg) + Math.abs(d[i + 2] - b) < 60;
-    let green = 0, red = 0, sum = 0;
-    for (let i = 0; i < d.length; i += 4) {
-      if (near(i, 46, 204, 113)) green += 1;
-      if (near(i, 255, 90, 78)) red += 1;
-      sum += (d[i] + d[i + 1] + d[i + 2]) * ((i / 4) % 97);
-    }
-    return { green, red, sum };
-  }, selector);
-}
 
 let browser;
 async function main() {
@@ -136,7 +117,7 @@ async function main() {
   // The pattern alternates: the flexor's torque is positive about the axis, the extensor's
   // negative; each side in turn pulls most.
   let flexorLeads = false, extensorLeads = false;
-  const plot1 = await plotPixels(page, `${panel} .plots canvas`);
+  const plot1 = await canvasPixels(page, `${panel} .plots canvas`);
   const end = Date.now() + 20000;
   while (Date.now() < end && !(flexorLeads && extensorLeads)) {
     const j = await joint();
@@ -152,15 +133,15 @@ async function main() {
   const view = `${panel} .mesh canvas`;
   await eventually('both muscles drawn in the joint\'s view', async () => (await joint()).meshFrames > 20);
   await eventually('the joint bends past 18 degrees', async () => (await joint()).lastAngleDeg > 18, 10000);
-  const bent = await plotPixels(page, view);
+  const bent = await canvasPixels(page, view);
   await eventually('and straightens below 5 degrees', async () => (await joint()).lastAngleDeg < 5, 10000);
-  const straight = await plotPixels(page, view);
-  check(bent.sum !== straight.sum, 'the 3D view redraws as the forearm turns');
+  const straight = await canvasPixels(page, view);
+  check(gridChange(bent, straight) > 0, 'the 3D view redraws as the forearm turns');
   const drawn = await joint();
   check(drawn.forearmDeg != null && Math.abs(drawn.forearmDeg - drawn.lastAngleDeg) < 1e-9,
     `the forearm is drawn at the joint's angle (${drawn.forearmDeg} deg, the angle ${drawn.lastAngleDeg})`);
-  const plot2 = await plotPixels(page, `${panel} .plots canvas`);
-  check(plot1.sum !== plot2.sum, 'the torque plot redraws as the torque changes');
+  const plot2 = await canvasPixels(page, `${panel} .plots canvas`);
+  check(gridChange(plot1, plot2) > 0, 'the torque plot redraws as the torque changes');
   const plots = await page.$$eval(`${panel} .plots .uplot`, (n) => n.length);
   check(plots === 3, `three plots: torque (net and each muscle's), angle, co-contraction (${plots})`);
 
@@ -172,7 +153,7 @@ async function main() {
   await page.click(`${panel} .band-set`);
   await page.click(`${panel} .exercise`);
   await sleep(3000);
-  const banded = await plotPixels(page, `${panel} .plots canvas`);
+  const banded = await canvasPixels(page, `${panel} .plots canvas`);
   check(banded.green > 50 && banded.red > 50, `the band colours the net torque (green ${banded.green}, red ${banded.red} px)`);
   const share = await page.textContent(`${panel} .share`);
   check(/% in band over/.test(share), `the share of time in the band shows (${share})`);
@@ -186,15 +167,4 @@ async function main() {
   check((await stop(daemon)) === 0, 'myofemd exits 0 on SIGTERM');
 }
 
-try {
-  await main();
-} catch (e) {
-  check(false, `unexpected: ${e.stack}`);
-} finally {
-  if (browser) await browser.close();
-  for (const p of children) p.kill('SIGKILL');
-  if (failures()) console.log(`logs kept in ${tmp}`);
-  else fs.rmSync(tmp, { recursive: true, force: true });
-}
-console.log(failures() ? `${failures()} check(s) failed` : 'all checks passed');
-process.exit(failures() ? 1 : 0);
+await runTest(main, { tmp, children, close: () => browser?.close() });
