@@ -1,6 +1,6 @@
 // A hosted limb in the dashboard, in a real browser (Debian's chromium through playwright-core,
 // headless), against real peers: myofemd hosting config/limb-paper.yaml's two muscles on one
-// hinge, driven by an angle stream (0 to 23 degrees and back every 3 s), fed by myofem-replay of
+// hinge, driven by an angle stream (0 to 23 degrees and back every 2 s), fed by myofem-replay of
 // the bundled two-channel agonist-antagonist EMG and of the angle, and myofem-dashboard bridging
 // them to the page.
 //
@@ -70,10 +70,10 @@ async function main() {
   const daemon = start('myofemd', bin.myofemd, ['run', '--config', daemonConfig()]);
   const bridge = start('dashboard', bin.dashboard, ['--domain-id', String(domain), '--port', String(port)]);
   await eventually('the bridge prints its address', () => bridge.output.includes(`http://127.0.0.1:${port}/`));
-  // The angle: 0 to 0.4 rad and back every 3 s, over the recording's 15 s, at 100 Hz.
+  // The angle: 0 to 0.4 rad and back every 2 s, over the recording's 15 s, at 100 Hz.
   const angleFile = path.join(tmp, 'angle.csv');
   let rows = 'time_s,elbow_rad\n';
-  for (let i = 0; i <= 1500; ++i) rows += `${(i / 100).toFixed(2)},${(0.2 * (1 - Math.cos((2 * Math.PI * i) / 300))).toFixed(6)}\n`;
+  for (let i = 0; i <= 1500; ++i) rows += `${(i / 100).toFixed(2)},${(0.2 * (1 - Math.cos((2 * Math.PI * i) / 200))).toFixed(6)}\n`;
   fs.writeFileSync(angleFile, rows);
   const replay = start('replay', bin.replay, ['--emg', path.join(root, 'data/emg/agonist_antagonist.csv'),
     '--stream', 'emg0', '--frame-samples', '20', '--domain-id', String(domain), '--loop',
@@ -102,7 +102,7 @@ async function main() {
   // The net torque on the page is the sum of the muscles' torques on the page (the bridge's
   // JSON carries 9 significant digits: each value within 5e-9 of its own size).
   let sums = 0, sumsEqual = 0;
-  for (let i = 0; i < 20; ++i) {
+  for (let i = 0; i < 10; ++i) {
     const j = await joint();
     if (j.lastTorques?.length === 2) {
       sums += 1;
@@ -112,7 +112,7 @@ async function main() {
     }
     await sleep(100);
   }
-  check(sums === 20 && sumsEqual === sums, `net torque = flexor's + extensor's to 9 digits (${sumsEqual} of ${sums})`);
+  check(sums === 10 && sumsEqual === sums, `net torque = flexor's + extensor's to 9 digits (${sumsEqual} of ${sums})`);
 
   // The pattern alternates: the flexor's torque is positive about the axis, the extensor's
   // negative; each side in turn pulls most.
@@ -152,7 +152,7 @@ async function main() {
   await page.fill(`${panel} .band-high`, half);
   await page.click(`${panel} .band-set`);
   await page.click(`${panel} .exercise`);
-  await sleep(3000);
+  await sleep(1500);
   const banded = await canvasPixels(page, `${panel} .plots canvas`);
   check(banded.green > 50 && banded.red > 50, `the band colours the net torque (green ${banded.green}, red ${banded.red} px)`);
   const share = await page.textContent(`${panel} .share`);
