@@ -1,6 +1,8 @@
 // myofem-monitor: a live terminal view of every muscle on the DDS domain (found through
 // rt/myofem/muscles): activation, force, contractile strain, real-time factor, deadline
-// misses, rejected frames by reason, state, and a sparkline of the last seconds of force.
+// misses, rejected frames by reason, state, and a sparkline of the last seconds of force; and
+// of every limb they belong to: its joint's angle, net torque, each muscle's share, the
+// co-contraction index.
 // Plain ANSI text, so it works over ssh; --once prints one snapshot for scripts.
 
 #include <CLI/CLI.hpp>
@@ -12,6 +14,8 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "clients/common/client_options.hpp"
 #include "common/build_info.hpp"
@@ -44,6 +48,34 @@ struct Watched {
   uint64_t states_seen = 0;
 };
 
+// A limb's joint (rt/myofem/<limb>/joint): the latest JointState_, its strings copied out.
+struct WatchedLimb {
+  WatchedLimb(const msgs::Participant& p, const std::string& limb)
+      : joint(p, msgs::joint_topic(limb), msgs::QosProfile::kState) {}
+  msgs::Reader<msgs::JointState> joint;
+  bool have_joint = false;
+  std::string hinge;
+  double angle = 0, net = 0, co_contraction = 0;
+  bool at_limit = false;
+  std::vector<std::pair<std::string, double>> torques;  // each muscle's, N m
+};
+
+void take_joint(WatchedLimb& l) {
+  while (l.joint.take([&](const msgs::JointState& j, const dds_sample_info_t&) {
+    l.have_joint = true;
+    l.hinge = j.joint ? j.joint : "";
+    l.angle = j.angle_rad;
+    l.net = j.net_torque_n_m;
+    l.co_contraction = j.co_contraction;
+    l.at_limit = j.at_limit;
+    l.torques.clear();
+    for (uint32_t k = 0; k < j.muscles._length; ++k)
+      l.torques.emplace_back(j.muscles._buffer[k].name ? j.muscles._buffer[k].name : "",
+                             j.muscles._buffer[k].torque_n_m);
+  }) > 0) {
+  }
+}
+
 std::string sparkline(const std::deque<double>& v, bool ascii) {
   static const char* kBars[] = {"\u2581", "\u2582", "\u2583", "\u2584",
                                 "\u2585", "\u2586", "\u2587", "\u2588"};
@@ -75,7 +107,8 @@ std::string rejected_detail(const msgs::RejectCounts& r) {
   return s.empty() ? "none" : s;
 }
 
-void render(const std::map<std::string, std::unique_ptr<Watched>>& muscles, bool ascii,
+void render(const std::map<std::string, std::unique_ptr<Watched>>& muscles,
+            const std::map<std::string, std::unique_ptr<WatchedLimb>>& limbs, bool ascii,
             bool clear) {
   if (clear) std::printf("\033[H\033[2J");
   std::printf("myofem-monitor: %zu muscle(s)\n", muscles.size());
@@ -124,6 +157,18 @@ void render(const std::map<std::string, std::unique_ptr<Watched>>& muscles, bool
     if (!w->last_error.empty()) std::printf("; last error: %s", w->last_error.c_str());
     std::printf("\n");
   }
+  for (const auto& [name, l] : limbs) {
+    if (!l->have_joint) {
+      std::printf("limb %s: no joint state yet\n", name.c_str());
+      continue;
+    }
+    std::printf("limb %s, joint '%s': angle %.1f deg%s, net torque %.2f N m (", name.c_str(),
+                l->hinge.c_str(), l->angle * 180 / M_PI, l->at_limit ? " (at its limit)" : "",
+                l->net);
+    for (size_t k = 0; k < l->torques.size(); ++k)
+      std::printf("%s%s %.2f", k ? ", " : "", l->torques[k].first.c_str(), l->torques[k].second);
+    std::printf("), co-contraction %.2f\n", l->co_contraction);
+  }
   std::fflush(stdout);
 }
 
@@ -132,6 +177,7 @@ int run(const msgs::DomainSettings& domain, bool once, double wait_s, double his
   msgs::Participant p(resolve_domain(domain));
   msgs::Reader<msgs::MuscleInfo> info(p, msgs::muscles_topic(), msgs::QosProfile::kLatchedMany);
   std::map<std::string, std::unique_ptr<Watched>> muscles;
+  std::map<std::string, std::unique_ptr<WatchedLimb>> limbs;
   const double period = 0.1;  // s between refreshes
   const size_t history = static_cast<size_t>(history_s / period);
   const int64_t start = monotonic_ns();
@@ -145,6 +191,8 @@ int run(const msgs::DomainSettings& domain, bool once, double wait_s, double his
         if (!w) {
           w = std::make_unique<Watched>(p, m, h);
         }
+        if (h.limb && msgs::valid_name(h.limb) && !limbs.count(h.limb))
+          limbs[h.limb] = std::make_unique<WatchedLimb>(p, h.limb);
       }
     });
     for (auto& [name, w] : muscles) {
@@ -163,6 +211,7 @@ int run(const msgs::DomainSettings& domain, bool once, double wait_s, double his
         w->have_status = true;
       });
     }
+    for (auto& [name, l] : limbs) take_joint(*l);
     const int64_t now = monotonic_ns();
     if (now >= next) {
       next += static_cast<int64_t>(period * 1e9);
@@ -189,11 +238,12 @@ int run(const msgs::DomainSettings& domain, bool once, double wait_s, double his
               w->have_state = true;
             }) > 0) {
             }
-          render(muscles, ascii, false);
+          for (auto& [name, l] : limbs) take_joint(*l);
+          render(muscles, limbs, ascii, false);
           return 0;
         }
       } else {
-        render(muscles, ascii, clear_screen);
+        render(muscles, limbs, ascii, clear_screen);
       }
     }
     if (g_stop) return 0;

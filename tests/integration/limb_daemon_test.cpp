@@ -232,6 +232,15 @@ void expect_limb_live_equals_offline(const std::string& name, int domain, const 
     EXPECT_EQ(whole.status.motion_holds, 0u) << "a held angle makes the runs differ";
     EXPECT_EQ(msgs::rejected_total(whole.status.motion_rejected), 0u);
   }
+  // The terminal view sees the limb too: its joint's line, each muscle's share in it.
+  Process monitor({program("MYOFEM_MONITOR"), "--once", "--ascii", "--wait", "20", "--domain-id",
+                   std::to_string(domain), "--dds-config", loopback_config()},
+                  dir + "/monitor.log");
+  ASSERT_EQ(monitor.wait(60s), 0) << read_file(dir + "/monitor.log");
+  const std::string view = read_file(dir + "/monitor.log");
+  EXPECT_NE(view.find("limb paper_pair, joint 'hinge': angle "), std::string::npos) << view;
+  EXPECT_NE(view.find("(flexor "), std::string::npos) << view;
+  EXPECT_NE(view.find(", extensor "), std::string::npos) << view;
   Process offline(offline_args, dir + "/simulate.log");
   ASSERT_EQ(offline.wait(180s), 0) << read_file(dir + "/simulate.log");
 
