@@ -30,7 +30,7 @@ set(web ${PROJECT_SOURCE_DIR}/clients/dashboard/web)
 set(web_dest ${MYOFEM_INSTALLED_DATA_DIR}/dashboard/web)
 install(FILES ${web}/index.html ${web}/style.css ${web}/main.js ${web}/connection.js
               ${web}/panel.js ${web}/plots.js ${web}/band.js ${web}/mesh_view.js
-              ${web}/joint_panel.js
+              ${web}/joint_panel.js ${web}/band_controls.js
         DESTINATION ${web_dest} COMPONENT dashboard)
 install(FILES ${web}/node_modules/three/build/three.module.js
               ${web}/node_modules/three/build/three.core.js

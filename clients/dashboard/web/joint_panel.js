@@ -8,6 +8,7 @@ import * as THREE from 'three';
 import uPlot from 'uplot';
 
 import { BandExercise } from './band.js';
+import { bandControls } from './band_controls.js';
 import { MeshView, STRAIN_RANGE } from './mesh_view.js';
 import { AXIS, WINDOW_S, bandFill, bandStroke } from './plots.js';
 
@@ -68,17 +69,6 @@ export class JointPanel {
     this.torqueText = el('div', 'force', '–');
     this.shareText = el('div', 'share');
     this.musclesText = el('div', 'facts muscles');
-    const controls = el('div', 'band-controls');
-    this.lowInput = el('input'); this.lowInput.type = 'number'; this.lowInput.className = 'band-low';
-    this.highInput = el('input'); this.highInput.type = 'number'; this.highInput.className = 'band-high';
-    this.lowInput.placeholder = 'low N m'; this.highInput.placeholder = 'high N m';
-    this.lowInput.step = this.highInput.step = '0.1';
-    this.setButton = el('button', 'band-set', 'Set band');
-    this.exerciseButton = el('button', 'exercise primary', 'Start exercise');
-    this.bandError = el('span', 'error');
-    controls.append('target', this.lowInput, '–', this.highInput, 'N m', this.setButton,
-                    this.exerciseButton, this.bandError);
-    readout.append(this.torqueText, this.shareText, this.musclesText, controls);
     const plots = el('div', 'plots');
     this.root.append(title, meshBox, readout, plots);
     parent.prepend(this.root);  // the joint first: it is what the lab measures
@@ -86,24 +76,15 @@ export class JointPanel {
     this.forearm = null;  // made once the muscles' shapes say where the forearm lies
 
     this.band = new BandExercise();
+    readout.append(this.torqueText, this.shareText, this.musclesText, bandControls(this.band, {
+      unit: 'N m', step: 0.1, onChange: () => { this.plotsDirty = true; },
+    }));
     this.history = new JointHistory(limb.muscles);
     this.pending = [];
     this.stats = { joints: 0, lastNet: null, lastAngleDeg: null, lastCc: null, lastTorques: null };
     this.plotsBox = plots;
     this.makePlots(plots);
 
-    this.setButton.onclick = () => {
-      try {
-        this.band.set(parseFloat(this.lowInput.value), parseFloat(this.highInput.value));
-        this.bandError.textContent = '';
-        this.plotsDirty = true;
-      } catch (e) { this.bandError.textContent = e.message; }
-    };
-    this.exerciseButton.onclick = () => {
-      if (this.band.running) { this.band.stop(); this.exerciseButton.textContent = 'Start exercise'; }
-      else if (this.band.low == null) { this.bandError.textContent = 'set a band first'; }
-      else { this.band.start(); this.exerciseButton.textContent = 'Stop exercise'; }
-    };
   }
 
   makePlots(container) {

@@ -2,6 +2,7 @@
 // the plots. Fed by main.js with the bridge's messages for this muscle.
 
 import { BandExercise } from './band.js';
+import { bandControls } from './band_controls.js';
 import { MeshView, STRAIN_RANGE } from './mesh_view.js';
 import { History, Plots } from './plots.js';
 
@@ -35,23 +36,17 @@ export class Panel {
     const readout = el('div', 'readout');
     this.forceText = el('div', 'force', '–');
     this.shareText = el('div', 'share');
-    const controls = el('div', 'band-controls');
-    this.lowInput = el('input'); this.lowInput.type = 'number'; this.lowInput.className = 'band-low';
-    this.highInput = el('input'); this.highInput.type = 'number'; this.highInput.className = 'band-high';
-    this.lowInput.placeholder = 'low N'; this.highInput.placeholder = 'high N';
-    this.lowInput.step = this.highInput.step = '1';
-    this.setButton = el('button', 'band-set', 'Set band');
-    this.exerciseButton = el('button', 'exercise primary', 'Start exercise');
-    this.bandError = el('span', 'error');
-    controls.append('target', this.lowInput, '–', this.highInput, 'N', this.setButton,
-                    this.exerciseButton, this.bandError);
-    readout.append(this.forceText, this.shareText, controls);
 
     const plots = el('div', 'plots');
     this.root.append(title, meshBox, readout, plots);
     parent.append(this.root);
 
     this.band = new BandExercise();
+    // The band is kept per muscle in this browser, so a reload (or a restart) keeps the
+    // exercise's target.
+    readout.append(this.forceText, this.shareText, bandControls(this.band, {
+      unit: 'N', step: 1, storageKey: `myofem.band.${name}`, onChange: () => { this.plotsDirty = true; },
+    }));
     this.history = new History();
     this.view = new MeshView(meshBox);
     this.plots = new Plots(plots, this.band);
@@ -62,32 +57,6 @@ export class Panel {
     this.pending = [];  // "states" messages not drawn yet
     this.stats = { states: 0, meshFrames: 0, lastForce: null, lastTime: null };
 
-    // The band is kept per muscle in this browser, so a reload (or a restart) keeps the
-    // exercise's target.
-    const key = `myofem.band.${name}`;
-    const setBand = (low, high) => {
-      try {
-        this.band.set(low, high);
-        this.bandError.textContent = '';
-        this.plotsDirty = true;
-        try { localStorage.setItem(key, JSON.stringify([low, high])); } catch { /* private mode */ }
-      } catch (e) { this.bandError.textContent = e.message; }
-    };
-    this.setButton.onclick = () => setBand(parseFloat(this.lowInput.value), parseFloat(this.highInput.value));
-    for (const input of [this.lowInput, this.highInput])
-      input.addEventListener('keydown', (ev) => { if (ev.key === 'Enter') this.setButton.click(); });
-    try {
-      const saved = JSON.parse(localStorage.getItem(key) ?? 'null');
-      if (Array.isArray(saved) && saved.length === 2) {
-        [this.lowInput.value, this.highInput.value] = saved.map(String);
-        setBand(saved[0], saved[1]);
-      }
-    } catch { /* nothing saved, or not ours */ }
-    this.exerciseButton.onclick = () => {
-      if (this.band.running) { this.band.stop(); this.exerciseButton.textContent = 'Start exercise'; }
-      else if (this.band.low == null) { this.bandError.textContent = 'set a band first'; }
-      else { this.band.start(); this.exerciseButton.textContent = 'Stop exercise'; }
-    };
   }
 
   onTopology(m) { this.view.setTopology(m); }
