@@ -234,7 +234,9 @@ LoadedMuscle load_muscle(const RunConfig& cfg, const std::string& name) {
            .nodes = select_attachment(a, l, surface.node_of_vertex, spec.scale, spec),
            .kind = a.kind,
            .joint_axis = a.joint_axis,
-           .joint_center = spec.scale * a.joint_center});
+           .joint_center = spec.scale * a.joint_center,
+           .tendon = {.stiffness = a.tendon_stiffness,
+                      .anchor = spec.scale * a.tendon_to.value_or(Eigen::Vector3d::Zero())}});
     validate_attachments(d);
     // The generator's axis is exactly +z; elsewhere the line joins the attachments' centroids.
     const auto& given = spec.attachments[1].line_of_action;

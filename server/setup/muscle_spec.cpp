@@ -1,5 +1,6 @@
 #include "setup/muscle_spec.hpp"
 
+#include <cmath>
 #include <filesystem>
 
 #include "setup/yaml_reader.hpp"
@@ -55,7 +56,7 @@ AttachmentSpec read_attachment(YamlReader& r, const YAML::Node& atts, const std:
   const std::string p = "attachments." + name;
   const YAML::Node a = r.section(atts, name, p,
                                  {"surface", "plane", "box", "sphere", "kind", "line_of_action",
-                                  "motion", "joint_axis", "joint_center"});
+                                  "motion", "joint_axis", "joint_center", "tendon"});
   if (!a) r.fail(atts, "'" + p + "' is required");
   AttachmentSpec spec;
   spec.name = name;
@@ -83,6 +84,20 @@ AttachmentSpec read_attachment(YamlReader& r, const YAML::Node& atts, const std:
     spec.line_of_action = read_vector(r, a, "line_of_action", p, kDirection);
     if (!(spec.line_of_action->norm() > 0))
       r.fail(a["line_of_action"], "'" + p + ".line_of_action' must not be zero");
+  }
+  if (a["tendon"]) {
+    if (name != "insertion")
+      r.fail(a["tendon"], "'" + p + ".tendon': only the insertion takes a tendon");
+    const std::string t = p + ".tendon";
+    const YAML::Node s = r.section(a, "tendon", t, {"to", "stiffness_n_per_m"});
+    if (!s["to"] || !s["stiffness_n_per_m"])
+      r.fail(s, "'" + t + "' needs to (the point it inserts on, in the mesh file's units) and " +
+                    "stiffness_n_per_m");
+    spec.tendon_to = read_vector(r, s, "to", t, kPoint);
+    spec.tendon_stiffness = read_number(r, s, "stiffness_n_per_m", t);
+    if (!(spec.tendon_stiffness > 0 && std::isfinite(spec.tendon_stiffness)))
+      r.fail(s["stiffness_n_per_m"],
+             "'" + t + ".stiffness_n_per_m' must be > 0 N/m (a tendon's E A / L)");
   }
   const bool driven = r.choice(a, "kind", p, "fixed", {"fixed", "driven"}) == "driven";
   for (const char* key : {"motion", "joint_axis", "joint_center"})

@@ -40,6 +40,10 @@ struct AttachmentSpec {
   AttachmentKind kind = AttachmentKind::kFixed;
   Eigen::Vector3d joint_axis = Eigen::Vector3d::UnitX();
   Eigen::Vector3d joint_center = Eigen::Vector3d::Zero();
+  /// insertion only: tendon.to (a point in the mesh file's units) and tendon.stiffness_n_per_m:
+  /// the nodes tied to the point by a free tendon (sim/tendon_fan.hpp) rather than held.
+  std::optional<Eigen::Vector3d> tendon_to;
+  double tendon_stiffness = 0;  ///< N/m
 };
 
 enum class FiberSource {

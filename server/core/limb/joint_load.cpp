@@ -21,6 +21,16 @@ AttachmentLoad attachment_load(const Eigen::Matrix3Xd& x,
   return load;
 }
 
+AttachmentLoad point_load(const Eigen::Vector3d& point, const Eigen::Vector3d& force_on_body,
+                          const Hinge& hinge) {
+  AttachmentLoad load;
+  load.force = force_on_body;
+  load.torque = (point - hinge.centre).cross(force_on_body).dot(hinge.axis);
+  const double magnitude = load.force.norm();
+  load.moment_arm = magnitude > 0 ? load.torque / magnitude : 0.0;
+  return load;
+}
+
 double co_contraction_index(const std::vector<double>& torques) {
   double positive = 0, negative = 0;
   for (double t : torques) (t > 0 ? positive : negative) += std::abs(t);

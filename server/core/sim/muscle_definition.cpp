@@ -15,14 +15,16 @@ std::vector<Material> MuscleDefinition::tet_materials() const {
 
 int MuscleDefinition::fixed_column(size_t k) const {
   int column = 0;
+  if (k < attachments.size() && attachments[k].tied()) return -1;
   for (size_t a = 0; a < k && a < attachments.size(); ++a)
-    column += static_cast<int>(attachments[a].nodes.size());
+    if (!attachments[a].tied()) column += static_cast<int>(attachments[a].nodes.size());
   return column;
 }
 
 std::vector<int> MuscleDefinition::fixed_nodes() const {
   std::vector<int> out;
-  for (const Attachment& a : attachments) out.insert(out.end(), a.nodes.begin(), a.nodes.end());
+  for (const Attachment& a : attachments)
+    if (!a.tied()) out.insert(out.end(), a.nodes.begin(), a.nodes.end());
   return out;
 }
 
@@ -73,6 +75,20 @@ void validate_attachments(const MuscleDefinition& d) {
         !(std::abs(at.joint_axis.norm() - 1.0) < 1e-9 && at.joint_center.allFinite()))
       throw std::invalid_argument("attachments." + at.name +
                                   ": a rotation needs a unit joint axis and a finite joint centre");
+    const AttachmentTendon& t = at.tendon;
+    if (t.stiffness == 0) continue;
+    if (a != 1)
+      throw std::invalid_argument("attachments." + at.name +
+                                  ".tendon: only the insertion takes a tendon");
+    if (!(t.stiffness > 0 && std::isfinite(t.stiffness)))
+      throw std::invalid_argument("attachments." + at.name + ".tendon: stiffness " +
+                                  std::to_string(t.stiffness) + " N/m: accepted > 0");
+    if (!t.anchor.allFinite())
+      throw std::invalid_argument("attachments." + at.name + ".tendon: the anchor is not finite");
+    for (int n : at.nodes)
+      if (!((d.mesh.rest.col(n) - t.anchor).norm() > 1e-9))
+        throw std::invalid_argument("attachments." + at.name + ".tendon: the anchor lies on node " +
+                                    std::to_string(n) + ": a tendon needs a length");
   }
 }
 

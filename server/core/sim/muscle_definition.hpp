@@ -31,14 +31,25 @@ enum class AttachmentKind {
   kRotation,     ///< turned about joint_axis through joint_center by the angle change
 };
 
+/// A free tendon from an attachment to a point on its bone (sim/tendon_fan.hpp): the
+/// attachment's nodes are then free, tied to `anchor` by the tendon, and the anchor, not the
+/// nodes, moves as the attachment's kind says.
+struct AttachmentTendon {
+  double stiffness = 0;  ///< N/m, of the whole tendon; 0: no tendon (the nodes are held)
+  Eigen::Vector3d anchor = Eigen::Vector3d::Zero();  ///< m, at rest: where the tendon inserts
+};
+
 /// A named set of surface nodes, held or driven (either way eliminated from the FEM system as
-/// fixed nodes whose velocity is prescribed).
+/// fixed nodes whose velocity is prescribed), or tied by a tendon to a held or driven point.
 struct Attachment {
   std::string name;
   std::vector<int> nodes;  ///< mesh node indices, increasing
   AttachmentKind kind = AttachmentKind::kFixed;
   Eigen::Vector3d joint_axis = Eigen::Vector3d::UnitX();   ///< kRotation: unit axis
   Eigen::Vector3d joint_center = Eigen::Vector3d::Zero();  ///< kRotation: a point on it (m)
+  AttachmentTendon tendon{};                               ///< the insertion only
+  /// Its nodes are free, pulled by a tendon (tendon.stiffness > 0), not held.
+  bool tied() const { return tendon.stiffness > 0; }
 };
 
 struct MuscleDefinition {
@@ -47,7 +58,7 @@ struct MuscleDefinition {
   std::vector<MaterialRegion> regions;  ///< at least one
   std::vector<int> region_of_tet;       ///< index into regions, one per tet
   /// attachments[0] is the origin, attachments[1] the insertion (the tendon force is its
-  /// reaction), any further ones are also fixed.
+  /// reaction, or its tendon's pull when tied), any further ones are also fixed.
   std::vector<Attachment> attachments;
   FiberLayout fibers;
   /// Unit vector of the muscle's line of action, origin to insertion: the tendon force is the
@@ -58,9 +69,11 @@ struct MuscleDefinition {
   const Attachment& insertion() const { return attachments[1]; }
   /// Material of every tet (for FemModel).
   std::vector<Material> tet_materials() const;
-  /// Every attachment's nodes, attachment by attachment (the FEM's fixed nodes).
+  /// Every held attachment's nodes (not a tied one's), attachment by attachment (the FEM's
+  /// fixed nodes).
   std::vector<int> fixed_nodes() const;
-  /// Where attachment `k`'s nodes start in fixed_nodes() (and in MuscleSimulator::reactions()).
+  /// Where attachment `k`'s nodes start in fixed_nodes() (and in MuscleSimulator::reactions());
+  /// -1 for a tied attachment.
   int fixed_column(size_t k) const;
   /// Whether an attachment is driven (not kFixed).
   bool moves() const;
@@ -73,7 +86,9 @@ Eigen::Vector3d centroid_direction(const TetMesh& mesh, const std::vector<int>& 
 
 /// Checks the attachments alone: at least an origin and an insertion, each non-empty with node
 /// indices in range, no node in two, translation on the insertion alone, a unit joint axis and
-/// a finite joint centre for a rotation. @throws std::invalid_argument naming the attachments.
+/// a finite joint centre for a rotation, a tendon on the insertion alone, with a finite
+/// stiffness >= 0 and a finite anchor on none of its nodes. @throws std::invalid_argument naming
+/// the attachments.
 void validate_attachments(const MuscleDefinition& d);
 
 /// Checks everything a simulation relies on: the mesh (validate_mesh), one region per tet,

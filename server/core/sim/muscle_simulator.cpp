@@ -54,7 +54,13 @@ MuscleSimulator::MuscleSimulator(const MuscleDefinition& muscle, const Simulator
       state_(FemState::at_rest(*model_)),
       no_external_(Eigen::Matrix3Xd::Zero(3, model_->node_count())),
       rest_volume_(mesh_volume(model_->mesh(), model_->mesh().rest)) {
-  rest_mtu_length_ = mtu_separation(model_->mesh().rest);
+  const Attachment& insertion = muscle_.insertion();
+  if (insertion.tied()) {
+    tendon_ = std::make_unique<TendonFan>(*model_, insertion.nodes, insertion.tendon.anchor,
+                                          insertion.tendon.stiffness);
+    fibers_and_tendon_ = std::make_unique<ForceFieldPair>(*fibers_, *tendon_);
+  }
+  rest_mtu_length_ = mtu_separation(model_->mesh().rest, tendon_end());
   // One step at rest with zero excitation factorises the preconditioner (and sizes every
   // workspace); pinned, it is where every run, and every run after reset(), starts from: no
   // 20 ms factorisation on the first step of a live stream, and the same start offline.
@@ -74,12 +80,15 @@ const MuscleOutputs& MuscleSimulator::step(double excitation) {
   fibers_->set_activation(a);
   drive_attachments();
   if (config_.fiber_jacobian) {
-    out_.report = stepper_->step(config_.step, no_external_, &state_, fibers_.get());
+    ForceField* field = tendon_ ? static_cast<ForceField*>(fibers_and_tendon_.get())
+                                : static_cast<ForceField*>(fibers_.get());
+    out_.report = stepper_->step(config_.step, no_external_, &state_, field);
   } else {
-    // Explicit fibers: their force at the start of the step, as an external load.
+    // Explicit fibers: their force at the start of the step, as an external load (a tendon
+    // stays implicit: it is far stiffer than the belly).
     no_external_.setZero();
     fibers_->contribute(state_.x, state_.v, {.force = 1.0}, &no_external_, nullptr);
-    out_.report = stepper_->step(config_.step, no_external_, &state_);
+    out_.report = stepper_->step(config_.step, no_external_, &state_, tendon_.get());
     // Statistics at the end of the step (force_scale 0 adds nothing), then clear the load.
     fibers_->contribute(state_.x, state_.v, ForceScales{}, &no_external_, nullptr);
     no_external_.setZero();
@@ -94,14 +103,15 @@ const MuscleOutputs& MuscleSimulator::step(double excitation) {
     state_.set_rest(*model_);
     place_attachments();
   }
-  out_.force_vector = stepper_->reaction_sum(muscle_.insertion().nodes);
+  out_.force_vector = tendon_ ? tendon_->force_on_muscle(state_.x)
+                              : stepper_->reaction_sum(muscle_.insertion().nodes);
   out_.force = out_.force_vector.dot(muscle_.line_of_action);
   out_.contractile_force = fibers_->contractile_force();
   out_.axial_fiber_force = fibers_->axial_force();
   out_.fibers = fibers_->stats();
   out_.volume_ratio = mesh_volume(model_->mesh(), state_.x) / rest_volume_;
-  out_.mtu_length = mtu_separation(state_.x);
-  out_.mtu_velocity = mtu_separation(state_.v);
+  out_.mtu_length = mtu_separation(state_.x, tendon_end());
+  out_.mtu_velocity = mtu_separation(state_.v, anchor_velocity_);
   return out_;
 }
 
@@ -112,8 +122,15 @@ double MuscleSimulator::axial_centroid(const std::vector<int>& nodes,
   return sum / static_cast<double>(nodes.size());
 }
 
-double MuscleSimulator::mtu_separation(const Eigen::Matrix3Xd& x) const {
-  return axial_centroid(muscle_.insertion().nodes, x) - axial_centroid(muscle_.origin().nodes, x);
+double MuscleSimulator::mtu_separation(const Eigen::Matrix3Xd& x,
+                                       const Eigen::Vector3d& tendon_end) const {
+  const double insertion = tendon_ ? tendon_end.dot(muscle_.line_of_action)
+                                   : axial_centroid(muscle_.insertion().nodes, x);
+  return insertion - axial_centroid(muscle_.origin().nodes, x);
+}
+
+Eigen::Vector3d MuscleSimulator::tendon_end() const {
+  return tendon_ ? tendon_->anchor() : Eigen::Vector3d::Zero();
 }
 
 Eigen::Matrix3d MuscleSimulator::turn_of(const Attachment& a, double change) {
@@ -122,19 +139,31 @@ Eigen::Matrix3d MuscleSimulator::turn_of(const Attachment& a, double change) {
 }
 
 Eigen::Vector3d MuscleSimulator::driven_position(const Attachment& a, const Eigen::Matrix3d& turn,
-                                                 int node, double change) const {
-  const Eigen::Vector3d rest = model_->mesh().rest.col(node);
+                                                 const Eigen::Vector3d& rest, double change) const {
+  if (a.kind == AttachmentKind::kFixed) return rest;
   if (a.kind == AttachmentKind::kTranslation) return rest + change * muscle_.line_of_action;
   return a.joint_center + turn * (rest - a.joint_center);
+}
+
+void MuscleSimulator::place_tendon_anchor() {
+  const Attachment& a = muscle_.insertion();
+  tendon_->set_anchor(driven_position(a, turn_of(a, motion_), a.tendon.anchor, motion_));
 }
 
 void MuscleSimulator::drive_attachments() {
   const double h = config_.step;
   for (const Attachment& a : muscle_.attachments) {
     if (a.kind == AttachmentKind::kFixed) continue;
+    if (a.tied()) continue;  // its anchor, below
     const Eigen::Matrix3d turn = turn_of(a, motion_);
     for (int n : a.nodes)
-      state_.v.col(n) = (driven_position(a, turn, n, motion_) - state_.x.col(n)) / h;
+      state_.v.col(n) =
+          (driven_position(a, turn, model_->mesh().rest.col(n), motion_) - state_.x.col(n)) / h;
+  }
+  if (tendon_) {
+    const Eigen::Vector3d before = tendon_->anchor();
+    place_tendon_anchor();
+    anchor_velocity_ = (tendon_->anchor() - before) / h;
   }
 }
 
@@ -145,7 +174,8 @@ void MuscleSimulator::place_attachments() {
   // after a failure at a long or short length). Free nodes only: the driven ones are placed
   // below, the fixed ones stay.
   bool slides = false;
-  for (const Attachment& a : muscle_.attachments) slides |= a.kind == AttachmentKind::kTranslation;
+  for (const Attachment& a : muscle_.attachments)
+    slides |= a.kind == AttachmentKind::kTranslation && !a.tied();
   if (slides && motion_ != 0) {
     const Eigen::Vector3d& axis = muscle_.line_of_action;
     const double origin = axial_centroid(muscle_.origin().nodes, model_->mesh().rest);
@@ -156,12 +186,16 @@ void MuscleSimulator::place_attachments() {
     }
   }
   for (const Attachment& a : muscle_.attachments) {
-    if (a.kind == AttachmentKind::kFixed) continue;
+    if (a.kind == AttachmentKind::kFixed || a.tied()) continue;
     const Eigen::Matrix3d turn = turn_of(a, motion_);
     for (int n : a.nodes) {
-      state_.x.col(n) = driven_position(a, turn, n, motion_);
+      state_.x.col(n) = driven_position(a, turn, model_->mesh().rest.col(n), motion_);
       state_.v.col(n).setZero();
     }
+  }
+  if (tendon_) {
+    place_tendon_anchor();  // the tied nodes are free: the belly restarts at rest, slack
+    anchor_velocity_.setZero();
   }
 }
 
@@ -191,6 +225,7 @@ void MuscleSimulator::restore(const SimulatorState& s) {
   motion_ = s.motion;
   failures_ = s.failures;
   out_ = s.outputs;
+  if (tendon_) place_tendon_anchor();  // where the saved simulator's was: at motion_'s pose
 }
 
 void MuscleSimulator::reset() {
@@ -199,6 +234,8 @@ void MuscleSimulator::reset() {
   stepper_->reset();
   time_ = 0;
   motion_ = 0;
+  if (tendon_) tendon_->set_anchor(tendon_->rest_anchor());
+  anchor_velocity_.setZero();
   out_ = {};
   out_.mtu_length = rest_mtu_length_;
 }

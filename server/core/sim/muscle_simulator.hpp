@@ -12,6 +12,7 @@
 #include "fem/solve/linear_solver.hpp"
 #include "fiber/embedded_fibers.hpp"
 #include "sim/muscle_definition.hpp"
+#include "sim/tendon_fan.hpp"
 
 namespace myofem {
 
@@ -47,7 +48,8 @@ struct MuscleOutputs {
   double time = 0;        ///< s, end of the step
   double excitation = 0;  ///< unitless
   double activation = 0;  ///< unitless
-  /// N: the insertion's reaction along the line of action (the tendon force)
+  /// N: the insertion's reaction along the line of action (the tendon force; a tied
+  /// insertion's: its tendon's pull on the belly)
   double force = 0;
   Eigen::Vector3d force_vector = Eigen::Vector3d::Zero();  ///< N: the insertion's whole reaction
   double contractile_force = 0;  ///< N: the fibers' force, sum of Fce / elements per fiber
@@ -56,7 +58,8 @@ struct MuscleOutputs {
   /// per second)
   FiberStats fibers;
   double volume_ratio = 1;  ///< V / V0 (unitless)
-  /// m: the muscle-tendon length, the insertion's centroid minus the origin's along the line of
+  /// m: the muscle-tendon length, the insertion's centroid (a tied insertion's: its tendon's
+  /// anchor) minus the origin's along the line of
   /// action (MuscleSimulator::rest_mtu_length() at rest), and its rate (m/s)
   double mtu_length = 0;
   double mtu_velocity = 0;
@@ -138,7 +141,8 @@ class MuscleSimulator {
   const MuscleOutputs& outputs() const { return out_; }
   /// The supports' forces on the muscle at its fixed nodes after the last step (N): column i at
   /// node MuscleDefinition::fixed_nodes()[i], so attachment k's nodes are the columns from the
-  /// sizes of attachments 0..k-1 on (MuscleDefinition::fixed_column). What a limb sums into
+  /// sizes of the held attachments before k on (MuscleDefinition::fixed_column; a tied one has
+  /// none: its load is its tendon's, tendon()). What a limb sums into
   /// its attachments' loads (limb/joint_load.hpp).
   const Eigen::Matrix3Xd& reactions() const { return stepper_->reactions(); }
   const FemState& state() const { return state_; }
@@ -146,15 +150,22 @@ class MuscleSimulator {
   const MuscleDefinition& muscle() const { return muscle_; }
   const FemModel& model() const { return *model_; }
   EmbeddedFibers& fibers() { return *fibers_; }
+  /// A tied insertion's tendon (MuscleDefinition's AttachmentTendon), or null: its anchor and
+  /// its pull, which outputs().force_vector holds after a step.
+  const TendonFan* tendon() const { return tendon_.get(); }
   const SimulatorConfig& config() const { return config_; }
 
  private:
   double activate(double u);
-  /// Pose of driven node `node` of `a` for motion change `change` (m or rad); `turn` is the
-  /// rotation by `change` about a's joint axis (unused for a translation), made once per
-  /// attachment.
-  Eigen::Vector3d driven_position(const Attachment& a, const Eigen::Matrix3d& turn, int node,
-                                  double change) const;
+  /// Pose of a point of `a` at `rest` (m: a driven node's, or its tendon's anchor) for motion
+  /// change `change` (m or rad); `turn` is the rotation by `change` about a's joint axis
+  /// (unused for a translation), made once per attachment.
+  Eigen::Vector3d driven_position(const Attachment& a, const Eigen::Matrix3d& turn,
+                                  const Eigen::Vector3d& rest, double change) const;
+  /// The tendon's anchor to its pose for motion_.
+  void place_tendon_anchor();
+  /// The tendon's anchor (m), or zero without a tendon.
+  Eigen::Vector3d tendon_end() const;
   /// The rotation of `a` by `change` (identity for a translation).
   static Eigen::Matrix3d turn_of(const Attachment& a, double change);
   /// Sets the driven nodes' velocities that bring them to their pose for motion_ in one step.
@@ -164,15 +175,19 @@ class MuscleSimulator {
   void place_attachments();
   /// The centroid of `nodes` in `x` projected on the line of action (m, or m/s for velocities).
   double axial_centroid(const std::vector<int>& nodes, const Eigen::Matrix3Xd& x) const;
-  /// The insertion's axial centroid minus the origin's: the muscle-tendon length for positions
-  /// (m), its rate for velocities (m/s).
-  double mtu_separation(const Eigen::Matrix3Xd& x) const;
+  /// The insertion's axial centroid (a tied one's: its tendon's end, `tendon_end`, a position
+  /// or a velocity) minus the origin's: the muscle-tendon length for positions (m), its rate for
+  /// velocities (m/s).
+  double mtu_separation(const Eigen::Matrix3Xd& x, const Eigen::Vector3d& tendon_end) const;
 
   SimulatorConfig config_;
   MuscleDefinition muscle_;
   std::unique_ptr<EmbeddedFibers> fibers_;  // before model_: build() fills it
   std::unique_ptr<FemModel> model_;
   std::unique_ptr<ImplicitEulerStepper> stepper_;
+  std::unique_ptr<TendonFan> tendon_;  // a tied insertion's
+  std::unique_ptr<ForceFieldPair> fibers_and_tendon_;
+  Eigen::Vector3d anchor_velocity_ = Eigen::Vector3d::Zero();  // m/s, over the last step
   std::variant<FirstOrderActivation, NeuralActivation> activation_;
   FemState state_;
   Eigen::Matrix3Xd no_external_;

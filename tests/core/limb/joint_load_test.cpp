@@ -169,5 +169,47 @@ TEST(JointLoad, AStraightMuscleAcrossAHingeHasItsGeometricMomentArm) {
   }
 }
 
+// The paper's muscle with a free tendon to a point on the child, 40 mm on from its insertion
+// disc: the tendon's line from the disc to that point, not the belly's, sets the moment arm.
+// The moment arm from the tendon's 3D pull at its anchor against the perpendicular distance from
+// the axis of the line from the disc's centroid to the anchor, the muscle fully active and held
+// at each angle.
+TEST(JointLoad, AFreeTendonsLineSetsTheMomentArm) {
+  MuscleDefinition d = make_paper_definition();
+  const Eigen::Vector3d disc = centroid(d.mesh.rest, d.insertion().nodes);
+  Hinge h;
+  h.name = "hinge";
+  h.parent = "upper";
+  h.child = "lower";
+  h.axis = Eigen::Vector3d::UnitX();
+  h.centre = disc + Eigen::Vector3d(0, 0.03, 0.02);  // m: the axis 30 mm off the muscle's line
+  d.attachments[1].tendon = {.stiffness = 2e5, .anchor = disc + 0.04 * d.line_of_action};
+  d.attachments[1].kind = AttachmentKind::kRotation;
+  d.attachments[1].joint_axis = h.axis;
+  d.attachments[1].joint_center = h.centre;
+  const SimulatorConfig c = test::paper_config_without_gravity(0.001);
+  for (double angle : {0.0, 0.4, 0.8}) {
+    MuscleSimulator sim(d, c);
+    sim.set_activation_override(1.0);
+    for (int k = 1; k <= 500; ++k) {
+      const double s = std::min(1.0, k / 300.0);
+      sim.set_motion(angle * (s - std::sin(2 * M_PI * s) / (2 * M_PI)));
+      ASSERT_TRUE(sim.step(1.0).report.ok) << "angle " << angle << " step " << k;
+    }
+    const Eigen::Vector3d anchor = sim.tendon()->anchor();
+    const AttachmentLoad load = point_load(anchor, -sim.outputs().force_vector, h);
+    const Eigen::Vector3d end = centroid(sim.state().x, d.insertion().nodes);
+    const Eigen::Vector3d line = (anchor - end).normalized();
+    const double geometric = -(h.centre - end).dot(h.axis.cross(line).normalized());
+    std::printf(
+        "angle %.1f rad: force %.1f N, torque %.3f N m, moment arm %.3f mm, the line's "
+        "%.3f mm (%.2f %%)\n",
+        angle, load.force.norm(), load.torque, 1e3 * load.moment_arm, 1e3 * geometric,
+        100 * (load.moment_arm - geometric) / geometric);
+    EXPECT_GT(load.force.norm(), 400.0);  // N
+    EXPECT_NEAR(load.moment_arm, geometric, 0.01 * std::abs(geometric)) << "angle " << angle;
+  }
+}
+
 }  // namespace
 }  // namespace myofem
