@@ -93,7 +93,7 @@ gtest_discover_tests(allocation_tests DISCOVERY_TIMEOUT 60)
 myofem_test(validation_tests validation/paper_figures_test.cpp validation/moving_muscle_test.cpp)
 # A limb: hinges and the muscles' loads on them.
 myofem_test(limb_tests core/limb/joint_load_test.cpp core/limb/limb_driver_test.cpp
-  core/sim/tendon_fan_test.cpp
+  core/sim/free_tendon_test.cpp
   core/limb/joint_dynamics_test.cpp)
 target_compile_definitions(limb_tests PRIVATE MYOFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(limb_tests PRIVATE myofem_runtime)

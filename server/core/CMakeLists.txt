@@ -72,7 +72,7 @@ target_link_libraries(myofem_core INTERFACE myofem_outputs)
 add_library(myofem_sim
   sim/muscle_definition.cpp
   sim/paper_muscle.cpp
-  sim/tendon_fan.cpp
+  sim/free_tendon.cpp
   sim/muscle_simulator.cpp
   sim/muscle_driver.cpp
   sim/motion_track.cpp

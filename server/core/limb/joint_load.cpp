@@ -21,11 +21,11 @@ AttachmentLoad attachment_load(const Eigen::Matrix3Xd& x,
   return load;
 }
 
-AttachmentLoad point_load(const Eigen::Vector3d& point, const Eigen::Vector3d& force_on_body,
-                          const Hinge& hinge) {
+AttachmentLoad tendon_load(const FreeTendon& tendon, const Eigen::Matrix3Xd& x,
+                           const Hinge& hinge) {
   AttachmentLoad load;
-  load.force = force_on_body;
-  load.torque = (point - hinge.centre).cross(force_on_body).dot(hinge.axis);
+  load.force = -tendon.force_on_muscle(x);
+  load.torque = tendon.torque_on_bone(x, hinge.centre, hinge.axis);
   const double magnitude = load.force.norm();
   load.moment_arm = magnitude > 0 ? load.torque / magnitude : 0.0;
   return load;

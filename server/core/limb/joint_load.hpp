@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "limb/hinge.hpp"
+#include "sim/free_tendon.hpp"
 
 namespace myofem {
 
@@ -30,10 +31,9 @@ AttachmentLoad attachment_load(const Eigen::Matrix3Xd& x,
                                const Eigen::Ref<const Eigen::Matrix3Xd>& reactions,
                                const std::vector<int>& nodes, const Hinge& hinge);
 
-/// The load `force_on_body` (N) acting at `point` (m) on the hinge's child: a tendon's pull at
-/// its anchor. Does not allocate.
-AttachmentLoad point_load(const Eigen::Vector3d& point, const Eigen::Vector3d& force_on_body,
-                          const Hinge& hinge);
+/// The load a free tendon (sim/free_tendon.hpp) puts on the hinge's child through its strands'
+/// ends, from the positions `x` (m) at the end of a step. Does not allocate.
+AttachmentLoad tendon_load(const FreeTendon& tendon, const Eigen::Matrix3Xd& x, const Hinge& hinge);
 
 /// The co-contraction index of a joint, from its muscles' torques (N m, signed as
 /// AttachmentLoad::torque): 2 min(T+, T-) / (T+ + T-), T+ the sum of the positive torques and

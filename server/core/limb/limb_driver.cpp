@@ -46,10 +46,10 @@ void LimbDriver::step_muscle(size_t k, bool on_stream) {
   load = AttachmentLoad{};
   for (size_t a : on_child_[k]) {
     const std::vector<int>& nodes = d.attachments[a].nodes;
-    // A tied attachment (the insertion) loads the bone through its tendon, at the anchor.
+    // A tied attachment (the insertion) loads the bone through its tendon's strands.
     const AttachmentLoad part =
         d.attachments[a].tied()
-            ? point_load(sim.tendon()->anchor(), -sim.outputs().force_vector, limb_.hinge)
+            ? tendon_load(*sim.tendon(), sim.state().x, limb_.hinge)
             : attachment_load(sim.state().x,
                               sim.reactions().middleCols(d.fixed_column(a),
                                                          static_cast<Eigen::Index>(nodes.size())),

@@ -85,10 +85,12 @@ void validate_attachments(const MuscleDefinition& d) {
                                   std::to_string(t.stiffness) + " N/m: accepted > 0");
     if (!t.anchor.allFinite())
       throw std::invalid_argument("attachments." + at.name + ".tendon: the anchor is not finite");
-    for (int n : at.nodes)
-      if (!((d.mesh.rest.col(n) - t.anchor).norm() > 1e-9))
-        throw std::invalid_argument("attachments." + at.name + ".tendon: the anchor lies on node " +
-                                    std::to_string(n) + ": a tendon needs a length");
+    Eigen::Vector3d end = Eigen::Vector3d::Zero();
+    for (int n : at.nodes) end += d.mesh.rest.col(n) / static_cast<double>(at.nodes.size());
+    if (!((end - t.anchor).norm() > 1e-9))
+      throw std::invalid_argument("attachments." + at.name +
+                                  ".tendon: the anchor lies on the attachment's centroid: a "
+                                  "tendon needs a length");
   }
 }
 

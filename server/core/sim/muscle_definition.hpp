@@ -31,7 +31,7 @@ enum class AttachmentKind {
   kRotation,     ///< turned about joint_axis through joint_center by the angle change
 };
 
-/// A free tendon from an attachment to a point on its bone (sim/tendon_fan.hpp): the
+/// A free tendon from an attachment to a point on its bone (sim/free_tendon.hpp): the
 /// attachment's nodes are then free, tied to `anchor` by the tendon, and the anchor, not the
 /// nodes, moves as the attachment's kind says.
 struct AttachmentTendon {
@@ -87,8 +87,8 @@ Eigen::Vector3d centroid_direction(const TetMesh& mesh, const std::vector<int>& 
 /// Checks the attachments alone: at least an origin and an insertion, each non-empty with node
 /// indices in range, no node in two, translation on the insertion alone, a unit joint axis and
 /// a finite joint centre for a rotation, a tendon on the insertion alone, with a finite
-/// stiffness >= 0 and a finite anchor on none of its nodes. @throws std::invalid_argument naming
-/// the attachments.
+/// stiffness >= 0 and a finite anchor off the attachment's centroid. @throws std::invalid_argument
+/// naming the attachments.
 void validate_attachments(const MuscleDefinition& d);
 
 /// Checks everything a simulation relies on: the mesh (validate_mesh), one region per tet,

@@ -56,8 +56,8 @@ MuscleSimulator::MuscleSimulator(const MuscleDefinition& muscle, const Simulator
       rest_volume_(mesh_volume(model_->mesh(), model_->mesh().rest)) {
   const Attachment& insertion = muscle_.insertion();
   if (insertion.tied()) {
-    tendon_ = std::make_unique<TendonFan>(*model_, insertion.nodes, insertion.tendon.anchor,
-                                          insertion.tendon.stiffness);
+    tendon_ = std::make_unique<FreeTendon>(*model_, insertion.nodes, insertion.tendon.anchor,
+                                           insertion.tendon.stiffness);
     fibers_and_tendon_ = std::make_unique<ForceFieldPair>(*fibers_, *tendon_);
   }
   rest_mtu_length_ = mtu_separation(model_->mesh().rest, tendon_end());

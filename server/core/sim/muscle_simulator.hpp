@@ -11,8 +11,8 @@
 #include "fem/integrate/implicit_euler.hpp"
 #include "fem/solve/linear_solver.hpp"
 #include "fiber/embedded_fibers.hpp"
+#include "sim/free_tendon.hpp"
 #include "sim/muscle_definition.hpp"
-#include "sim/tendon_fan.hpp"
 
 namespace myofem {
 
@@ -152,7 +152,7 @@ class MuscleSimulator {
   EmbeddedFibers& fibers() { return *fibers_; }
   /// A tied insertion's tendon (MuscleDefinition's AttachmentTendon), or null: its anchor and
   /// its pull, which outputs().force_vector holds after a step.
-  const TendonFan* tendon() const { return tendon_.get(); }
+  const FreeTendon* tendon() const { return tendon_.get(); }
   const SimulatorConfig& config() const { return config_; }
 
  private:
@@ -185,7 +185,7 @@ class MuscleSimulator {
   std::unique_ptr<EmbeddedFibers> fibers_;  // before model_: build() fills it
   std::unique_ptr<FemModel> model_;
   std::unique_ptr<ImplicitEulerStepper> stepper_;
-  std::unique_ptr<TendonFan> tendon_;  // a tied insertion's
+  std::unique_ptr<FreeTendon> tendon_;  // a tied insertion's
   std::unique_ptr<ForceFieldPair> fibers_and_tendon_;
   Eigen::Vector3d anchor_velocity_ = Eigen::Vector3d::Zero();  // m/s, over the last step
   std::variant<FirstOrderActivation, NeuralActivation> activation_;

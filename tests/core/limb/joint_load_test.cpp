@@ -197,7 +197,7 @@ TEST(JointLoad, AFreeTendonsLineSetsTheMomentArm) {
       ASSERT_TRUE(sim.step(1.0).report.ok) << "angle " << angle << " step " << k;
     }
     const Eigen::Vector3d anchor = sim.tendon()->anchor();
-    const AttachmentLoad load = point_load(anchor, -sim.outputs().force_vector, h);
+    const AttachmentLoad load = tendon_load(*sim.tendon(), sim.state().x, h);
     const Eigen::Vector3d end = centroid(sim.state().x, d.insertion().nodes);
     const Eigen::Vector3d line = (anchor - end).normalized();
     const double geometric = -(h.centre - end).dot(h.axis.cross(line).normalized());

@@ -1,4 +1,4 @@
-// A free tendon (sim/tendon_fan.hpp): its tangent is the derivative of its force, it carries
+// A free tendon (sim/free_tendon.hpp): its tangent is the derivative of its force, it carries
 // the belly's pull in series (stretched by force / stiffness), and a joint that shortens the
 // unit slackens it instead of crushing the belly.
 
@@ -10,9 +10,9 @@
 
 #include <Eigen/Geometry>
 
+#include "sim/free_tendon.hpp"
 #include "sim/muscle_simulator.hpp"
 #include "sim/paper_muscle.hpp"
-#include "sim/tendon_fan.hpp"
 #include "validation/paper_config.hpp"
 
 namespace myofem {
@@ -32,16 +32,16 @@ MuscleDefinition tied_paper_muscle(double length, double stiffness) {
   return d;
 }
 
-TEST(TendonFan, ItsTangentIsTheDerivativeOfItsForce) {
+TEST(FreeTendon, ItsTangentIsTheDerivativeOfItsForce) {
   const MuscleDefinition d = tied_paper_muscle(0.05, 2e5);
   const FemModel model(d.mesh, d.tet_materials(), d.fixed_nodes());
-  TendonFan fan(model, d.insertion().nodes, d.insertion().tendon.anchor, 2e5);
-  fan.set_anchor(d.insertion().tendon.anchor + Eigen::Vector3d(0.004, -0.002, 0.01));  // taut
+  FreeTendon tendon(model, d.insertion().nodes, d.insertion().tendon.anchor, 2e5);
+  tendon.set_anchor(d.insertion().tendon.anchor + Eigen::Vector3d(0.004, -0.002, 0.01));  // taut
   Eigen::Matrix3Xd x = d.mesh.rest;
   const Eigen::Matrix3Xd v = Eigen::Matrix3Xd::Zero(3, x.cols());
   BlockSparseMatrix K = model.pattern();
   Eigen::Matrix3Xd f = Eigen::Matrix3Xd::Zero(3, x.cols());
-  fan.contribute(x, v, {.force = 1.0, .k = 1.0}, &f, &K);
+  tendon.contribute(x, v, {.force = 1.0, .k = 1.0}, &f, &K);
   double worst = 0, scale = 0;
   for (int n : d.insertion().nodes) {
     const auto block = K.block(model.node_pair_slot(n, n) >> 1);
@@ -49,9 +49,9 @@ TEST(TendonFan, ItsTangentIsTheDerivativeOfItsForce) {
       const double e = 1e-7;  // m
       Eigen::Matrix3Xd plus = Eigen::Matrix3Xd::Zero(3, x.cols()), minus = plus;
       x(j, n) += e;
-      fan.contribute(x, v, {.force = 1.0}, &plus, nullptr);
+      tendon.contribute(x, v, {.force = 1.0}, &plus, nullptr);
       x(j, n) -= 2 * e;
-      fan.contribute(x, v, {.force = 1.0}, &minus, nullptr);
+      tendon.contribute(x, v, {.force = 1.0}, &minus, nullptr);
       x(j, n) += e;
       const Eigen::Vector3d numeric = -(plus.col(n) - minus.col(n)) / (2 * e);  // -df/dx_j
       worst = std::max(worst, (numeric - block.col(j)).norm());
@@ -60,10 +60,10 @@ TEST(TendonFan, ItsTangentIsTheDerivativeOfItsForce) {
   }
   EXPECT_GT(scale, 1e3);  // N/m: the springs are taut
   EXPECT_LT(worst, 1e-6 * scale) << "largest tangent error " << worst << " N/m";
-  EXPECT_NEAR((fan.force_on_muscle(x) - f.rowwise().sum()).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((tendon.force_on_muscle(x) - f.rowwise().sum()).norm(), 0.0, 1e-9);
 }
 
-TEST(TendonFan, InSeriesWithTheActiveBellyItStretchesByTheForceOverItsStiffness) {
+TEST(FreeTendon, InSeriesWithTheActiveBellyItStretchesByTheForceOverItsStiffness) {
   const double k = 2e5;  // N/m
   const MuscleDefinition d = tied_paper_muscle(0.05, k);
   MuscleSimulator sim(d, test::paper_config_without_gravity(0.001));
@@ -78,11 +78,11 @@ TEST(TendonFan, InSeriesWithTheActiveBellyItStretchesByTheForceOverItsStiffness)
               1e3 * o.force / k);
   EXPECT_GT(o.force, 300.0);  // N: the active muscle pulls (F0 about 1 kN)
   EXPECT_NEAR(stretch, o.force / k, 0.01 * o.force / k);
-  // The pull is along the axis, as the belly's: the fan's lateral parts cancel.
+  // The pull is along the axis, as the belly's: the strands are parallel to it.
   EXPECT_LT(o.force_vector.cross(d.line_of_action).norm(), 1e-3 * o.force);
 }
 
-TEST(TendonFan, AJointThatShortensTheUnitSlackensItAndLeavesTheBellyUncrushed) {
+TEST(FreeTendon, AJointThatShortensTheUnitSlackensItAndLeavesTheBellyUncrushed) {
   // The anchor driven 30 mm toward the origin over 0.1 s: far past the tendon's slack.
   MuscleDefinition d = tied_paper_muscle(0.05, 2e5);
   d.attachments[1].kind = AttachmentKind::kTranslation;
@@ -96,7 +96,7 @@ TEST(TendonFan, AJointThatShortensTheUnitSlackensItAndLeavesTheBellyUncrushed) {
   EXPECT_NEAR(sim.outputs().mtu_length, sim.rest_mtu_length() - 0.03, 1e-9);  // to the anchor
 }
 
-TEST(TendonFan, RefusesATendonItCannotBuild) {
+TEST(FreeTendon, RefusesATendonItCannotBuild) {
   const MuscleDefinition ok = tied_paper_muscle(0.05, 2e5);
   const auto refused = [](MuscleDefinition d, const std::string& says) {
     try {
@@ -110,8 +110,8 @@ TEST(TendonFan, RefusesATendonItCannotBuild) {
   origin.attachments[0].tendon = origin.attachments[1].tendon;
   refused(origin, "only the insertion takes a tendon");
   MuscleDefinition on_node = ok;
-  on_node.attachments[1].tendon.anchor = on_node.mesh.rest.col(on_node.insertion().nodes[3]);
-  refused(on_node, "the anchor lies on node");
+  on_node.attachments[1].tendon.anchor = centroid(on_node.mesh.rest, on_node.insertion().nodes);
+  refused(on_node, "the anchor lies on the attachment's centroid");
   MuscleDefinition nan = ok;
   nan.attachments[1].tendon.stiffness = std::nan("");
   refused(nan, "accepted > 0");
