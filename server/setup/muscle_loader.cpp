@@ -53,13 +53,15 @@ LabelledMesh read_mesh(const MuscleSpec& spec) {
 }
 
 // Region per tet from the volume groups; tets in no group (or a group no material names) take
-// "default".
+// "default"; then a region with a box (in the file's units: scaled) takes the tets whose
+// centroid lies in it, the config's later boxes over its earlier ones.
 void assign_regions(const MuscleSpec& spec, const LabelledMesh& l, MuscleDefinition* d) {
   d->regions.clear();
   for (const RegionSpec& r : spec.regions)
     d->regions.push_back({.name = r.name, .material = r.material, .tissue = r.tissue});
-  for (const MaterialRegion& r : d->regions) {
-    if (r.name == "default") continue;
+  for (size_t k = 0; k < d->regions.size(); ++k) {
+    const MaterialRegion& r = d->regions[k];
+    if (r.name == "default" || spec.regions[k].box) continue;
     bool found = false;
     for (const auto& g : l.volume_groups) found |= g == r.name;
     if (!found)
@@ -92,8 +94,26 @@ void assign_regions(const MuscleSpec& spec, const LabelledMesh& l, MuscleDefinit
       r = default_region;
     }
     d->region_of_tet[e] = r;
-    d->mesh.region[e] = d->regions[r].tissue;
   }
+  for (size_t k = 0; k < spec.regions.size(); ++k) {
+    if (!spec.regions[k].box) continue;
+    const Eigen::Vector3d lo = spec.scale * spec.regions[k].box->min;
+    const Eigen::Vector3d hi = spec.scale * spec.regions[k].box->max;
+    int taken = 0;
+    for (size_t e = 0; e < l.mesh.tets.size(); ++e) {
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      for (int n : l.mesh.tets[e]) c += l.mesh.rest.col(n) / 4.0;
+      if ((c.array() >= lo.array()).all() && (c.array() <= hi.array()).all()) {
+        d->region_of_tet[e] = static_cast<int>(k);
+        ++taken;
+      }
+    }
+    if (taken == 0)
+      throw std::invalid_argument("materials." + spec.regions[k].name +
+                                  ".box: holds no tetrahedron's centroid");
+  }
+  for (size_t e = 0; e < l.mesh.tets.size(); ++e)
+    d->mesh.region[e] = d->regions[d->region_of_tet[e]].tissue;
 }
 
 std::vector<int> select_attachment(const AttachmentSpec& a, const LabelledMesh& l,

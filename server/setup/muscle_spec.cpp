@@ -164,7 +164,7 @@ void read_muscle_spec(YamlReader& r, const YAML::Node& root, const std::string& 
       const std::string name = kv.first.as<std::string>();
       const std::string p = "materials." + name;
       const YAML::Node m = r.section(
-          mats, name, p, {"youngs_modulus", "poisson_ratio", "density", "tissue", "model"});
+          mats, name, p, {"youngs_modulus", "poisson_ratio", "density", "tissue", "model", "box"});
       RegionSpec* region = nullptr;
       for (RegionSpec& s : spec->regions)
         if (s.name == name) region = &s;
@@ -186,6 +186,17 @@ void read_muscle_spec(YamlReader& r, const YAML::Node& root, const std::string& 
         region->tissue = r.choice(m, "tissue", p, "muscle", {"muscle", "tendon"}) == "tendon"
                              ? Region::kTendon
                              : Region::kMuscle;
+      if (m["box"]) {
+        if (generated)
+          r.fail(m["box"], "'" + p + ".box': the generated mesh's regions are its own");
+        region->box = std::get<BoxSelection>(read_geometry(r, m, p, "box"));
+        try {
+          validate_selection(*region->box, p + ".box");
+        } catch (const std::invalid_argument& e) {
+          r.fail(m["box"], e.what());
+        }
+        (*spec->lines)[p + ".box"] = m["box"].Mark().line + 1;
+      }
     }
   }
 

@@ -24,6 +24,9 @@ struct RegionSpec {
   std::string name;
   Material material{};
   Region tissue = Region::kMuscle;  ///< tissue: muscle | tendon (default: tendon if so named)
+  /// box: {min, max} (the mesh file's units): the tets whose centroid lies inside, whatever
+  /// their volume group (a mesh of one group made two: a belly's distal aponeurosis)
+  std::optional<BoxSelection> box{};
 };
 
 /// attachments.<name>: a physical surface group, or a geometric selection (in the mesh file's
@@ -41,8 +44,8 @@ struct AttachmentSpec {
   Eigen::Vector3d joint_axis = Eigen::Vector3d::UnitX();
   Eigen::Vector3d joint_center = Eigen::Vector3d::Zero();
   /// insertion only: tendon.to (a point in the mesh file's units) and tendon.stiffness_n_per_m:
-  /// the nodes tied to the point by a free tendon (sim/tendon_fan.hpp) rather than held.
-  std::optional<Eigen::Vector3d> tendon_to;
+  /// the nodes tied to the point by a free tendon (sim/free_tendon.hpp) rather than held.
+  std::optional<Eigen::Vector3d> tendon_to{};
   double tendon_stiffness = 0;  ///< N/m
 };
 

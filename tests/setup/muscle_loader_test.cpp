@@ -262,6 +262,25 @@ TEST(MuscleLoader, BadMusclesAreRefusedNamingWhatAndWhere) {
       "attachments:\n  origin: {surface: origin, plane: {point: [0, 0, 0], normal: [0, 0, 1], "
       "distance: 0}}\n  insertion: {surface: insertion}\n",
       "'attachments.origin' must select its nodes one way");
+  // A free tendon on the insertion alone, with a point and a stiffness.
+  expect(
+      "attachments:\n  origin: {surface: origin, tendon: {to: [0, 0, -1], stiffness_n_per_m: 1}}\n"
+      "  insertion: {surface: insertion}\n",
+      "muscle.yaml:4: 'attachments.origin.tendon': only the insertion takes a tendon");
+  expect(
+      "attachments:\n  origin: {surface: origin}\n"
+      "  insertion: {surface: insertion, tendon: {to: [0, 0, 1], stiffness_n_per_m: 0}}\n",
+      "muscle.yaml:5: 'attachments.insertion.tendon.stiffness_n_per_m' must be > 0");
+  expect(
+      "attachments:\n  origin: {surface: origin}\n"
+      "  insertion: {surface: insertion, tendon: {stiffness_n_per_m: 1.0e5}}\n",
+      "muscle.yaml:5: 'attachments.insertion.tendon' needs to (the point it inserts on");
+  // A region by box that holds no tet.
+  expect(
+      "attachments:\n  origin: {surface: origin}\n  insertion: {surface: insertion}\n"
+      "materials:\n  tendon: {youngs_modulus: 4.0e8}\n"
+      "  tip: {youngs_modulus: 5.0e7, box: {min: [5, 5, 5], max: [6, 6, 6]}}\n",
+      "muscle.yaml:8: materials.tip.box: holds no tetrahedron's centroid");
   // A fiber direction across the muscle: the lines leave through the side, far from either end.
   expect(
       "attachments:\n  origin: {surface: origin}\n  insertion: {surface: insertion}\n"
