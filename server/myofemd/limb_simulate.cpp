@@ -29,10 +29,13 @@ FileMotion load_angle(const LimbSimulateOptions& o, const Hinge& hinge, const io
   FileMotion a{io::read_motion(o.angle, o.angle_column, io::MotionKind::kAngle)};
   const io::MotionRecording& m = a.file;
   // The joint turns by the change from the first sample (the rest pose), in rad as the wire
-  // carries it: that change must stay in the range.
+  // carries it: that change must stay in the range, give or take the wire's float rounding (a
+  // file's 50 deg is 0.87266463 rad as a float, above the range's 0.87266462599 in double: the
+  // driver holds it at the end of the range).
+  constexpr double kFloatRounding = 1e-6;  // rad: float32's resolution near 1 rad is 6e-8
   for (size_t i = 0; i < m.value.size(); ++i) {
     const double change = static_cast<double>(m.wire_value(i)) - m.wire_value(0);
-    if (change < hinge.min_angle - 1e-12 || change > hinge.max_angle + 1e-12) {
+    if (change < hinge.min_angle - kFloatRounding || change > hinge.max_angle + kFloatRounding) {
       char what[256];
       std::snprintf(what, sizeof what,
                     ": line %zu: column '%s' turns the joint %.4g deg from its first sample, "
