@@ -9,19 +9,35 @@ mesh:
   file: ../data/muscles/arm/biceps.msh
   scale: 0.001              # the mesh is in mm
 
-# Boxes in the mesh's mm over its thin ends. Insertion: the distal 20 mm (the mesh ends at
-# z = -635, the biceps tendon towards the radial tuberosity); origin: the proximal 44 mm, the
-# two heads above where they part (the mesh's top is z = -291; with the top 20 mm alone, a
-# fiber traced up one head left the mesh 25 mm short of it).
+# Boxes in the mesh's mm over its thin ends. Insertion: the distal 10 mm (the mesh ends at
+# z = -625, at the musculotendinous junction), tied by a free tendon (docs/muscles.md, "A free
+# tendon") to the radial tuberosity, which the data (muscles, no bones) lacks: 40 mm distal of
+# the elbow's flexion axis (config/limb-elbow.yaml) along the arm's long axis, as OpenSim's
+# upper-extremity model places it (Holzbaur et al. 2005: 37.5 mm distal in the radius' frame),
+# and 10 mm anterior, where it faces in a supinated forearm; 2.5 mm along the axis, level with
+# the belly's end. Its stiffness: E A / L, the paper's 400 MPa tendon, 6 mm across, 53 mm from
+# the belly's end. Origin: the proximal 44 mm, the two heads above where they part (the mesh's
+# top is z = -294; with the top 20 mm alone, a fiber traced up one head left the mesh 25 mm
+# short of it).
 attachments:
   origin: {box: {min: [-1000, -1000, -335], max: [1000, 1000, 0]}}
-  insertion: {box: {min: [-1000, -1000, -1000], max: [1000, 1000, -615]}}
+  insertion:
+    box: {min: [-1000, -1000, -1000], max: [1000, 1000, -615]}
+    tendon: {to: [26.5, 107.3, -637.3], stiffness_n_per_m: 2.1e5}
 
-materials:                  # one region: the whole mesh is muscle ("default": tets in no group)
+materials:                  # the mesh's one group is muscle ("default": tets in no group) ...
   muscle:
     youngs_modulus: 1.0e6   # Pa, as the paper muscle's
     poisson_ratio: 0.45
     density: 1060           # kg/m^3
+  aponeurosis:              # ... but for its distal 10 mm, where the fibres end on the tendon:
+    box: {min: [-1000, -1000, -1000], max: [1000, 1000, -615]}   # mm, tets by centroid
+    tissue: muscle          # stiff, fibres traced through it as before (their
+                            # last 10 mm barely change length)
+    youngs_modulus: 5.0e7   # Pa: 50x the belly's (10 MPa let a tet at its tip invert under a full
+                            # contraction; the paper's tendon's 400 MPa costs twice the CG iterations)
+    poisson_ratio: 0.45
+    density: 1100           # kg/m^3
 
 fem:
   step_s: 0.001             # s

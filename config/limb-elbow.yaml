@@ -14,15 +14,19 @@
 # 20 mm anterior of it (the triceps tendon's moment arm at extension: 2.4 cm at 30 deg in
 # Sugisaki et al. 2010's MRI of 18 subjects).
 #
-# Measured (myofemd simulate, isometric at the meshes' pose, 5 ms steps): the triceps' moment
-# arm from its 3D load 1.9 cm (Sugisaki 2010: 2.4 +- 0.1 cm at 30 deg, 1.7 at 110 deg), the
-# biceps' 4.8 cm, twice the published 2 cm at extension (a polynomial fit of measured elbow
-# moment arms: dBIC = 1.96 cm at 0 rad, 4.7 cm at pi/2; biomed.bas.bg MuscleArms): the segmented
-# biceps ends at its musculotendinous junction, anterior of the axis, and its distal tendon to
-# the radial tuberosity, which would bring the line of action in, is not in the data. Driven
-# into flexion, the biceps, which shortens by its moment arm times the angle with no tendon to
-# go slack, buckles past about 20 deg (failed steps): this elbow holds at its rest pose only,
-# until a rest pose other than the meshes' (and the distal tendons) come.
+# The biceps' distal tendon, which the data lacks, runs free from the belly's end to the radial
+# tuberosity on the forearm (config/arm-biceps.yaml); the triceps inserts where its mesh ends, on
+# the olecranon.
+#
+# Measured (myofemd simulate, driven from the meshes' pose to 50 deg over 1.2 s, both muscles at
+# MVC, 5 ms steps; MyofemdCli.TheRealElbowFlexesTo50DegreesWithItsMomentArmsOnThePublishedTrend):
+# the moment arms from the 3D loads at 0, 24 and 50 deg, the biceps' 1.37, 2.70 and 3.74 cm, the
+# triceps' 1.90, 1.98 and 1.61 cm, against a polynomial fit of measured elbow moment arms
+# (biomed.bas.bg MuscleArms: 1.96, 1.92, 2.93 and 2.37, 2.52, 2.34 cm): the published trend (the
+# biceps' arm grows with flexion, the triceps' shrinks), not its sizes (docs/limb.md). Past about
+# 52 deg the forearm turns the tuberosity toward the belly's end faster than the belly can
+# shorten: the tendon goes slack and the free-ended belly's steps fail, so the range ends at 50
+# deg until the humerus, brachialis and forearm (contact, tendon wrapping) are modelled.
 
 limb:
   name: elbow
@@ -33,7 +37,7 @@ limb:
     child: forearm
     axis: [0.8681, -0.4616, -0.1834]
     centre: [0.03125, 0.10542, -0.59632]   # m
-    range_deg: [-5, 20]       # from the meshes' pose, nearly full extension: see above
+    range_deg: [-5, 50]       # from the meshes' pose, nearly full extension: see above
   mode: isometric
 
 muscles:

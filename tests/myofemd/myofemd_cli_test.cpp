@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -539,51 +540,90 @@ TEST(MyofemdCli, SimulateRunsALimbAndWritesItsJointTorqueAndAnOpenSimMoment) {
   EXPECT_EQ(i, net.size());
 }
 
-TEST(MyofemdCli, TheRealElbowsBicepsFlexesItAndItsTricepsExtendsIt) {
-  // config/limb-elbow.yaml: the real arm's biceps (emg1) and triceps (emg2) on the flexion axis
-  // estimated from them. The biceps bursts over the first 0.3 s, the triceps over the next.
+TEST(MyofemdCli, TheRealElbowFlexesTo50DegreesWithItsMomentArmsOnThePublishedTrend) {
+  // config/limb-elbow.yaml, driven: the real arm's biceps (emg1, its free distal tendon to the
+  // radial tuberosity) and triceps (emg2) both at MVC while the elbow turns from the meshes'
+  // pose to 50 degrees of flexion over 1.2 s (smooth), held at each end.
   const fs::path dir = myofem::test::test_temp_dir("myofemd_cli");
-  const fs::path emg = dir / "elbow.csv";
+  const fs::path emg = dir / "elbow.csv", motion = dir / "flexion.csv", cfg = dir / "elbow.yaml";
+  constexpr double kHold = 0.3, kRamp = 1.2, kEnd = 1.6, kTop = 50;  // s, s, s, degrees
   {
     std::ofstream f(emg);
     f << "time_s,emg1,emg2\n";
     f.precision(9);
-    for (int n = 0; n < 600; ++n) {
+    for (int n = 0; n <= 1000 * kEnd; ++n) {
       const double t = n / 1000.0;
-      const double wave = std::sin(2 * M_PI * 87 * t) + 0.5 * std::sin(2 * M_PI * 143 * t);
-      f << t << "," << (t < 0.3 ? 1e-3 : 5e-5) * wave << "," << (t >= 0.3 ? 1e-3 : 5e-5) * wave
-        << "\n";
+      const double wave = 1e-3 * (std::sin(2 * M_PI * 87 * t) + 0.5 * std::sin(2 * M_PI * 143 * t));
+      f << t << "," << wave << "," << wave << "\n";
     }
+    std::ofstream m(motion);
+    m << "time_s,elbow_deg\n";
+    for (int n = 0; n <= 100 * kEnd; ++n) {
+      const double t = n / 100.0, s = std::clamp((t - kHold) / kRamp, 0.0, 1.0);
+      m << t << "," << std::min(kTop, kTop * (s - std::sin(2 * M_PI * s) / (2 * M_PI))) << "\n";
+    }
+    std::string text = slurp(std::string(MYOFEM_SOURCE_DIR) + "/config/limb-elbow.yaml");
+    const auto swap = [&](const std::string& from, const std::string& to) {
+      for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + 1))
+        text.replace(at, from.size(), to);
+    };
+    swap("mode: isometric", "mode: driven");
+    swap("simulation: arm-", "simulation: " + std::string(MYOFEM_SOURCE_DIR) + "/config/arm-");
+    std::ofstream(cfg) << text;
   }
   std::string text;
-  ASSERT_EQ(
-      run("simulate --config " + std::string(MYOFEM_SOURCE_DIR) + "/config/limb-elbow.yaml --emg " +
-              emg.string() + " --step-s 0.005 --out " + (dir / "elbow").string(),
-          &text),
-      0)
+  ASSERT_EQ(run("simulate --config " + cfg.string() + " --emg " + emg.string() + " --motion " +
+                    motion.string() + " --step-s 0.005 --out " + (dir / "elbow").string(),
+                &text),
+            0)
       << text;  // 0: no step failed
   const std::string csv = slurp(dir / "elbow" / "joint.csv");
   const std::vector<std::string> header = csv_header(csv);
+  const std::vector<double> angle = column(csv, column_of(header, "angle_rad"));
   const std::vector<double> biceps = column(csv, column_of(header, "biceps_torque_N_m"));
   const std::vector<double> triceps = column(csv, column_of(header, "triceps_torque_N_m"));
   const std::vector<double> biceps_arm = column(csv, column_of(header, "biceps_moment_arm_m"));
   const std::vector<double> triceps_arm = column(csv, column_of(header, "triceps_moment_arm_m"));
-  ASSERT_EQ(biceps.size(), 120u);
-  const auto peak_at = [](const std::vector<double>& v, bool largest) {
-    size_t at = 0;
-    for (size_t i = 0; i < v.size(); ++i)
-      if (largest ? v[i] > v[at] : v[i] < v[at]) at = i;
-    return at;
+  ASSERT_EQ(angle.size(), 320u);
+  // The axis's orientation (L x n): the biceps flexes, the triceps extends, throughout.
+  for (size_t i = 20; i < angle.size(); ++i) {
+    ASSERT_GT(biceps[i], 5.0) << "N m, row " << i;
+    ASSERT_LT(triceps[i], -5.0) << "N m, row " << i;
+  }
+  // Elbow moment arms, the polynomial fit of measured ones (biomed.bas.bg's MuscleArms, angle a
+  // in rad, cm): dBIC = 1.963 - 1.44 a + 3.031 a^2 + 0.887 a^3 - 1.418 a^4 + 0.285 a^5,
+  // dTRI = -2.365 - 1.015 a + 1.92 a^2 - 1.035 a^3 + 0.257 a^4 - 0.0262 a^5: 1.96, 2.0 and
+  // 2.9 cm, and -2.37, -2.5 and -2.3 cm, at 0, 24 and 50 degrees.
+  const auto fit = [](const std::array<double, 6>& c, double a) {
+    double v = 0;
+    for (int k = 5; k >= 0; --k) v = v * a + c[k];
+    return v / 100;  // m
   };
-  // The axis's orientation (L x n): the biceps flexes (a positive torque), in its burst.
-  const size_t b = peak_at(biceps, true), t = peak_at(triceps, false);
-  EXPECT_GT(biceps[b], 5.0) << "N m";
-  EXPECT_LT(b, 70u) << "the biceps' peak lies in its burst (steps 0-59, and its force's decay)";
-  EXPECT_LT(triceps[t], -5.0) << "N m";
-  EXPECT_GE(t, 60u) << "the triceps' peak lies in its burst";
-  // The moment arms docs/limb.md quotes (from the 3D loads, at the meshes' pose).
-  EXPECT_NEAR(biceps_arm[b], 0.048, 0.003);
-  EXPECT_NEAR(triceps_arm[t], -0.019, 0.003);
+  const std::array<double, 6> bic{1.963, -1.44, 3.031, 0.887, -1.418, 0.285};
+  const std::array<double, 6> tri{-2.365, -1.015, 1.92, -1.035, 0.257, -0.0262};
+  // Rows at the ramp's start, middle and end (5 ms steps): 0, 24 and 50 degrees.
+  const std::array<size_t, 3> rows{59, 179, 299};
+  for (size_t r : rows) {
+    const double a = angle[r];
+    std::printf("elbow %.1f deg: biceps %.2f cm (fit %.2f), triceps %.2f cm (fit %.2f)\n",
+                a * 180 / M_PI, 100 * biceps_arm[r], 100 * fit(bic, a), 100 * triceps_arm[r],
+                100 * fit(tri, a));
+  }
+  EXPECT_NEAR(angle[rows[2]], kTop * M_PI / 180, 1e-5);  // the wire's float
+  // The published trend: the biceps' arm grows with flexion, the triceps' shrinks past 25. The
+  // sizes are not the fit's (docs/limb.md, "The real elbow": the biceps' 1.37, 2.70 and 3.74 cm
+  // against 1.96, 1.92 and 2.93; the triceps' 1.90, 1.98 and 1.61 against 2.37, 2.52, 2.34):
+  // with no humerus or brachialis behind it, the contracting biceps sinks toward the axis at
+  // extension, and its straight tendon swings out fast as the forearm turns.
+  EXPECT_GT(biceps_arm[rows[1]], biceps_arm[rows[0]] + 0.005);
+  EXPECT_GT(biceps_arm[rows[2]], biceps_arm[rows[1]] + 0.005);
+  EXPECT_GT(triceps_arm[rows[2]], triceps_arm[rows[1]] + 0.002);  // negative: smaller in size
+  // The figures docs/limb.md quotes.
+  EXPECT_NEAR(biceps_arm[rows[0]], 0.0137, 0.001);
+  EXPECT_NEAR(biceps_arm[rows[1]], 0.0270, 0.001);
+  EXPECT_NEAR(biceps_arm[rows[2]], 0.0374, 0.001);
+  EXPECT_NEAR(triceps_arm[rows[0]], -0.0190, 0.001);
+  EXPECT_NEAR(triceps_arm[rows[2]], -0.0161, 0.001);
 }
 
 TEST(MyofemdCli, ALimbsMistakesAreRefusedNamingTheFileLineAndKey) {
