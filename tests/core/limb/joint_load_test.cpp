@@ -115,6 +115,30 @@ Eigen::Vector3d centroid(const Eigen::Matrix3Xd& x, const std::vector<int>& node
   return c / static_cast<double>(nodes.size());
 }
 
+// A hinge about x through `centre` (m), the insertion of `d` turning with its child.
+Hinge insertion_on_x_hinge(const Eigen::Vector3d& centre, MuscleDefinition* d) {
+  Hinge h;
+  h.name = "hinge";
+  h.parent = "upper";
+  h.child = "lower";
+  h.axis = Eigen::Vector3d::UnitX();
+  h.centre = centre;
+  d->attachments[1].kind = AttachmentKind::kRotation;
+  d->attachments[1].joint_axis = h.axis;
+  d->attachments[1].joint_center = h.centre;
+  return h;
+}
+
+// The muscle fully active, turned to `angle` (rad) in 0.3 s without jerk, then held 0.2 s.
+void hold_active_at(double angle, MuscleSimulator* sim) {
+  sim->set_activation_override(1.0);
+  for (int k = 1; k <= 500; ++k) {
+    const double s = std::min(1.0, k / 300.0);
+    sim->set_motion(angle * (s - std::sin(2 * M_PI * s) / (2 * M_PI)));
+    ASSERT_TRUE(sim->step(1.0).report.ok) << "angle " << angle << " step " << k;
+  }
+}
+
 // The paper's muscle across a hinge: its insertion turns with the child body about an axis
 // 30 mm off the muscle's line, the muscle fully active and held at each angle from 0 to 1 rad.
 // The moment arm from its 3D load against the perpendicular distance of the line through the
@@ -131,26 +155,13 @@ TEST(JointLoad, AStraightMuscleAcrossAHingeHasItsGeometricMomentArm) {
   ASSERT_EQ(pin.size(), 11u);
   d.attachments[1].nodes = pin;
   const Eigen::Vector3d insertion = centroid(d.mesh.rest, d.insertion().nodes);
-  Hinge h;
-  h.name = "hinge";
-  h.parent = "upper";
-  h.child = "lower";
-  h.axis = Eigen::Vector3d::UnitX();
-  h.centre = insertion + Eigen::Vector3d(0, 0.03, -0.02);  // m
-  d.attachments[1].kind = AttachmentKind::kRotation;
-  d.attachments[1].joint_axis = h.axis;
-  d.attachments[1].joint_center = h.centre;
+  const Hinge h = insertion_on_x_hinge(insertion + Eigen::Vector3d(0, 0.03, -0.02), &d);  // m
   const SimulatorConfig c = test::paper_config_without_gravity(0.001);
   const int insertion_column = d.fixed_column(1);
   for (double angle : {0.0, 0.3, 0.6, 1.0}) {
     MuscleSimulator sim(d, c);
-    sim.set_activation_override(1.0);
-    // To the angle in 0.3 s without jerk, then 0.2 s held.
-    for (int k = 1; k <= 500; ++k) {
-      const double s = std::min(1.0, k / 300.0);
-      sim.set_motion(angle * (s - std::sin(2 * M_PI * s) / (2 * M_PI)));
-      ASSERT_TRUE(sim.step(1.0).report.ok) << "angle " << angle << " step " << k;
-    }
+    hold_active_at(angle, &sim);
+    if (HasFatalFailure()) return;
     const Eigen::Matrix3Xd& x = sim.state().x;
     const AttachmentLoad load =
         attachment_load(x, sim.reactions().middleCols(insertion_column, d.insertion().nodes.size()),
@@ -177,25 +188,14 @@ TEST(JointLoad, AStraightMuscleAcrossAHingeHasItsGeometricMomentArm) {
 TEST(JointLoad, AFreeTendonsLineSetsTheMomentArm) {
   MuscleDefinition d = make_paper_definition();
   const Eigen::Vector3d disc = centroid(d.mesh.rest, d.insertion().nodes);
-  Hinge h;
-  h.name = "hinge";
-  h.parent = "upper";
-  h.child = "lower";
-  h.axis = Eigen::Vector3d::UnitX();
-  h.centre = disc + Eigen::Vector3d(0, 0.03, 0.02);  // m: the axis 30 mm off the muscle's line
+  // The axis 30 mm off the muscle's line (m).
+  const Hinge h = insertion_on_x_hinge(disc + Eigen::Vector3d(0, 0.03, 0.02), &d);
   d.attachments[1].tendon = {.stiffness = 2e5, .anchor = disc + 0.04 * d.line_of_action};
-  d.attachments[1].kind = AttachmentKind::kRotation;
-  d.attachments[1].joint_axis = h.axis;
-  d.attachments[1].joint_center = h.centre;
   const SimulatorConfig c = test::paper_config_without_gravity(0.001);
   for (double angle : {0.0, 0.4, 0.8}) {
     MuscleSimulator sim(d, c);
-    sim.set_activation_override(1.0);
-    for (int k = 1; k <= 500; ++k) {
-      const double s = std::min(1.0, k / 300.0);
-      sim.set_motion(angle * (s - std::sin(2 * M_PI * s) / (2 * M_PI)));
-      ASSERT_TRUE(sim.step(1.0).report.ok) << "angle " << angle << " step " << k;
-    }
+    hold_active_at(angle, &sim);
+    if (HasFatalFailure()) return;
     const Eigen::Vector3d anchor = sim.tendon()->anchor();
     const AttachmentLoad load = tendon_load(*sim.tendon(), sim.state().x, h);
     const Eigen::Vector3d end = centroid(sim.state().x, d.insertion().nodes);
