@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -94,6 +95,30 @@ TEST(FreeTendon, AJointThatShortensTheUnitSlackensItAndLeavesTheBellyUncrushed) 
   EXPECT_EQ(sim.outputs().force, 0.0);  // slack: no pull at all
   EXPECT_NEAR(sim.outputs().volume_ratio, 1.0, 1e-3);
   EXPECT_NEAR(sim.outputs().mtu_length, sim.rest_mtu_length() - 0.03, 1e-9);  // to the anchor
+}
+
+TEST(FreeTendon, ARestoredMuscleRepeatsItsStepsBitForBitWithItsTendonWhereItWas) {
+  // Driven: the tendon's point moves, so restore() must put it back at the saved motion's pose.
+  MuscleDefinition d = tied_paper_muscle(0.05, 2e5);
+  d.attachments[1].kind = AttachmentKind::kTranslation;
+  MuscleSimulator sim(d, test::paper_config_without_gravity(0.001));
+  const auto run = [&](int from, int steps, std::vector<double>* forces) {
+    for (int s = from; s < from + steps; ++s) {
+      sim.set_motion(0.004 * std::sin(s * 0.02));  // m
+      forces->push_back(sim.step(0.6).force);
+    }
+  };
+  std::vector<double> first, again;
+  run(0, 60, &first);
+  const SimulatorState saved = sim.save();
+  const Eigen::Vector3d anchor = sim.tendon()->anchor();
+  first.clear();
+  run(60, 60, &first);
+  sim.restore(saved);
+  EXPECT_EQ(sim.tendon()->anchor(), anchor);
+  run(60, 60, &again);
+  EXPECT_EQ(first, again);
+  EXPECT_GT(first.back(), 100.0);  // N: the tendon pulls
 }
 
 TEST(FreeTendon, RefusesATendonItCannotBuild) {
