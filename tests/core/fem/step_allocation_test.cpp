@@ -92,6 +92,24 @@ TEST(StepAllocation, AMovingMuscleStepAllocatesNothing) {
   EXPECT_EQ(counter.count(), 0);
 }
 
+// A free tendon (sim/free_tendon.hpp) on a driven insertion: the strands in the implicit step
+// beside the fibers, their pull read after it.
+TEST(StepAllocation, AMuscleWithAFreeTendonStepAllocatesNothing) {
+  MuscleDefinition d = make_paper_definition();
+  Eigen::Vector3d end = Eigen::Vector3d::Zero();
+  for (int n : d.insertion().nodes) end += d.mesh.rest.col(n) / d.insertion().nodes.size();
+  d.attachments[1].tendon = {.stiffness = 2e5, .anchor = end + 0.05 * d.line_of_action};
+  d.attachments[1].kind = AttachmentKind::kTranslation;
+  MuscleSimulator sim(d, {});
+  for (int k = 0; k < 5; ++k) sim.step(0.5);
+  test::MallocCounter counter;
+  for (int k = 0; k < 300; ++k) {
+    sim.set_motion(-1e-5 * k);  // m: the tendon taut, then slack
+    sim.step(k % 100 < 50 ? 1.0 : 0.0);
+  }
+  EXPECT_EQ(counter.count(), 0);
+}
+
 // pcg-two-level through the simulator: the deferred refresh's snapshot and its Galerkin product.
 TEST(StepAllocation, MuscleSimulatorStepWithTheTwoLevelSolverAllocatesNothing) {
   SimulatorConfig config;
