@@ -49,13 +49,15 @@ fem:
   solver: pcg-factor        # pcg-factor | cholmod | pcg-jacobi | pcg-two-level
   newton_iterations: 0
   refresh_iterations: 3     # refactor the CG preconditioner when a solve needs more
-  refresh_lag_s: 0.15       # ... and swap the new factor in this much later (the daemon
-                            # factorises it beside the step's two threads meanwhile; 0: at the
-                            # next step). 0.06 s was too short live: at 5 ms steps the refresh
-                            # thread came late for most swaps (ServerStatus_.late_refreshes)
-  cg_tolerance: 1.0e-4      # relative residual of each step's solve: on the bundled recording
-                            # 1.6 CG iterations per step against 2.5 at 1e-6, the tendon force
-                            # within 0.15 mN (2e-7 of its 861 N peak) of 1e-6's
+  refresh_lag_s: 0.05       # ... and swap the new factor in this much later (the daemon
+                            # factorises it on its refresh thread meanwhile; 0: at the next
+                            # step). The driven elbow offline (its test's 1.6 s at 5 ms steps)
+                            # ran at 0.28x real time with 0.05 s, 0.21x with 0.15, 0.24x with 0:
+                            # the biceps' free end takes up to 200 CG iterations a step on a
+                            # stale factor while its activation rises. Live on two cores a
+                            # refresh may then come late (ServerStatus_.late_refreshes), which
+                            # the deterministic mode waits for
+  cg_tolerance: 1.0e-4      # relative residual of each step's solve (config/biceps.yaml's)
 
 fiber:
   source: laplace           # traced origin to insertion through the flux field
