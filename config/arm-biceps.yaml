@@ -12,8 +12,9 @@ mesh:
 # Boxes in the mesh's mm over its thin ends. Insertion: the distal 10 mm (the mesh ends at
 # z = -625, at the musculotendinous junction), tied by a free tendon (docs/muscles.md, "A free
 # tendon") to the radial tuberosity, which the data (muscles, no bones) lacks: 40 mm distal of
-# the elbow's flexion axis (config/limb-elbow.yaml) along the arm's long axis, as OpenSim's
-# upper-extremity model places it (Holzbaur et al. 2005: 37.5 mm distal in the radius' frame),
+# the elbow's flexion axis (config/limb-elbow.yaml) along the arm's long axis, about where
+# OpenSim's upper-extremity models put it (MoBL-ARMS, after Holzbaur et al. 2005: 37.5 mm down
+# the radius from its frame's origin at the elbow),
 # and 10 mm anterior, where it faces in a supinated forearm; 2.5 mm along the axis, level with
 # the belly's end. Its stiffness: E A / L, the paper's 400 MPa tendon, 6 mm across, 53 mm from
 # the belly's end. Origin: the proximal 44 mm, the two heads above where they part (the mesh's
