@@ -34,7 +34,7 @@ fem:
   refresh_iterations: 3     # refactor the CG preconditioner when a solve needs more
   refresh_lag_s: 0.05       # ... and swap the new factor in this much later (the daemon
                             # factorises it on its refresh thread meanwhile; 0: at the next
-                            # step). The driven elbow offline (its test's 1.6 s at 5 ms steps)
+                            # step). The driven elbow offline (1.6 s, 0-50 deg at MVC, 5 ms steps)
                             # ran at 0.28x real time with 0.05 s, 0.21x with 0.15, 0.24x with 0:
                             # the biceps' free end takes up to 200 CG iterations a step on a
                             # stale factor while its activation rises. Live on two cores a

@@ -18,11 +18,11 @@
 # tuberosity on the forearm (config/arm-biceps.yaml); the triceps inserts where its mesh ends, on
 # the olecranon.
 #
-# Measured (myofemd simulate, driven from the meshes' pose to 50 deg over 1.2 s, both muscles at
+# Measured (myofemd simulate, driven from the meshes' pose to 50 deg over 0.6 s, both muscles at
 # MVC, 5 ms steps; MyofemdCli.TheRealElbowFlexesTo50DegreesWithItsMomentArmsOnThePublishedTrend):
-# the moment arms from the 3D loads at 0, 24 and 50 deg, the biceps' 1.37, 2.70 and 3.74 cm, the
-# triceps' 1.90, 1.98 and 1.61 cm, against a polynomial fit of measured elbow moment arms
-# (biomed.bas.bg MuscleArms: 1.96, 1.92, 2.93 and 2.37, 2.52, 2.34 cm): the published trend (the
+# the moment arms from the 3D loads at 0, 23 and 50 deg, the biceps' 1.37, 2.66 and 3.74 cm, the
+# triceps' 1.90, 2.01 and 1.61 cm, against a polynomial fit of measured elbow moment arms
+# (biomed.bas.bg MuscleArms: 1.96, 1.90, 2.93 and 2.37, 2.52, 2.34 cm): the published trend (the
 # biceps' arm grows with flexion, the triceps' shrinks), not its sizes (docs/limb.md). Past about
 # 52 deg the forearm turns the tuberosity toward the belly's end faster than the belly can
 # shorten: the tendon goes slack and the free-ended belly's steps fail, so the range ends at 50

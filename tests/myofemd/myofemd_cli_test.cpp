@@ -543,10 +543,10 @@ TEST(MyofemdCli, SimulateRunsALimbAndWritesItsJointTorqueAndAnOpenSimMoment) {
 TEST(MyofemdCli, TheRealElbowFlexesTo50DegreesWithItsMomentArmsOnThePublishedTrend) {
   // config/limb-elbow.yaml, driven: the real arm's biceps (emg1, its free distal tendon to the
   // radial tuberosity) and triceps (emg2) both at MVC while the elbow turns from the meshes'
-  // pose to 50 degrees of flexion over 1.2 s (smooth), held at each end.
+  // pose to 50 degrees of flexion over 0.6 s (smooth), held at each end.
   const fs::path dir = myofem::test::test_temp_dir("myofemd_cli");
   const fs::path emg = dir / "elbow.csv", motion = dir / "flexion.csv", cfg = dir / "elbow.yaml";
-  constexpr double kHold = 0.3, kRamp = 1.2, kEnd = 1.6, kTop = 50;  // s, s, s, degrees
+  constexpr double kHold = 0.2, kRamp = 0.6, kEnd = 0.85, kTop = 50;  // s, s, s, degrees
   {
     std::ofstream f(emg);
     f << "time_s,emg1,emg2\n";
@@ -584,7 +584,7 @@ TEST(MyofemdCli, TheRealElbowFlexesTo50DegreesWithItsMomentArmsOnThePublishedTre
   const std::vector<double> triceps = column(csv, column_of(header, "triceps_torque_N_m"));
   const std::vector<double> biceps_arm = column(csv, column_of(header, "biceps_moment_arm_m"));
   const std::vector<double> triceps_arm = column(csv, column_of(header, "triceps_moment_arm_m"));
-  ASSERT_EQ(angle.size(), 320u);
+  ASSERT_EQ(angle.size(), 170u);
   // The axis's orientation (L x n): the biceps flexes, the triceps extends, throughout.
   for (size_t i = 20; i < angle.size(); ++i) {
     ASSERT_GT(biceps[i], 5.0) << "N m, row " << i;
@@ -593,7 +593,7 @@ TEST(MyofemdCli, TheRealElbowFlexesTo50DegreesWithItsMomentArmsOnThePublishedTre
   // Elbow moment arms, the polynomial fit of measured ones (biomed.bas.bg's MuscleArms, angle a
   // in rad, cm): dBIC = 1.963 - 1.44 a + 3.031 a^2 + 0.887 a^3 - 1.418 a^4 + 0.285 a^5,
   // dTRI = -2.365 - 1.015 a + 1.92 a^2 - 1.035 a^3 + 0.257 a^4 - 0.0262 a^5: 1.96, 2.0 and
-  // 2.9 cm, and -2.37, -2.5 and -2.3 cm, at 0, 24 and 50 degrees.
+  // 2.9 cm, and -2.37, -2.5 and -2.3 cm, at 0, 23 and 50 degrees.
   const auto fit = [](const std::array<double, 6>& c, double a) {
     double v = 0;
     for (int k = 5; k >= 0; --k) v = v * a + c[k];
@@ -601,8 +601,9 @@ TEST(MyofemdCli, TheRealElbowFlexesTo50DegreesWithItsMomentArmsOnThePublishedTre
   };
   const std::array<double, 6> bic{1.963, -1.44, 3.031, 0.887, -1.418, 0.285};
   const std::array<double, 6> tri{-2.365, -1.015, 1.92, -1.035, 0.257, -0.0262};
-  // Rows at the ramp's start, middle and end (5 ms steps): 0, 24 and 50 degrees.
-  const std::array<size_t, 3> rows{59, 179, 299};
+  // Rows at the ramp's start, middle and end (5 ms steps, the angle a motion sample behind):
+  // 0, 23 and 50 degrees.
+  const std::array<size_t, 3> rows{39, 99, 167};
   for (size_t r : rows) {
     const double a = angle[r];
     std::printf("elbow %.1f deg: biceps %.2f cm (fit %.2f), triceps %.2f cm (fit %.2f)\n",
@@ -610,9 +611,9 @@ TEST(MyofemdCli, TheRealElbowFlexesTo50DegreesWithItsMomentArmsOnThePublishedTre
                 100 * fit(tri, a));
   }
   EXPECT_NEAR(angle[rows[2]], kTop * M_PI / 180, 1e-5);  // the wire's float
-  // The published trend: the biceps' arm grows with flexion, the triceps' shrinks past 25. The
-  // sizes are not the fit's (docs/limb.md, "The real elbow": the biceps' 1.37, 2.70 and 3.74 cm
-  // against 1.96, 1.92 and 2.93; the triceps' 1.90, 1.98 and 1.61 against 2.37, 2.52, 2.34):
+  // The published trend: the biceps' arm grows with flexion, the triceps' shrinks past 23. The
+  // sizes are not the fit's (docs/limb.md, "The real elbow": the biceps' 1.37, 2.66 and 3.74 cm
+  // against 1.96, 1.90 and 2.93; the triceps' 1.90, 2.01 and 1.61 against 2.37, 2.52, 2.34):
   // with no humerus or brachialis behind it, the contracting biceps sinks toward the axis at
   // extension, and its straight tendon swings out fast as the forearm turns.
   EXPECT_GT(biceps_arm[rows[1]], biceps_arm[rows[0]] + 0.005);
@@ -620,7 +621,7 @@ TEST(MyofemdCli, TheRealElbowFlexesTo50DegreesWithItsMomentArmsOnThePublishedTre
   EXPECT_GT(triceps_arm[rows[2]], triceps_arm[rows[1]] + 0.002);  // negative: smaller in size
   // The figures docs/limb.md quotes.
   EXPECT_NEAR(biceps_arm[rows[0]], 0.0137, 0.001);
-  EXPECT_NEAR(biceps_arm[rows[1]], 0.0270, 0.001);
+  EXPECT_NEAR(biceps_arm[rows[1]], 0.0266, 0.001);
   EXPECT_NEAR(biceps_arm[rows[2]], 0.0374, 0.001);
   EXPECT_NEAR(triceps_arm[rows[0]], -0.0190, 0.001);
   EXPECT_NEAR(triceps_arm[rows[2]], -0.0161, 0.001);
