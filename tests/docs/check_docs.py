@@ -131,6 +131,15 @@ def commands(lines):
                 cmd.append(t)
 
 
+def benchmarks_built(build):
+    """Whether `build` was configured with the benchmarks (MYOFEM_BUILD_BENCH, default ON)."""
+    try:
+        cache = open(os.path.join(build, "CMakeCache.txt"), encoding="utf-8").read()
+    except OSError:
+        return True
+    return not re.search(r"^MYOFEM_BUILD_BENCH:BOOL=OFF$", cache, re.M)
+
+
 def program_path(token, source, build):
     """The file a command's first word runs, if it is one of ours; None otherwise."""
     name = os.path.basename(token)
@@ -139,6 +148,10 @@ def program_path(token, source, build):
     if name in CLIENTS:
         return os.path.join(build, "clients", name), "binary"
     if token.startswith("build/bench/"):
+        if not benchmarks_built(build):
+            # A build without the benchmarks (./scripts/test's): the program's source must
+            # exist; .ci/run builds them and checks their options again.
+            return os.path.join(source, "bench", name + ".cpp"), "source"
         return os.path.join(build, "bench", name), "binary"
     for folder in ("scripts/", "bench/", "./scripts/", ".ci/"):
         if token.startswith(folder):
@@ -188,6 +201,8 @@ def check_command(path, n, cmd, source, build, faults):
         faults.append(f"{path}:{n}: '{cmd[0]}': {exe} does not exist")
         return
     args = cmd[1:]
+    if kind == "source":
+        return  # a benchmark not built: its options are checked where it is
     if kind == "script":
         text = open(exe, encoding="utf-8", errors="replace").read()
         for o in option_names(args):
