@@ -51,7 +51,8 @@ struct MuscleOutputs {
   /// N: the insertion's reaction along the line of action (the tendon force; a tied
   /// insertion's: its tendon's pull on the belly)
   double force = 0;
-  Eigen::Vector3d force_vector = Eigen::Vector3d::Zero();  ///< N: the insertion's whole reaction
+  /// N: the insertion's whole reaction (a tied insertion's: its tendon's whole pull)
+  Eigen::Vector3d force_vector = Eigen::Vector3d::Zero();
   double contractile_force = 0;  ///< N: the fibers' force, sum of Fce / elements per fiber
   double axial_fiber_force = 0;  ///< N: the same, of the components along the line of action
   /// contractile strain (unitless) and rate (1/s: the fibers' mean velocity in optimal lengths
@@ -59,8 +60,8 @@ struct MuscleOutputs {
   FiberStats fibers;
   double volume_ratio = 1;  ///< V / V0 (unitless)
   /// m: the muscle-tendon length, the insertion's centroid (a tied insertion's: its tendon's
-  /// anchor) minus the origin's along the line of
-  /// action (MuscleSimulator::rest_mtu_length() at rest), and its rate (m/s)
+  /// anchor) minus the origin's along the line of action (MuscleSimulator::rest_mtu_length() at
+  /// rest), and its rate (m/s)
   double mtu_length = 0;
   double mtu_velocity = 0;
   StepReport report;
