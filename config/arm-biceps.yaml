@@ -36,7 +36,7 @@ materials:                  # the mesh's one group is muscle ("default": tets in
     tissue: muscle          # stiff, fibres traced through it as before (their
                             # last 10 mm barely change length)
     youngs_modulus: 5.0e7   # Pa: 50x the belly's (10 MPa let a tet at its tip invert under a full
-                            # contraction; the paper's tendon's 400 MPa costs twice the CG iterations)
+                            # contraction; the paper's tendon's 400 MPa about 1.7x the CG iterations)
     poisson_ratio: 0.45
     density: 1100           # kg/m^3
 
