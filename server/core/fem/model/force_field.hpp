@@ -31,4 +31,19 @@ class ForceField {
                           BlockSparseMatrix* matrix) = 0;
 };
 
+/// Two fields as one (the fibers and a tendon into one implicit step).
+class ForceFieldPair final : public ForceField {
+ public:
+  ForceFieldPair(ForceField& first, ForceField& second) : first_(first), second_(second) {}
+  void contribute(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v, const ForceScales& scales,
+                  Eigen::Matrix3Xd* forces, BlockSparseMatrix* matrix) override {
+    first_.contribute(x, v, scales, forces, matrix);
+    second_.contribute(x, v, scales, forces, matrix);
+  }
+
+ private:
+  ForceField& first_;
+  ForceField& second_;
+};
+
 }  // namespace myofem
